@@ -1,0 +1,1 @@
+# yade-batch (parameter studies) comes with its own issue; nothing is built here yet.

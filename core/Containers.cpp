@@ -1,0 +1,156 @@
+#include "core/Containers.hpp"
+
+namespace yade {
+
+YADE_PLUGIN(BodyContainer)
+YADE_PLUGIN(InteractionContainer)
+
+const std::shared_ptr<Body>& BodyContainer::at(long id, bool allowNegative) const {
+	if (allowNegative && id < 0) id += long(body.size());
+	if (id < 0 || size_t(id) >= body.size()) throw IndexError("Body id out of range.");
+	return body[id];
+}
+
+Body::id_t BodyContainer::insert(const std::shared_ptr<Body>& b, long iter, Real time) {
+	if (!b) throw TypeError("Cannot append None as a body.");
+	if (b->id >= 0)
+		throw IndexError("Body already has id " + std::to_string(b->id) + " set; appending such body (for the second time) is not allowed.");
+	b->id       = Body::id_t(body.size());
+	b->iterBorn = iter;
+	b->timeBorn = time;
+	body.push_back(b);
+	return b->id;
+}
+
+Body::id_t BodyContainer::insertAtId(const std::shared_ptr<Body>& b, Body::id_t id) {
+	if (!b) throw TypeError("Cannot insert None as a body.");
+	if (id < 0) throw IndexError("Body id out of range.");
+	if (b->id >= 0)
+		throw IndexError("Body already has id " + std::to_string(b->id) + " set; appending such body (for the second time) is not allowed.");
+	if (size_t(id) < body.size() && body[id]) throw IndexError("Body id " + std::to_string(id) + " is already used.");
+	if (size_t(id) >= body.size()) body.resize(id + 1);
+	b->id    = id;
+	body[id] = b;
+	return id;
+}
+
+bool BodyContainer::erase(Body::id_t id) {
+	if (!exists(id)) return false;
+	body[id]->id = Body::ID_NONE;  // so that it can be appended again
+	body[id].reset();
+	// trailing empty slots are not kept
+	while (!body.empty() && !body.back())
+		body.pop_back();
+	return true;
+}
+
+static inline std::pair<Body::id_t, Body::id_t> ordered(Body::id_t a, Body::id_t b) { return a < b ? std::make_pair(a, b) : std::make_pair(b, a); }
+
+void InteractionContainer::link(size_t ix) {
+	const auto& I = interaction[ix];
+	size_t      m = size_t(std::max(I->id1, I->id2));
+	if (adj.size() <= m) adj.resize(m + 1);
+	adj[I->id1][I->id2] = ix;
+	adj[I->id2][I->id1] = ix;
+	I->linIx            = int(ix);
+}
+
+bool InteractionContainer::insert(const std::shared_ptr<Interaction>& i) {
+	if (i->id1 < 0 || i->id2 < 0) throw IndexError("Interaction ids must be non-negative.");
+	if (i->id1 == i->id2) throw ValueError("An interaction needs two different bodies.");
+	if (find(i->id1, i->id2)) return false;
+	interaction.push_back(i);
+	link(interaction.size() - 1);
+	return true;
+}
+
+const std::shared_ptr<Interaction>& InteractionContainer::find(Body::id_t id1, Body::id_t id2) const {
+	static const std::shared_ptr<Interaction> none;
+	if (id1 < 0 || id2 < 0 || size_t(id1) >= adj.size()) return none;
+	auto it = adj[id1].find(id2);
+	return it == adj[id1].end() ? none : interaction[it->second];
+}
+
+bool InteractionContainer::erase(Body::id_t id1, Body::id_t id2) {
+	if (id1 < 0 || id2 < 0 || size_t(id1) >= adj.size()) return false;
+	auto it = adj[id1].find(id2);
+	if (it == adj[id1].end()) return false;
+	size_t ix = it->second;
+	adj[id1].erase(it);
+	adj[id2].erase(id1);
+	interaction[ix]->linIx = -1;
+	if (ix + 1 != interaction.size()) {
+		interaction[ix] = std::move(interaction.back());
+		interaction.pop_back();
+		link(ix);
+	} else interaction.pop_back();
+	return true;
+}
+
+std::vector<std::shared_ptr<Interaction>> InteractionContainer::withBody(Body::id_t id) const {
+	std::vector<std::shared_ptr<Interaction>> r;
+	if (id < 0 || size_t(id) >= adj.size()) return r;
+	for (auto& kv : adj[id])
+		r.push_back(interaction[kv.second]);
+	std::sort(r.begin(), r.end(), [id](const auto& a, const auto& b) {
+		return (a->id1 == id ? a->id2 : a->id1) < (b->id1 == id ? b->id2 : b->id1);
+	});
+	return r;
+}
+
+void InteractionContainer::clear() {
+	interaction.clear();
+	adj.clear();
+}
+
+size_t InteractionContainer::countReal() const {
+	size_t n = 0;
+	for (const auto& i : interaction)
+		if (i->isReal()) n++;
+	return n;
+}
+
+void InteractionContainer::eraseNonReal() {
+	std::vector<std::pair<Body::id_t, Body::id_t>> dead;
+	for (const auto& i : interaction)
+		if (!i->isReal()) dead.emplace_back(i->id1, i->id2);
+	for (auto& p : dead)
+		erase(p.first, p.second);
+}
+
+void InteractionContainer::postLoad(const std::string&) {
+	adj.clear();
+	for (size_t i = 0; i < interaction.size(); i++)
+		link(i);
+}
+
+void ForceContainer::grow(Body::id_t id) {
+	if (id < 0) throw IndexError("Body id out of range.");
+	if (size_t(id) >= force.size()) {
+		force.resize(id + 1, Vector3r::Zero());
+		torque.resize(id + 1, Vector3r::Zero());
+	}
+}
+void ForceContainer::setPermForce(Body::id_t id, const Vector3r& f) {
+	grow(id);
+	if (permForce.size() <= size_t(id)) permForce.resize(id + 1, Vector3r::Zero()), permTorque.resize(id + 1, Vector3r::Zero());
+	permForce[id] = f;
+	permUsed      = true;
+}
+void ForceContainer::setPermTorque(Body::id_t id, const Vector3r& t) {
+	grow(id);
+	if (permTorque.size() <= size_t(id)) permForce.resize(id + 1, Vector3r::Zero()), permTorque.resize(id + 1, Vector3r::Zero());
+	permTorque[id] = t;
+	permUsed       = true;
+}
+void ForceContainer::reset(bool resetAll) {
+	std::fill(force.begin(), force.end(), Vector3r::Zero());
+	std::fill(torque.begin(), torque.end(), Vector3r::Zero());
+	if (resetAll) {
+		permForce.clear();
+		permTorque.clear();
+		permUsed = false;
+	}
+}
+
+}  // namespace yade

@@ -1,0 +1,84 @@
+// The scene's containers: bodies, interactions, forces, materials.
+#pragma once
+
+#include "core/Interaction.hpp"
+
+#include <unordered_map>
+
+namespace yade {
+
+class BodyContainer : public Serializable {
+public:
+	YADE_CLASS_BASE_DOC_ATTRS(BodyContainer, Serializable, "Standard body container for a scene",
+	        ((std::vector<std::shared_ptr<Body>>, body, , Attr::hidden, "The bodies, indexed by id; erased bodies leave an empty slot.")));
+	using iterator = std::vector<std::shared_ptr<Body>>::iterator;
+	size_t                       size() const { return body.size(); }
+	bool                         exists(Body::id_t id) const { return id >= 0 && size_t(id) < body.size() && body[id]; }
+	const std::shared_ptr<Body>& operator[](Body::id_t id) const { return body[id]; }
+	// checked access: IndexError "Body id out of range." (negative ids count from the end when allowNegative)
+	const std::shared_ptr<Body>& at(long id, bool allowNegative = false) const;
+	Body::id_t                   insert(const std::shared_ptr<Body>& b, long iter = -1, Real time = -1);  // IndexError if b->id is set
+	Body::id_t                   insertAtId(const std::shared_ptr<Body>& b, Body::id_t id);
+	bool                         erase(Body::id_t id);
+	void                         clear() { body.clear(); }
+	iterator                     begin() { return body.begin(); }
+	iterator                     end() { return body.end(); }
+};
+
+class InteractionContainer : public Serializable {
+public:
+	YADE_CLASS_BASE_DOC_ATTRS(InteractionContainer, Serializable, "Access to :yref:`interactions<Interaction>` of simulation, by using \n\n#. id's of both :yref:`Bodies<Body>` of the interactions, e.g. ``O.interactions[23,65]``\n#. iteraction over the whole container::\n\n\tfor i in O.interactions: print(i.id1,i.id2)\n\n.. note::\n\tIteration silently skips interactions that are not :yref:`real<Interaction.isReal>`.",
+	        ((std::vector<std::shared_ptr<Interaction>>, interaction, , Attr::hidden, "All interactions, real and potential."))
+	        ((bool, serializeSorted, false, 0, "Sort interactions by ids before saving (makes files comparable).")));
+	size_t size() const { return interaction.size(); }
+	// adds a new interaction; false if one between those bodies exists already
+	bool   insert(const std::shared_ptr<Interaction>& i);
+	// removes; false if there was none
+	bool   erase(Body::id_t id1, Body::id_t id2);
+	// nullptr if none
+	const std::shared_ptr<Interaction>& find(Body::id_t id1, Body::id_t id2) const;
+	// interactions of one body (real and potential)
+	std::vector<std::shared_ptr<Interaction>> withBody(Body::id_t id) const;
+	void   clear();
+	size_t countReal() const;
+	void   eraseNonReal();
+	void   postLoad(const std::string&) override;  // rebuilds the index
+	std::vector<std::shared_ptr<Interaction>>::iterator begin() { return interaction.begin(); }
+	std::vector<std::shared_ptr<Interaction>>::iterator end() { return interaction.end(); }
+
+private:
+	// per body id: the other body's id -> index in `interaction`
+	std::vector<std::unordered_map<Body::id_t, size_t>> adj;
+	void                                                link(size_t ix);
+};
+
+// Forces and torques acting on bodies during one step, plus permanent ones that persist.
+class ForceContainer {
+public:
+	const Vector3r& getForce(Body::id_t id) const { return size_t(id) < force.size() ? force[id] : zero; }
+	const Vector3r& getTorque(Body::id_t id) const { return size_t(id) < torque.size() ? torque[id] : zero; }
+	const Vector3r& getPermForce(Body::id_t id) const { return size_t(id) < permForce.size() ? permForce[id] : zero; }
+	const Vector3r& getPermTorque(Body::id_t id) const { return size_t(id) < permTorque.size() ? permTorque[id] : zero; }
+	// force plus the permanent force
+	Vector3r        totalForce(Body::id_t id) const { return getForce(id) + getPermForce(id); }
+	Vector3r        totalTorque(Body::id_t id) const { return getTorque(id) + getPermTorque(id); }
+	void            addForce(Body::id_t id, const Vector3r& f) { grow(id), force[id] += f; }
+	void            addTorque(Body::id_t id, const Vector3r& t) { grow(id), torque[id] += t; }
+	void            setPermForce(Body::id_t id, const Vector3r& f);
+	void            setPermTorque(Body::id_t id, const Vector3r& t);
+	bool            permForceUsed() const { return permUsed; }
+	// zero the forces of this step; resetAll also the permanent ones
+	void            reset(bool resetAll = false);
+	void            resize(size_t n) { grow(Body::id_t(n) - 1); }
+	size_t          size() const { return force.size(); }
+	long            syncCount = 0;
+	std::vector<Vector3r> permForce, permTorque;  // saved with the scene
+	bool            permUsed = false;
+
+private:
+	void                  grow(Body::id_t id);
+	std::vector<Vector3r> force, torque;
+	Vector3r              zero = Vector3r::Zero();
+};
+
+}  // namespace yade

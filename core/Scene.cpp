@@ -1,0 +1,156 @@
+#include "core/Scene.hpp"
+
+#include <chrono>
+#include <ctime>
+#include <cstdlib>
+#include <unistd.h>
+
+namespace yade {
+
+YADE_PLUGIN(EnergyTracker)
+YADE_PLUGIN(Scene)
+
+int EnergyTracker::findId(const std::string& name) const {
+	for (size_t i = 0; i < names.size(); i++)
+		if (names[i] == name) return int(i);
+	return -1;
+}
+void EnergyTracker::add(const std::string& name, Real val, bool reset) {
+	int id = findId(name);
+	if (id < 0) {
+		names.push_back(name);
+		energies.push_back(0);
+		resetStep.push_back(reset ? 1 : 0);
+		id = int(names.size()) - 1;
+	}
+	energies[id] += val;
+}
+Real EnergyTracker::get(const std::string& name) const {
+	int id = findId(name);
+	if (id < 0) throw KeyError("Unknown energy name '" + name + "'.");
+	return energies[id];
+}
+Real EnergyTracker::total() const {
+	Real t = 0;
+	for (const Real& e : energies)
+		t += e;
+	return t;
+}
+void EnergyTracker::clear() {
+	names.clear();
+	energies.clear();
+	resetStep.clear();
+}
+void EnergyTracker::resetResettables() {
+	for (size_t i = 0; i < energies.size(); i++)
+		if (resetStep[i]) energies[i] = 0;
+}
+
+void Scene::moveToNextTimeStep() {
+	if (nextEnginesSet) {
+		engines.swap(nextEngines);
+		nextEngines.clear();
+		nextEnginesSet = false;
+	}
+	if (trackEnergy) energy->resetResettables();
+	auto runEngine = [this](const std::shared_ptr<Engine>& e) {
+		e->scene = this;
+		if (e->dead || !e->isActivated()) return;
+		e->action();
+	};
+	if (!subStepping) {
+		subStep = 0;
+		// by index: a PyRunner may assign O.engines, which then lands in nextEngines, not here
+		for (size_t i = 0; i < engines.size(); i++) {
+			subStep = int(i);
+			std::shared_ptr<Engine> e = engines[i];  // keep alive even if erased meanwhile
+			runEngine(e);
+		}
+		subStep = -1;
+		iter++;
+		time += dt;
+	} else {
+		if (subStep < 0) subStep = 0;  // (prologue: cell integration comes with periodicity)
+		else if (size_t(subStep) < engines.size()) {
+			std::shared_ptr<Engine> e = engines[subStep];
+			runEngine(e);
+			subStep++;
+		} else {
+			iter++;
+			time += dt;
+			subStep = -1;
+		}
+	}
+}
+
+std::string Scene::getTag(const std::string& key, bool& found) const {
+	for (const std::string& t : tags) {
+		auto eq = t.find('=');
+		if (t.compare(0, eq, key) == 0 && eq == key.size()) {
+			found = true;
+			return t.substr(eq + 1);
+		}
+	}
+	found = false;
+	return "";
+}
+void Scene::setTag(const std::string& key, const std::string& value) {
+	if (key.find('=') != std::string::npos) throw ValueError("Tag key must not contain '=': " + key);
+	for (std::string& t : tags) {
+		auto eq = t.find('=');
+		if (eq == key.size() && t.compare(0, eq, key) == 0) {
+			t = key + "=" + value;
+			return;
+		}
+	}
+	tags.push_back(key + "=" + value);
+}
+void Scene::delTag(const std::string& key) {
+	for (auto it = tags.begin(); it != tags.end(); ++it) {
+		auto eq = it->find('=');
+		if (eq == key.size() && it->compare(0, eq, key) == 0) {
+			tags.erase(it);
+			return;
+		}
+	}
+	throw KeyError(key);
+}
+std::vector<std::string> Scene::tagKeys() const {
+	std::vector<std::string> r;
+	for (const std::string& t : tags)
+		r.push_back(t.substr(0, t.find('=')));
+	return r;
+}
+
+void Scene::fillDefaultTags() {
+	std::time_t now = std::time(nullptr);
+	char        buf[64];
+	std::strftime(buf, sizeof(buf), "%Y%m%dT%H%M%S", std::localtime(&now));
+	std::string isoTime(buf);
+	const char* user = std::getenv("USER");
+	if (!user) user = std::getenv("LOGNAME");
+	char host[256] = "localhost";
+	gethostname(host, sizeof(host) - 1);
+	std::string u = user ? user : "unknown";
+	setTag("author", u + "~(" + u + "@" + host + ")");
+	setTag("isoTime", isoTime);
+	std::string id = isoTime + "p" + std::to_string(getpid());
+	setTag("id", id);
+	setTag("d.id", id);
+	setTag("id.d", id);
+}
+
+void Scene::storePermForces() {
+	permForces  = forces.permForce;
+	permTorques = forces.permTorque;
+}
+void Scene::postLoad(const std::string&) {
+	forces.reset(true);
+	for (size_t i = 0; i < permForces.size(); i++)
+		forces.setPermForce(Body::id_t(i), permForces[i]);
+	for (size_t i = 0; i < permTorques.size(); i++)
+		forces.setPermTorque(Body::id_t(i), permTorques[i]);
+	forces.permUsed = !permForces.empty();
+}
+
+}  // namespace yade

@@ -1,0 +1,72 @@
+// The scene: all data of one simulation plus its engines.
+#pragma once
+
+#include "core/Containers.hpp"
+#include "core/Engine.hpp"
+
+#include <map>
+#include <mutex>
+
+namespace yade {
+
+class EnergyTracker : public Serializable {
+public:
+	YADE_CLASS_BASE_DOC_ATTRS(EnergyTracker, Serializable, "Storage for tracing energies. Only to be used if O.trackEnergy is True.",
+	        ((std::vector<std::string>, names, , Attr::hidden, "Names of the energies, in order of first use."))
+	        ((std::vector<Real>, energies, , 0, "Energy values, in linear array"))
+	        ((std::vector<int>, resetStep, , Attr::hidden, "Whether an energy is reset every step (1) or accumulated (0).")));
+	// add to (or, with reset, set for this step) the energy `name`
+	void add(const std::string& name, Real val, bool reset = false);
+	int  findId(const std::string& name) const;
+	Real get(const std::string& name) const;  // KeyError if unknown
+	Real total() const;
+	void clear();
+	void resetResettables();
+};
+
+class Scene : public Serializable {
+public:
+	YADE_CLASS_BASE_DOC_ATTRS(Scene, Serializable, "Object comprising the whole simulation.",
+	        ((Real, dt, 1e-8, 0, "Current timestep for integration."))
+	        ((long, iter, 0, Attr::readonly, "Current iteration (computational step) number"))
+	        ((bool, subStepping, false, 0, "Whether we currently advance by one engine in every step (rather than by single run through all engines)."))
+	        ((int, subStep, -1, Attr::readonly | Attr::noSave, "Number of sub-step; not to be changed directly. -1 means to run loop prologue (cell integration), 0…n-1 runs respective engines (n is number of engines), n runs epilogue (increment step number and time."))
+	        ((Real, time, 0, Attr::readonly, "Simulation time (virtual time) [s]"))
+	        ((Real, speed, 0, Attr::readonly | Attr::noSave, "Current calculation speed [iter/s]"))
+	        ((long, stopAtIter, 0, 0, "Iteration after which to stop the simulation."))
+	        ((Real, stopAtTime, 0, 0, "Time after which to stop the simulation"))
+	        ((bool, isPeriodic, false, Attr::readonly, "Whether periodic boundary conditions are active."))
+	        ((bool, trackEnergy, false, 0, "Whether energies are being traced."))
+	        ((bool, doSort, false, Attr::readonly, "Used, when new body is added to the scene."))
+	        ((bool, runInternalConsistencyChecks, true, Attr::hidden, "Run internal consistency check, right before the very first simulation step."))
+	        ((int, selectedBody, -1, 0, "Id of body that is selected by the user"))
+	        ((std::vector<std::string>, tags, , 0, "Arbitrary key=value associations (tags like mp3 tags: author, date, version, description etc.)"))
+	        ((std::vector<std::shared_ptr<Engine>>, engines, , Attr::hidden, "Engines sequence in the simulation."))
+	        ((std::vector<std::shared_ptr<Material>>, materials, , Attr::hidden, "Container of shared materials. Add elements using :yref:`MaterialContainer.append`."))
+	        ((std::shared_ptr<BodyContainer>, bodies, (std::make_shared<BodyContainer>()), Attr::hidden, "Bodies"))
+	        ((std::shared_ptr<InteractionContainer>, interactions, (std::make_shared<InteractionContainer>()), Attr::hidden, "Interactions"))
+	        ((std::shared_ptr<EnergyTracker>, energy, (std::make_shared<EnergyTracker>()), Attr::hidden, "Energy values, if energy tracking is enabled."))
+	        ((std::vector<std::shared_ptr<Serializable>>, miscParams, , Attr::hidden, "Store for arbitrary Serializable objects; will set static parameters during deserialization (primarily for GLDraw functors which otherwise have no attribute access)"))
+	        ((std::vector<Vector3r>, permForces, , Attr::hidden, "Permanent forces (saved copy of the force container's)."))
+	        ((std::vector<Vector3r>, permTorques, , Attr::hidden, "Permanent torques (saved copy of the force container's).")));
+
+	ForceContainer forces;
+	// engines assigned from inside a step take effect at the start of the next one
+	std::vector<std::shared_ptr<Engine>> nextEngines;
+	bool                                 nextEnginesSet = false;
+	bool                                 dtSetByUser = false;
+
+	// runs the engines once and advances iter and time (or one engine with subStepping)
+	void moveToNextTimeStep();
+	// tags as key/value
+	std::string getTag(const std::string& key, bool& found) const;
+	void        setTag(const std::string& key, const std::string& value);
+	void        delTag(const std::string& key);
+	std::vector<std::string> tagKeys() const;
+	void        fillDefaultTags();
+	void        postLoad(const std::string&) override;
+	// copies the permanent forces between the force container and the saved attributes
+	void        storePermForces();
+};
+
+}  // namespace yade

@@ -1,0 +1,66 @@
+// The math types every part of the program uses. Nothing may assume Real is double: the build picks
+// the precision once (CMake option YADE_REAL, giving YADE_REAL_LONG_DOUBLE or YADE_REAL_FLOAT128).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#if defined(YADE_REAL_FLOAT128)
+#include <boost/multiprecision/float128.hpp>
+#endif
+
+namespace yade {
+
+#if defined(YADE_REAL_LONG_DOUBLE)
+using Real = long double;
+#elif defined(YADE_REAL_FLOAT128)
+using Real = boost::multiprecision::float128;
+#else
+using Real = double;
+#endif
+
+constexpr int realDigits10 = std::numeric_limits<Real>::digits10;
+const char* realTypeName();  // "double", "long double" or "float128", for yade.config
+
+using Vector2r    = Eigen::Matrix<Real, 2, 1>;
+using Vector2i    = Eigen::Matrix<int, 2, 1>;
+using Vector3r    = Eigen::Matrix<Real, 3, 1>;
+using Vector3i    = Eigen::Matrix<int, 3, 1>;
+using Vector4r    = Eigen::Matrix<Real, 4, 1>;
+using Vector6r    = Eigen::Matrix<Real, 6, 1>;
+using Vector6i    = Eigen::Matrix<int, 6, 1>;
+using Matrix3r    = Eigen::Matrix<Real, 3, 3>;
+using Matrix6r    = Eigen::Matrix<Real, 6, 6>;
+using Quaternionr = Eigen::Quaternion<Real>;
+using AngleAxisr  = Eigen::AngleAxis<Real>;
+using AlignedBox3r = Eigen::AlignedBox<Real, 3>;
+using AlignedBox2r = Eigen::AlignedBox<Real, 2>;
+
+namespace math {
+	using std::abs;
+	using std::sqrt;
+	using std::pow;
+	using std::sin;
+	using std::cos;
+	using std::tan;
+	using std::atan;
+	using std::atan2;
+	using std::acos;
+	using std::floor;
+	using std::isnan;
+	using std::isinf;
+	using std::isfinite;
+	const Real pi = Real(3.14159265358979323846264338327950288419716939937510L);
+	inline Real NaN() { return std::numeric_limits<Real>::quiet_NaN(); }
+	template <class T> inline T sign(const T& x) { return x > T(0) ? T(1) : (x < T(0) ? T(-1) : T(0)); }
+	template <class T> inline T pow2(const T& x) { return x * x; }
+	template <class T> inline T pow3(const T& x) { return x * x * x; }
+}
+
+// Conversion of a Real to text with all its digits (used by repr, XML and text output).
+std::string realToString(const Real& x);
+
+}  // namespace yade

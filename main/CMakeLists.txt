@@ -1,0 +1,5 @@
+add_executable(yade main.cpp)
+target_link_libraries(yade PRIVATE yadepy)
+target_compile_definitions(yade PRIVATE YADE_PYTHON_EXECUTABLE="${Python3_EXECUTABLE}")
+add_dependencies(yade yade-pypackage)
+install(TARGETS yade RUNTIME DESTINATION bin)

@@ -1,0 +1,770 @@
+// Python binding of Omega (the `O` object), the scene's containers and the extra methods of the core classes.
+#include "core/Omega.hpp"
+#include "pkg/common/Shapes.hpp"
+#include "py/minieigen.hpp"
+#include "py/pySerializable.hpp"
+
+#include <omp.h>
+
+namespace yade { namespace py {
+
+namespace {
+	Scene& scene() { return *Omega::instance().scene(); }
+
+	// Releases the GIL while waiting for the step in progress, then holds the step lock (with the GIL back).
+	// In the loop thread itself (a PyRunner) the recursive lock is already held.
+	struct StepLock {
+		std::unique_lock<std::recursive_mutex> lock;
+		StepLock() : lock(Omega::instance().stepMutex, std::defer_lock) {
+			PyThreadState* st = PyEval_SaveThread();
+			lock.lock();
+			PyEval_RestoreThread(st);
+		}
+	};
+	struct GilRelease {
+		PyThreadState* st;
+		GilRelease() : st(PyEval_SaveThread()) { }
+		~GilRelease() { PyEval_RestoreThread(st); }
+	};
+
+	long normIndex(long i, size_t n, const char* msg) {
+		if (i < 0) i += long(n);
+		if (i < 0 || size_t(i) >= n) throw IndexError(msg);
+		return i;
+	}
+
+	// ---------------- labels ----------------
+	void collectLabeled(const SerPtr& p, std::vector<SerPtr>& out, int depth = 0) {
+		if (!p || depth > 8) return;
+		const ClassInfo& ci = p->classInfo();
+		static const ClassInfo* eng = &Engine::staticClassInfo();
+		static const ClassInfo* fun = &Functor::staticClassInfo();
+		if (ci.isA(*eng) || ci.isA(*fun)) {
+			const AttrInfo* la = ci.findAttr("label");
+			if (la && !std::get<std::string>(la->get(*p)).empty()) out.push_back(p);
+		} else
+			return;  // labels live on engines and functors and what they contain
+		for (const AttrInfo* a : ci.allAttrs()) {
+			if (a->type == VariantIndex<SerPtr, AttrValue>::value) collectLabeled(std::get<SerPtr>(a->get(*p)), out, depth + 1);
+			else if (a->type == VariantIndex<SerPtrVec, AttrValue>::value)
+				for (auto& q : std::get<SerPtrVec>(a->get(*p)))
+					collectLabeled(q, out, depth + 1);
+		}
+	}
+	void updateLabels(const std::vector<std::shared_ptr<Engine>>& engines) {
+		std::vector<SerPtr> labeled;
+		for (auto& e : engines)
+			collectLabeled(e, labeled);
+		bp::object builtins = bp::import("builtins");
+		for (auto& p : labeled) {
+			std::string lab = std::get<std::string>(p->getAttr("label"));
+			bp::setattr(builtins, lab.c_str(), toObject(p));
+		}
+	}
+
+	// ---------------- bodies ----------------
+	struct pyBodyContainer {
+		long appendOne(const std::shared_ptr<Body>& b) {
+			if (!b) throw TypeError("Cannot append None to O.bodies.");
+			StepLock l;
+			Scene&   s = scene();
+			return s.bodies->insert(b, s.iter, s.time);
+		}
+		bp::object append(bp::object o) {
+			bp::extract<std::shared_ptr<Body>> one(o);
+			if (one.check() && o.ptr() != Py_None) return bp::object(appendOne(one()));
+			if (!PySequence_Check(o.ptr()) || PyUnicode_Check(o.ptr()))
+				throw TypeError("O.bodies.append takes a Body or a sequence of Bodies, not " + std::string(Py_TYPE(o.ptr())->tp_name) + ".");
+			std::vector<std::shared_ptr<Body>> bs;
+			for (int i = 0; i < bp::len(o); i++) {
+				bp::extract<std::shared_ptr<Body>> e(o[i]);
+				if (!e.check() || !e()) throw TypeError("O.bodies.append: item " + std::to_string(i) + " is not a Body.");
+				bs.push_back(e());
+			}
+			// check all before inserting any, so that a bad list changes nothing
+			for (size_t i = 0; i < bs.size(); i++) {
+				if (bs[i]->id >= 0)
+					throw IndexError("Body already has id " + std::to_string(bs[i]->id) + " set; appending such body (for the second time) is not allowed.");
+				for (size_t j = 0; j < i; j++)
+					if (bs[j] == bs[i]) throw IndexError("The same body is twice in the list appended to O.bodies.");
+			}
+			bp::list ids;
+			StepLock l;
+			Scene&   s = scene();
+			for (auto& b : bs)
+				ids.append(s.bodies->insert(b, s.iter, s.time));
+			return std::move(ids);
+		}
+		std::shared_ptr<Body> get(long id) { return scene().bodies->at(id, true); }
+		long                  len() { return long(scene().bodies->size()); }
+		bp::object            iter() {
+                        bp::list l;
+                        for (auto& b : *scene().bodies)
+                                if (b) l.append(b);
+                        return l.attr("__iter__")();
+		}
+		bool erase(long id, bool eraseClumpMembers) {
+			(void)eraseClumpMembers;  // clumps come later
+			StepLock l;
+			Scene&   s = scene();
+			if (!s.bodies->exists(Body::id_t(id))) return false;
+			// interactions of the erased body go with it
+			for (auto& I : s.interactions->withBody(Body::id_t(id)))
+				s.interactions->erase(I->id1, I->id2);
+			return s.bodies->erase(Body::id_t(id));
+		}
+		void clear() {
+			StepLock l;
+			for (auto& b : *scene().bodies)
+				if (b) b->id = Body::ID_NONE;
+			scene().bodies->clear();
+			scene().interactions->clear();
+		}
+		bp::object replace(bp::object o) {
+			clear();
+			return append(o);
+		}
+		long insertAtId(const std::shared_ptr<Body>& b, long id) {
+			StepLock l;
+			return scene().bodies->insertAtId(b, Body::id_t(id));
+		}
+	};
+
+	// ---------------- interactions ----------------
+	struct pyInteractionContainer {
+		std::shared_ptr<Interaction> get(bp::object key) {
+			bp::extract<bp::tuple> t(key);
+			if (!t.check() || bp::len(key) != 2) throw TypeError("O.interactions must be indexed by a pair of body ids: O.interactions[id1,id2].");
+			long id1 = bp::extract<long>(key[0]), id2 = bp::extract<long>(key[1]);
+			auto I   = scene().interactions->find(Body::id_t(id1), Body::id_t(id2));
+			if (!I) throw IndexError("No such interaction");
+			return I;
+		}
+		bp::object iter() {
+			bp::list l;
+			for (auto& I : *scene().interactions)
+				if (I->isReal()) l.append(I);
+			return l.attr("__iter__")();
+		}
+		long len() { return long(scene().interactions->size()); }
+		long countReal() { return long(scene().interactions->countReal()); }
+		std::shared_ptr<Interaction> nth(long n) {
+			long k = 0;
+			for (auto& I : *scene().interactions)
+				if (I->isReal() && k++ == n) return I;
+			throw IndexError("Interaction number out of range (" + std::to_string(n) + ">=" + std::to_string(k) + ").");
+		}
+		bp::list withBody(long id, bool all) {
+			bp::list l;
+			for (auto& I : scene().interactions->withBody(Body::id_t(id)))
+				if (all || I->isReal()) l.append(I);
+			return l;
+		}
+		bp::list withBodyReal(long id) { return withBody(id, false); }
+		bp::list withBodyAll(long id) { return withBody(id, true); }
+		bp::list all(bool onlyReal) {
+			bp::list l;
+			for (auto& I : *scene().interactions)
+				if (!onlyReal || I->isReal()) l.append(I);
+			return l;
+		}
+		bool has(long id1, long id2, bool onlyReal) {
+			auto I = scene().interactions->find(Body::id_t(id1), Body::id_t(id2));
+			return I && (!onlyReal || I->isReal());
+		}
+		void erase(long id1, long id2) {
+			StepLock l;
+			if (!scene().interactions->erase(Body::id_t(id1), Body::id_t(id2))) throw IndexError("No such interaction");
+		}
+		void eraseNonReal() {
+			StepLock l;
+			scene().interactions->eraseNonReal();
+		}
+		void clear() {
+			StepLock l;
+			scene().interactions->clear();
+		}
+		bool getSerializeSorted() { return scene().interactions->serializeSorted; }
+		void setSerializeSorted(bool b) { scene().interactions->serializeSorted = b; }
+	};
+
+	// ---------------- forces ----------------
+	struct pyForceContainer {
+		static Body::id_t checked(long id) {
+			if (id < 0 || size_t(id) >= scene().bodies->size()) throw IndexError("Body id out of range.");
+			return Body::id_t(id);
+		}
+		Vector3r f(long id, bool) { return scene().forces.totalForce(checked(id)); }
+		Vector3r t(long id, bool) { return scene().forces.totalTorque(checked(id)); }
+		void     addF(long id, const Vector3r& v, bool permanent) {
+                        if (permanent) setPermF(id, scene().forces.getPermForce(checked(id)) + v);
+                        else scene().forces.addForce(checked(id), v);
+		}
+		void addT(long id, const Vector3r& v, bool permanent) {
+			if (permanent) setPermT(id, scene().forces.getPermTorque(checked(id)) + v);
+			else scene().forces.addTorque(checked(id), v);
+		}
+		void     setPermF(long id, const Vector3r& v) { scene().forces.setPermForce(checked(id), v); }
+		void     setPermT(long id, const Vector3r& v) { scene().forces.setPermTorque(checked(id), v); }
+		Vector3r permF(long id) { return scene().forces.getPermForce(checked(id)); }
+		Vector3r permT(long id) { return scene().forces.getPermTorque(checked(id)); }
+		bool     getPermForceUsed() { return scene().forces.permForceUsed(); }
+		void     reset(bool resetAll) {
+                        StepLock l;
+                        scene().forces.reset(resetAll);
+		}
+		long syncCount() { return scene().forces.syncCount; }
+	};
+
+	// ---------------- materials ----------------
+	struct pyMaterialContainer {
+		long appendOne(const std::shared_ptr<Material>& m) {
+			if (!m) throw TypeError("Cannot append None to O.materials.");
+			auto& mats = scene().materials;
+			for (auto& x : mats)
+				if (x == m) throw IndexError("This material is already in O.materials (id " + std::to_string(m->id) + ").");
+			m->id = int(mats.size());
+			mats.push_back(m);
+			return m->id;
+		}
+		bp::object append(bp::object o) {
+			bp::extract<std::shared_ptr<Material>> one(o);
+			if (one.check() && o.ptr() != Py_None) return bp::object(appendOne(one()));
+			if (!PySequence_Check(o.ptr()) || PyUnicode_Check(o.ptr()))
+				throw TypeError("O.materials.append takes a Material or a sequence of Materials.");
+			bp::list ids;
+			for (int i = 0; i < bp::len(o); i++) {
+				bp::extract<std::shared_ptr<Material>> e(o[i]);
+				if (!e.check() || !e()) throw TypeError("O.materials.append: item " + std::to_string(i) + " is not a Material.");
+				ids.append(appendOne(e()));
+			}
+			return std::move(ids);
+		}
+		long index(const std::string& label) {
+			auto& mats = scene().materials;
+			for (size_t i = 0; i < mats.size(); i++)
+				if (mats[i]->label == label) return long(i);
+			throw KeyError("No material labeled '" + label + "'.");
+		}
+		std::shared_ptr<Material> get(bp::object key) {
+			auto&                       mats = scene().materials;
+			bp::extract<std::string> s(key);
+			if (s.check()) return mats[index(s())];
+			bp::extract<long> i(key);
+			if (!i.check()) throw TypeError("O.materials must be indexed by an int or a label (str).");
+			return mats[normIndex(i(), mats.size(), "Material id out of range.")];
+		}
+		long       len() { return long(scene().materials.size()); }
+		bp::object iter() {
+			bp::list l;
+			for (auto& m : scene().materials)
+				l.append(m);
+			return l.attr("__iter__")();
+		}
+	};
+
+	// ---------------- tags ----------------
+	struct pyTags {
+		std::string get(const std::string& k) {
+			bool        found;
+			std::string v = scene().getTag(k, found);
+			if (!found) throw KeyError(k);
+			return v;
+		}
+		void     set(const std::string& k, const std::string& v) { scene().setTag(k, v); }
+		void     del(const std::string& k) { scene().delTag(k); }
+		bool     has(const std::string& k) {
+                        bool found;
+                        scene().getTag(k, found);
+                        return found;
+		}
+		bp::list keys() {
+			bp::list l;
+			for (auto& k : scene().tagKeys())
+				l.append(k);
+			return l;
+		}
+		bp::list values() {
+			bp::list l;
+			for (auto& k : scene().tagKeys())
+				l.append(get(k));
+			return l;
+		}
+		bp::list items() {
+			bp::list l;
+			for (auto& k : scene().tagKeys())
+				l.append(bp::make_tuple(k, get(k)));
+			return l;
+		}
+		long       len() { return long(scene().tags.size()); }
+		bp::object iter() { return keys().attr("__iter__")(); }
+		void       update(bp::dict d) {
+                        bp::list it = d.items();
+                        for (int i = 0; i < bp::len(it); i++)
+                                set(bp::extract<std::string>(it[i][0]), bp::extract<std::string>(it[i][1]));
+		}
+	};
+
+	// ---------------- Omega ----------------
+	struct pyOmega {
+		Omega& o() { return Omega::instance(); }
+		long   iter() { return scene().iter; }
+		double time() { return static_cast<double>(scene().time); }
+		double dt() { return static_cast<double>(scene().dt); }
+		void   setDt(double d) {
+                        if (!(d > 0) || !std::isfinite(d)) throw ValueError("O.dt must be a positive finite number (got " + std::to_string(d) + ").");
+                        scene().dt          = d;
+                        scene().dtSetByUser = true;
+		}
+		SerPtr timeStepper() {
+			const ClassInfo* ts = ClassRegistry::find("TimeStepper");
+			if (!ts) return SerPtr();
+			for (auto& e : scene().engines)
+				if (e->classInfo().isA(*ts)) return e;
+			return SerPtr();
+		}
+		bool dynDtAvailable() { return bool(timeStepper()); }
+		bool dynDt() {
+			SerPtr t = timeStepper();
+			return t && std::get<bool>(t->getAttr("active"));
+		}
+		void setDynDt(bool v) {
+			SerPtr t = timeStepper();
+			if (!t) {
+				if (v) throw std::runtime_error("O.dynDt=True needs a TimeStepper in O.engines (e.g. GlobalStiffnessTimeStepper).");
+				return;
+			}
+			t->setAttr("active", AttrValue(v));
+		}
+		long   stopAtIter() { return scene().stopAtIter; }
+		void   setStopAtIter(long i) { scene().stopAtIter = i; }
+		double stopAtTime() { return static_cast<double>(scene().stopAtTime); }
+		void   setStopAtTime(double t) { scene().stopAtTime = t; }
+		bool   running() { return o().isRunning(); }
+		double realtime() { return static_cast<double>(o().realTime()); }
+		double speed() { return static_cast<double>(scene().speed); }
+		bool   trackEnergy() { return scene().trackEnergy; }
+		void   setTrackEnergy(bool e) { scene().trackEnergy = e; }
+		bool   periodic() { return scene().isPeriodic; }
+		void   setPeriodic(bool p) {
+                        if (p) throw std::runtime_error("Periodic boundary conditions are not implemented yet.");
+                        scene().isPeriodic = false;
+		}
+		bp::object cell() { return bp::object(); }
+		int        subStep() { return scene().subStep; }
+		bool       subStepping() { return scene().subStepping; }
+		void       setSubStepping(bool s) { scene().subStepping = s; }
+		int        numThreads() { return omp_get_max_threads(); }
+		bool       timingEnabled() { return timing; }
+		void       setTimingEnabled(bool t) { timing = t; }
+		static inline bool timing = false;
+		long       forceSyncCount() { return scene().forces.syncCount; }
+		void       setForceSyncCount(long c) { scene().forces.syncCount = c; }
+		bp::object filename() { return o().sceneFile.empty() ? bp::object() : bp::object(o().sceneFile); }
+
+		bp::list engines() {
+			bp::list l;
+			const auto& src = scene().nextEnginesSet ? scene().nextEngines : scene().engines;
+			for (auto& e : src)
+				l.append(e);
+			return l;
+		}
+		void setEngines(bp::object lst) {
+			if (!PySequence_Check(lst.ptr()) || PyUnicode_Check(lst.ptr())) throw TypeError("O.engines must be a list of Engines.");
+			std::vector<std::shared_ptr<Engine>> es;
+			for (int i = 0; i < bp::len(lst); i++) {
+				bp::extract<std::shared_ptr<Engine>> e(lst[i]);
+				if (!e.check() || !e()) throw TypeError("O.engines: item " + std::to_string(i) + " is not an Engine.");
+				es.push_back(e());
+			}
+			if (o().isRunning() && o().inLoopThread()) {
+				scene().nextEngines    = es;
+				scene().nextEnginesSet = true;
+			} else {
+				StepLock l;
+				scene().engines        = es;
+				scene().nextEnginesSet = false;
+				scene().nextEngines.clear();
+			}
+			updateLabels(es);
+		}
+		bp::list miscParams() {
+			bp::list l;
+			for (auto& m : scene().miscParams)
+				l.append(toObject(m));
+			return l;
+		}
+		void setMiscParams(bp::object lst) {
+			SerPtrVec v;
+			for (int i = 0; i < bp::len(lst); i++)
+				v.push_back(fromPython(bp::object(lst[i]).ptr(), nullptr, "O.miscParams[" + std::to_string(i) + "]"));
+			scene().miscParams = v;
+		}
+		std::shared_ptr<EnergyTracker> energy() { return scene().energy; }
+		pyBodyContainer                bodies() { return {}; }
+		pyInteractionContainer         interactions() { return {}; }
+		pyForceContainer               forces() { return {}; }
+		pyMaterialContainer            materials() { return {}; }
+		pyTags                         tags() { return {}; }
+
+		void run(long n, bool wait) {
+			o().run(n);
+			if (wait) this->wait();
+		}
+		void pause() {
+			GilRelease g;
+			o().pause();
+		}
+		void step() {
+			GilRelease g;
+			o().step();
+		}
+		void wait() {
+			GilRelease g;
+			o().wait();
+		}
+		void reset() {
+			pause();
+			StepLock l;
+			o().scenes.clear();
+			o().scenes.push_back(o().newScene());
+			o().currentScene = 0;
+			o().sceneFile.clear();
+			o().resetTime();
+		}
+		void resetThisScene() {
+			pause();
+			StepLock l;
+			o().setScene(o().newScene());
+		}
+		void resetTime() { o().resetTime(); }
+		int  addScene() {
+                        StepLock l;
+                        o().scenes.push_back(o().newScene());
+                        return int(o().scenes.size()) - 1;
+		}
+		void switchToScene(int i) {
+			if (i < 0 || size_t(i) >= o().scenes.size()) throw IndexError("Scene number out of range.");
+			pause();
+			StepLock l;
+			o().currentScene = i;
+		}
+		void switchScene() {
+			if (o().scenes.size() < 2) addScene();
+			switchToScene(o().currentScene == 0 ? 1 : 0);
+		}
+		int  thisScene() { return o().currentScene; }
+		void resetAllScenes() {
+			pause();
+			StepLock l;
+			for (auto& s : o().scenes)
+				s = o().newScene();
+		}
+		void runEngine(const std::shared_ptr<Engine>& e) {
+			if (!e) throw TypeError("O.runEngine needs an Engine.");
+			StepLock l;
+			e->scene = &scene();
+			e->action();
+		}
+		bp::object labeledEngine(const std::string& label) {
+			std::vector<SerPtr> labeled;
+			for (auto& e : scene().engines)
+				collectLabeled(e, labeled);
+			for (auto& p : labeled)
+				if (std::get<std::string>(p->getAttr("label")) == label) return toObject(p);
+			throw KeyError("No engine labeled '" + label + "'.");
+		}
+		bp::list plugins() {
+			bp::list l;
+			for (auto* c : ClassRegistry::all())
+				l.append(c->name);
+			return l;
+		}
+		bp::list childClassesNonrecursive(const std::string& base) {
+			const ClassInfo& b = ClassRegistry::get(base);
+			bp::list         l;
+			for (auto* c : ClassRegistry::all())
+				if (c->base == &b) l.append(c->name);
+			return l;
+		}
+		bool isChildClassOf(const std::string& child, const std::string& base) {
+			return ClassRegistry::get(child).isA(ClassRegistry::get(base)) && child != base;
+		}
+		void exitNoBacktrace(int status) {
+			Py_Exit(status);
+		}
+		void disableGdb() { }
+	};
+
+	// ---------------- extra methods of the core classes ----------------
+	bool     bodyDynamic(const Body& b) { return b.isDynamic(); }
+	void     bodySetDynamic(Body& b, bool d) { b.setDynamic(d); }
+	bool     bodyBounded(const Body& b) { return b.isBounded(); }
+	void     bodySetBounded(Body& b, bool d) { b.setBounded(d); }
+	bool     bodyAspherical(const Body& b) { return b.isAspherical(); }
+	void     bodySetAspherical(Body& b, bool d) { b.setAspherical(d); }
+	int      bodyMask(const Body& b) { return b.groupMask; }
+	void     bodySetMask(Body& b, int m) { b.groupMask = m; }
+	std::shared_ptr<Material> bodyMat(const Body& b) { return b.material; }
+	void     bodySetMat(Body& b, const std::shared_ptr<Material>& m) { b.material = m; }
+	bool     bodyIsClump(const Body& b) { return b.isClump(); }
+	bool     bodyIsClumpMember(const Body& b) { return b.isClumpMember(); }
+	bool     bodyIsStandalone(const Body& b) { return b.isStandalone(); }
+	bp::list bodyIntrs(const Body& b) {
+		bp::list l;
+		if (b.id < 0) return l;
+		for (auto& I : scene().interactions->withBody(b.id))
+			if (I->isReal()) l.append(I);
+		return l;
+	}
+	Vector3r   stateDispl(const State& s) { return s.pos - s.refPos; }
+	Vector3r   stateRot(const State& s) {
+                Quaternionr relRot = s.ori * s.refOri.conjugate();
+                AngleAxisr  aa(relRot);
+                return aa.axis() * aa.angle();
+	}
+	bp::tuple  stateSe3(const State& s) { return bp::make_tuple(s.pos, s.ori); }
+	void       stateSetSe3(State& s, bp::object se3) {
+                s.pos = bp::extract<Vector3r>(se3[0]);
+                s.ori = bp::extract<Quaternionr>(se3[1]);
+	}
+	void       facetSetVertices(Facet& f, const Vector3r& a, const Vector3r& b, const Vector3r& c) { f.setVertices(a, b, c); }
+	bool       interactionIsReal(const Interaction& i) { return i.isReal(); }
+	std::shared_ptr<State> materialNewAssocState(const Material& m) { return m.newAssocState(); }
+	int        dispIndex(const Serializable& s) { return s.classInfo().classIndex; }
+	bp::list   dispHierarchy(const Serializable& s, bool names) {
+                bp::list l;
+                for (const ClassInfo* c = &s.classInfo(); c; c = c->base) {
+                        if (names) l.append(c->name);
+                        else l.append(c->classIndex);
+                        if (c == c->indexRoot) break;
+                }
+                return l;
+	}
+	// EnergyTracker as a mapping
+	double   energyGet(const EnergyTracker& e, const std::string& k) { return static_cast<double>(e.get(k)); }
+	void     energySet(EnergyTracker& e, const std::string& k, double v) {
+                int id = e.findId(k);
+                if (id < 0) e.add(k, v);
+                else e.energies[id] = v;
+	}
+	bool     energyHas(const EnergyTracker& e, const std::string& k) { return e.findId(k) >= 0; }
+	bp::list energyKeys(const EnergyTracker& e) {
+		bp::list l;
+		for (auto& n : e.names)
+			l.append(n);
+		return l;
+	}
+	bp::list energyItems(const EnergyTracker& e) {
+		bp::list l;
+		for (size_t i = 0; i < e.names.size(); i++)
+			l.append(bp::make_tuple(e.names[i], static_cast<double>(e.energies[i])));
+		return l;
+	}
+	double     energyTotal(const EnergyTracker& e) { return static_cast<double>(e.total()); }
+	void       energyClear(EnergyTracker& e) { e.clear(); }
+	long       energyLen(const EnergyTracker& e) { return long(e.names.size()); }
+	bp::object energyIter(const EnergyTracker& e) { return energyKeys(e).attr("__iter__")(); }
+
+	void addCoreMethods() {
+		using bp::make_function;
+		addProperty("Body", "dynamic", make_function(bodyDynamic), make_function(bodySetDynamic), "Whether this body will be moved by forces. (In c++, use ``Body::isDynamic``/``Body::setDynamic``) :ydefault:`true`");
+		addProperty("Body", "bounded", make_function(bodyBounded), make_function(bodySetBounded), "Whether this body should have :yref:`Body.bound` created. Note that bodies without a :yref:`bound <Body.bound>` do not participate in collision detection. (In c++, use ``Body::isBounded``/``Body::setBounded``) :ydefault:`true`");
+		addProperty("Body", "aspherical", make_function(bodyAspherical), make_function(bodySetAspherical), "Whether this body has different inertia along principal axes; :yref:`NewtonIntegrator` makes use of this flag to call rotation integration routine for aspherical bodies, which is more expensive. :ydefault:`false`");
+		addProperty("Body", "mask", make_function(bodyMask), make_function(bodySetMask), "Shorthand for :yref:`Body::groupMask`");
+		addProperty("Body", "mat", make_function(bodyMat), make_function(bodySetMat), "Shorthand for :yref:`Body::material`");
+		addProperty("Body", "isClump", make_function(bodyIsClump), bp::object(), "True if this body is clump itself, false otherwise.");
+		addProperty("Body", "isClumpMember", make_function(bodyIsClumpMember), bp::object(), "True if this body is clump member, false otherwise.");
+		addProperty("Body", "isStandalone", make_function(bodyIsStandalone), bp::object(), "True if this body is neither clump, nor clump member; false otherwise.");
+		addMethod("Body", "intrs", make_function(bodyIntrs));
+		addMethod("State", "displ", make_function(stateDispl));
+		addMethod("State", "rot", make_function(stateRot));
+		addProperty("State", "se3", make_function(stateSe3), make_function(stateSetSe3), "Position and orientation as one object.");
+		addMethod("Facet", "setVertices", make_function(facetSetVertices));
+		addProperty("Interaction", "isReal", make_function(interactionIsReal), bp::object(), "True if this interaction has both geom and phys; False otherwise.");
+		addMethod("Material", "newAssocState", make_function(materialNewAssocState));
+		for (const char* c : { "Shape", "State", "Material", "Bound", "IGeom", "IPhys" }) {
+			addProperty(c, "dispIndex", make_function(dispIndex), bp::object(), "Return class index of this instance.");
+			addMethod(c, "dispHierarchy", make_function(dispHierarchy, bp::default_call_policies(), (bp::arg("self"), bp::arg("names") = true)));
+		}
+		addMethod("EnergyTracker", "__getitem__", make_function(energyGet));
+		addMethod("EnergyTracker", "__setitem__", make_function(energySet));
+		addMethod("EnergyTracker", "__contains__", make_function(energyHas));
+		addMethod("EnergyTracker", "has_key", make_function(energyHas));
+		addMethod("EnergyTracker", "keys", make_function(energyKeys));
+		addMethod("EnergyTracker", "items", make_function(energyItems));
+		addMethod("EnergyTracker", "total", make_function(energyTotal));
+		addMethod("EnergyTracker", "clear", make_function(energyClear));
+		addMethod("EnergyTracker", "__len__", make_function(energyLen));
+		addMethod("EnergyTracker", "__iter__", make_function(energyIter));
+	}
+
+	template <class E> void registerTranslator() {
+		bp::register_exception_translator<E>([](const E& e) {
+			try {
+				throw e;
+			} catch (...) {
+				setPythonErrorFromCpp();
+			}
+		});
+	}
+
+	void setNumThreads(int n) {
+		if (n < 1) throw ValueError("The number of threads must be at least 1.");
+		omp_set_num_threads(n);
+	}
+	std::string realType() { return realTypeName(); }
+}  // namespace
+
+void exposeOmega() {
+	using namespace boost::python;
+	registerTranslator<TypeError>();
+	registerTranslator<KeyError>();
+	registerTranslator<AttributeError>();
+	registerTranslator<IndexError>();
+	registerTranslator<ValueError>();
+	registerTranslator<IOError>();
+
+	SerConverters<Serializable>::reg();
+	SerConverters<Body>::reg();
+	SerConverters<State>::reg();
+	SerConverters<Shape>::reg();
+	SerConverters<Material>::reg();
+	SerConverters<Bound>::reg();
+	SerConverters<Interaction>::reg();
+	SerConverters<IGeom>::reg();
+	SerConverters<IPhys>::reg();
+	SerConverters<Engine>::reg();
+	SerConverters<Functor>::reg();
+	SerConverters<Facet>::reg();
+	SerConverters<EnergyTracker>::reg();
+
+	exposeSerializables(scope());
+	addCoreMethods();
+
+	class_<pyBodyContainer>("BodyContainer", "Access to the bodies of the simulation: ``O.bodies[id]``, ``len(O.bodies)``, iteration.", no_init)
+	        .def("__getitem__", &pyBodyContainer::get)
+	        .def("__len__", &pyBodyContainer::len)
+	        .def("__iter__", &pyBodyContainer::iter)
+	        .def("append", &pyBodyContainer::append, (arg("self"), arg("b")), "Append one Body instance (returns its id) or a list of them (returns the list of ids).")
+	        .def("erase", &pyBodyContainer::erase, (arg("self"), arg("id"), arg("eraseClumpMembers") = false), "Erase body with the given id; all interaction will be deleted by InteractionLoop in the next step.")
+	        .def("clear", &pyBodyContainer::clear, "Remove all bodies (interactions not checked)")
+	        .def("replace", &pyBodyContainer::replace, (arg("self"), arg("b")), "Replace all bodies by the given list.")
+	        .def("insertAtId", &pyBodyContainer::insertAtId, (arg("self"), arg("b"), arg("insertatid")), "Insert a body at the given id (which must be free).");
+	class_<pyInteractionContainer>("InteractionContainer", "Access to interactions of simulation, by using ``O.interactions[id1,id2]`` or iteration (which skips non-real interactions).", no_init)
+	        .def("__getitem__", &pyInteractionContainer::get)
+	        .def("__len__", &pyInteractionContainer::len)
+	        .def("__iter__", &pyInteractionContainer::iter)
+	        .def("countReal", &pyInteractionContainer::countReal, "Return number of interactions that are \"real\", i.e. they have phys and geom.")
+	        .def("nth", &pyInteractionContainer::nth, (arg("self"), arg("n")), "Return n-th interaction from the container (usable for picking random interaction).")
+	        .def("withBody", &pyInteractionContainer::withBodyReal, (arg("self"), arg("id")), "Return list of real interactions of given body.")
+	        .def("withBodyAll", &pyInteractionContainer::withBodyAll, (arg("self"), arg("id")), "Return list of all (real as well as non-real) interactions of given body.")
+	        .def("all", &pyInteractionContainer::all, (arg("self"), arg("onlyReal") = false), "Return list of all interactions. Virtual interaction are filtered out if onlyReal=True.")
+	        .def("has", &pyInteractionContainer::has, (arg("self"), arg("id1"), arg("id2"), arg("onlyReal") = false), "Tell if a pair of ids id1, id2 corresponds to an existing interaction (real or not depending on onlyReal)")
+	        .def("erase", &pyInteractionContainer::erase, (arg("self"), arg("id1"), arg("id2")), "Erase one interaction, given by id1, id2 (internally, ``requestErase`` is called -- the interaction might still exist as potential, if the :yref:`Collider` decides so).")
+	        .def("eraseNonReal", &pyInteractionContainer::eraseNonReal, "Erase all interactions that are not :yref:`real <InteractionContainer.countReal>`.")
+	        .def("clear", &pyInteractionContainer::clear, "Remove all interactions, and invalidate persistent collider data (if the collider supports it).")
+	        .add_property("serializeSorted", &pyInteractionContainer::getSerializeSorted, &pyInteractionContainer::setSerializeSorted);
+	class_<pyForceContainer>("ForceContainer", "Access to the forces and torques acting on bodies.", no_init)
+	        .def("f", &pyForceContainer::f, (arg("self"), arg("id"), arg("sync") = false), "Resultant force on body, excluding gravity. For clumps in openMP, synchronize the force container with sync=True, else the value will be wrong.")
+	        .def("t", &pyForceContainer::t, (arg("self"), arg("id"), arg("sync") = false), "Torque applied on body. For clumps in openMP, synchronize the force container with sync=True, else the value will be wrong.")
+	        .def("m", &pyForceContainer::t, (arg("self"), arg("id"), arg("sync") = false), "Deprecated alias for t (torque).")
+	        .def("addF", &pyForceContainer::addF, (arg("self"), arg("id"), arg("f"), arg("permanent") = false), "Apply force on body (accumulates). The force applies for one iteration, then it is reset by ForceResetter. \n # permanent parameter is deprecated, instead of addF(...,permanent=True) use setPermF(...).")
+	        .def("addT", &pyForceContainer::addT, (arg("self"), arg("id"), arg("t"), arg("permanent") = false), "Apply torque on body (accumulates). The torque applies for one iteration, then it is reset by ForceResetter. \n # permanent parameter is deprecated, instead of addT(...,permanent=True) use setPermT(...).")
+	        .def("setPermF", &pyForceContainer::setPermF, (arg("self"), arg("id"), arg("f")), "Set force on body (replaces value). The force applies until it is overwritten by another setPermF or reset.")
+	        .def("setPermT", &pyForceContainer::setPermT, (arg("self"), arg("id"), arg("t")), "Set torque on body (replaces value). The torque applies until it is overwritten by another setPermT or reset.")
+	        .def("permF", &pyForceContainer::permF, (arg("self"), arg("id")), "Permanent force on body.")
+	        .def("permT", &pyForceContainer::permT, (arg("self"), arg("id")), "Permanent torque on body.")
+	        .def("getPermForceUsed", &pyForceContainer::getPermForceUsed, "Check wether permanent forces are present.")
+	        .def("reset", &pyForceContainer::reset, (arg("self"), arg("resetAll") = true), "Reset the force container, including user defined permanent forces/torques. resetAll=False will keep permanent forces/torques unchanged.")
+	        .add_property("syncCount", &pyForceContainer::syncCount, "Number of synchronizations  of ForceContainer (cummulative); if significantly higher than number of steps, there might be unnecessary syncs hurting performance.");
+	class_<pyMaterialContainer>("MaterialContainer", "Container for :yref:`Materials<Material>`. A material can be accessed using \n\n #. numerical index in range(0,len(cont)), like cont[2]; \n #. textual label that was given to the material, like cont['steel']. This etails traversing all materials and should not be used frequently.", no_init)
+	        .def("append", &pyMaterialContainer::append, (arg("self"), arg("m")), "Add new shared :yref:`Material`; changes its id and return it, or a list of ids for a list of materials.")
+	        .def("index", &pyMaterialContainer::index, (arg("self"), arg("label")), "Return id of material, given its label.")
+	        .def("__getitem__", &pyMaterialContainer::get)
+	        .def("__len__", &pyMaterialContainer::len)
+	        .def("__iter__", &pyMaterialContainer::iter);
+	class_<pyTags>("TagsWrapper", "Container emulating dictionary semantics for some simulation tags (string=string). Keys must not contain '='.", no_init)
+	        .def("__getitem__", &pyTags::get)
+	        .def("__setitem__", &pyTags::set)
+	        .def("__delitem__", &pyTags::del)
+	        .def("__contains__", &pyTags::has)
+	        .def("has_key", &pyTags::has)
+	        .def("keys", &pyTags::keys)
+	        .def("values", &pyTags::values)
+	        .def("items", &pyTags::items)
+	        .def("__len__", &pyTags::len)
+	        .def("__iter__", &pyTags::iter)
+	        .def("update", &pyTags::update);
+	class_<pyOmega>("Omega")
+	        .add_property("iter", &pyOmega::iter, "Get current step number")
+	        .add_property("time", &pyOmega::time, "Return virtual (model world) time of the simulation.")
+	        .add_property("dt", &pyOmega::dt, &pyOmega::setDt, "Current timestep (Δt) value.")
+	        .add_property("dynDt", &pyOmega::dynDt, &pyOmega::setDynDt, "Whether a :yref:`TimeStepper` is used for dynamic Δt control. See :yref:`dt<Omega.dt>` on how to enable/disable :yref:`TimeStepper`.")
+	        .add_property("dynDtAvailable", &pyOmega::dynDtAvailable, "Whether a :yref:`TimeStepper` is amongst :yref:`O.engines<Omega.engines>`, activated or not.")
+	        .add_property("stopAtIter", &pyOmega::stopAtIter, &pyOmega::setStopAtIter, "Get/set number of iteration after which the simulation will stop.")
+	        .add_property("stopAtTime", &pyOmega::stopAtTime, &pyOmega::setStopAtTime, "Get/set time after which the simulation will stop.")
+	        .add_property("running", &pyOmega::running, "Whether background thread is currently running a simulation.")
+	        .add_property("realtime", &pyOmega::realtime, "Return clock (human world) time the simulation has been running.")
+	        .add_property("speed", &pyOmega::speed, "Return current calculation speed [iter/sec].")
+	        .add_property("trackEnergy", &pyOmega::trackEnergy, &pyOmega::setTrackEnergy, "When energy tracking is enabled or disabled in this simulation.")
+	        .add_property("periodic", &pyOmega::periodic, &pyOmega::setPeriodic, "Get/set whether the scene is periodic or not (True/False).")
+	        .add_property("cell", &pyOmega::cell, "Periodic cell of the current scene (None if the scene is aperiodic).")
+	        .add_property("subStep", &pyOmega::subStep, "Get the current subStep number (only meaningful if O.subStepping==True); -1 when outside the loop, otherwise either 0 (O.subStepping==False) or number of engine to be run (O.subStepping==True)")
+	        .add_property("subStepping", &pyOmega::subStepping, &pyOmega::setSubStepping, "Get/set whether subStepping is active.")
+	        .add_property("numThreads", &pyOmega::numThreads, "Get maximum number of threads openMP can use.")
+	        .add_property("timingEnabled", &pyOmega::timingEnabled, &pyOmega::setTimingEnabled, "Globally enable/disable timing services (see documentation of the :yref:`timing module<yade.timing>`).")
+	        .add_property("forceSyncCount", &pyOmega::forceSyncCount, &pyOmega::setForceSyncCount, "Counts number of resets of the force container, for profiling.")
+	        .add_property("filename", &pyOmega::filename, "Filename under which the current simulation was saved (None if never saved).")
+	        .add_property("engines", &pyOmega::engines, &pyOmega::setEngines, "List of engines in the simulation (corresponds to Scene::engines in C++ code).")
+	        .add_property("miscParams", &pyOmega::miscParams, &pyOmega::setMiscParams, "MiscParams in the simulation (Scene::mistParams), usually used to save serializables that don't fit anywhere else, like GL functors")
+	        .add_property("energy", &pyOmega::energy, ":yref:`EnergyTracker` of the current simulation. (meaningful only with :yref:`O.trackEnergy<Omega.trackEnergy>`)")
+	        .add_property("bodies", &pyOmega::bodies, "Bodies in the current simulation (container supporting index access by id and iteration)")
+	        .add_property("interactions", &pyOmega::interactions, "Access to :yref:`interactions<Interaction>` of simulation, by using \n\n#. id's of both :yref:`Bodies<Body>` of the interactions, e.g. ``O.interactions[23,65]``\n#. iteraction over the whole container::\n\n\tfor i in O.interactions: print(i.id1,i.id2)\n\n.. note::\n\tIteration silently skips interactions that are not :yref:`real<Interaction.isReal>`.")
+	        .add_property("forces", &pyOmega::forces, ":yref:`ForceContainer` (forces, torques, displacements) in the current simulation.")
+	        .add_property("materials", &pyOmega::materials, "Shared materials; they can be accessed by id or by label")
+	        .add_property("tags", &pyOmega::tags, "Tags (string=string dictionary) of the current simulation (container supporting string-index access/assignment)")
+	        .add_property("thisScene", &pyOmega::thisScene, "Return current scene's id.")
+	        .def("run", &pyOmega::run, (arg("self"), arg("nSteps") = -1, arg("wait") = false), "Run the simulation. *nSteps* how many steps to run, then stop (if positive); *wait* will cause not returning to python until simulation will have stopped.")
+	        .def("pause", &pyOmega::pause, "Stop simulation execution. (May be called from within the loop, and it will stop after the current step).")
+	        .def("step", &pyOmega::step, "Advance the simulation by one step. Returns after the step will have finished.")
+	        .def("wait", &pyOmega::wait, "Don't return until the simulation will have been paused. (Returns immediately if not running).")
+	        .def("reset", &pyOmega::reset, "Reset simulations completely (including another scene!).")
+	        .def("resetThisScene", &pyOmega::resetThisScene, "Reset current scene.")
+	        .def("resetCurrentScene", &pyOmega::resetThisScene, "Reset current scene.")
+	        .def("resetAllScenes", &pyOmega::resetAllScenes, "Reset all scenes.")
+	        .def("resetTime", &pyOmega::resetTime, "Reset simulation time: step number, virtual and real time. (Doesn't touch anything else, including timings).")
+	        .def("addScene", &pyOmega::addScene, "Add new scene to Omega, returns its number")
+	        .def("switchScene", &pyOmega::switchScene, "Switch to alternative simulation (while keeping the old one). Calling the function again switches back to the first one. Note that most variables from the first simulation will still refer to the first simulation even after the switch\n(e.g. b=O.bodies[4]; O.switchScene(); [b still refers to the body in the first simulation here])")
+	        .def("switchWorld", &pyOmega::switchScene, "Alias of switchScene (the name the tutorial uses).")
+	        .def("switchToScene", &pyOmega::switchToScene, (arg("self"), arg("i")), "Switch to defined scene. Default scene has number 0, other scenes have to be created by addScene method.")
+	        .def("runEngine", &pyOmega::runEngine, (arg("self"), arg("e")), "Run given engine exactly once; simulation time, step number etc. will not be incremented (use only if you know what you do).")
+	        .def("labeledEngine", &pyOmega::labeledEngine, (arg("self"), arg("label")), "Return instance of engine/functor with the given label. This function shouldn't be called by the user directly; every ehange in O.engines will assign respective global python variables according to labels.\n\nFor example:\n\n\t *O.engines=[InsertionSortCollider(label='collider')]*\n\n\t *collider.nBins=5 # collider has become a variable after assignment to O.engines automatically*")
+	        .def("plugins", &pyOmega::plugins, "Return list of all plugins registered in the class factory.")
+	        .def("childClassesNonrecursive", &pyOmega::childClassesNonrecursive, (arg("self"), arg("base")), "Return list of all classes deriving from given class, as registered in the class factory")
+	        .def("isChildClassOf", &pyOmega::isChildClassOf, (arg("self"), arg("child"), arg("base")), "Tells whether the first class derives from the second one (both given as strings).")
+	        .def("exitNoBacktrace", &pyOmega::exitNoBacktrace, (arg("self"), arg("status") = 0), "Disable SEGV handler and exit, optionally with given status number.")
+	        .def("disableGdb", &pyOmega::disableGdb, "Revert SEGV and ABRT handlers to system defaults.");
+	def("_setNumThreads", &setNumThreads);
+	def("_realType", &realType);
+}
+
+}}  // namespace yade::py
+
+BOOST_PYTHON_MODULE(_yade) {
+	namespace bp = boost::python;
+	bp::docstring_options docopt;
+	docopt.enable_all();
+	docopt.disable_cpp_signatures();
+	{
+		// math types live in their own module so that they print as yade.minieigenHP.Vector3 and import as yade.minieigenHP
+		bp::object me(bp::handle<>(bp::borrowed(PyImport_AddModule("yade.minieigenHP"))));
+		bp::scope  s(me);
+		yade::exposeMinieigen();
+	}
+	{
+		bp::object wr(bp::handle<>(bp::borrowed(PyImport_AddModule("yade.wrapper"))));
+		bp::scope  s(wr);
+		yade::py::exposeOmega();
+	}
+}

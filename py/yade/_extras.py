@@ -1,0 +1,2 @@
+"""Python-level additions to the classes of :mod:`yade.wrapper`."""
+from . import wrapper  # noqa: F401

@@ -1,0 +1,211 @@
+"""The `yade` command: options, script execution, the interactive prompt and the test suite."""
+import argparse
+import os
+import sys
+import traceback
+
+_SCENE_EXTENSIONS = ('.xml', '.xml.bz2', '.xml.gz', '.yade', '.yade.gz', '.yade.bz2', '.bin', '.bin.gz', '.bin.bz2')
+_NOT_YET = {
+    'check': 'the user check tests (--check)',
+    'checkall': 'the full user check tests (--checkall)',
+    'performance': 'the productivity test (--performance)',
+    'stdperformance': 'the standard benchmark (--stdperformance)',
+    'quickperformance': 'the quick benchmark (--quickperformance)',
+    'update': 'updating deprecated class names in scripts (--update)',
+}
+
+
+def _parser():
+    from yade import config
+    p = argparse.ArgumentParser(
+        prog='yade',
+        usage='%(prog)s [options] [ simulation.xml[.bz2] | script.py [script options]]',
+        description='Yade: open-source platform for dynamic compuations. It uses python as scripting language; '
+                    'the simulation runs in a background thread while the prompt stays usable.',
+        epilog='Documentation: the Yade documentation; this is the C++ reimplementation, version %s.' % config.version)
+    p.add_argument('-v', '--version', action='store_true', help='Print version and exit.')
+    p.add_argument('-j', '--threads', type=int, default=None, metavar='THREADS',
+                   help='Number of OpenMP threads to run; defaults to 1. Equivalent to setting OMP_NUM_THREADS environment variable.')
+    p.add_argument('--cores', default=None, metavar='CORES',
+                   help='Set number of OpenMP threads (as --threads) and in addition set affinity of threads to the cores given (comma-separated list).')
+    p.add_argument('--update', nargs='+', default=None, metavar='FILE',
+                   help='Update deprecated class names in given script(s) using text search & replace.')
+    p.add_argument('--nice', type=int, default=None, metavar='NICE', help='Increase nice level (i.e. decrease priority) by given number.')
+    p.add_argument('-x', dest='exitAfter', action='store_true', help='Exit when the script finishes')
+    p.add_argument('-f', dest='logLevel', type=int, default=3, metavar='N',
+                   help='Set logger verbosity, default is -f3 (yade.log.WARN) for all classes')
+    p.add_argument('-n', dest='nogui', action='store_true', help='Run without graphical interface (equivalent to unsetting the DISPLAY environment variable)')
+    p.add_argument('--test', action='store_true', help='Run regression test suite and exit; the exists status is 0 if all tests pass, 1 if a test fails and 2 for an unspecified exception.')
+    p.add_argument('--check', action='store_true', help='Run a series of user-defined check tests as described in scripts/checks-and-tests/checks/README and http://yade-dem.org/doc/prog.html#regression-tests')
+    p.add_argument('--checkall', action='store_true', help=argparse.SUPPRESS)
+    p.add_argument('--performance', action='store_true', help='Starts a test to measure the productivity.')
+    p.add_argument('--stdperformance', action='store_true', help='Starts a standarded test to measure the productivity, which will keep retrying to run the benchmark until standard deviation of the performance is below 1%%. A common type of simulation is done: the spheres fall down in a box and are given enough time to settle in there. Note: better to use this with argument -j THREADS (explained above).')
+    p.add_argument('--quickperformance', action='store_true', help='Starts a quick test to measure the productivity. Same as above, but only two short runs are performed, without the attempts to find the computer performance with small error.')
+    p.add_argument('--no-gdb', dest='noGdb', action='store_true', help='Do not show backtrace when yade crashes (only effective with --debug).')
+    p.add_argument('script', nargs='?', default=None, help='Script to run (or saved simulation to load).')
+    p.add_argument('args', nargs=argparse.REMAINDER, help='Options passed to the script (in sys.argv).')
+    return p
+
+
+def _setThreads(opts):
+    import _yade  # noqa: F401
+    from yade import wrapper
+    n = 1
+    if opts.cores is not None:
+        try:
+            cores = [int(c) for c in opts.cores.split(',') if c.strip() != '']
+        except ValueError:
+            raise SystemExit('yade: --cores takes a comma-separated list of core numbers, not %r' % opts.cores)
+        if not cores:
+            raise SystemExit('yade: --cores needs at least one core number')
+        if opts.threads is not None:
+            print('yade: --threads is ignored, since --cores was given', file=sys.stderr)
+        try:
+            os.sched_setaffinity(0, cores)
+        except OSError as e:
+            raise SystemExit('yade: cannot pin to cores %s: %s' % (opts.cores, e))
+        n = len(cores)
+    elif opts.threads is not None:
+        if opts.threads < 1:
+            raise SystemExit('yade: -j/--threads must be at least 1')
+        n = opts.threads
+    elif 'OMP_NUM_THREADS' in os.environ:
+        try:
+            n = max(1, int(os.environ['OMP_NUM_THREADS']))
+        except ValueError:
+            n = 1
+    os.environ['OMP_NUM_THREADS'] = str(n)
+    wrapper._setNumThreads(n)
+
+
+def startupNamespace():
+    """The globals a script and the prompt see: O, every class, utils functions, math."""
+    import math
+    import yade
+    from yade import utils
+    ns = {'__name__': '__main__', '__builtins__': __builtins__}
+    for k in dir(math):
+        if not k.startswith('_'):
+            ns[k] = getattr(math, k)
+    ns['yade'] = yade
+    ns['O'] = yade.O
+    ns['utils'] = utils
+    for k in dir(yade.wrapper):
+        if not k.startswith('_'):
+            ns[k] = getattr(yade.wrapper, k)
+    for k in dir(yade.minieigenHP):
+        if not k.startswith('_'):
+            ns[k] = getattr(yade.minieigenHP, k)
+    for k in utils.__all__:
+        ns[k] = getattr(utils, k)
+    for mod in ('pack', 'geom', 'plot', 'timing'):
+        try:
+            ns[mod] = __import__('yade.' + mod, fromlist=['*'])
+        except ImportError:
+            pass
+    return ns
+
+
+def runScript(path, ns):
+    with open(path, 'rb') as f:
+        src = f.read()
+    ns['__file__'] = path
+    code = compile(src, path, 'exec')
+    exec(code, ns)
+
+
+def _prompt(ns):
+    from yade import config
+    print('Welcome to Yade %s' % config.version)
+    interactive = sys.stdin is not None and sys.stdin.isatty()
+    try:
+        if not interactive:
+            raise ImportError('stdin is not a terminal')
+        from IPython.terminal.embed import InteractiveShellEmbed
+        from IPython.terminal.prompts import Prompts, Token
+
+        class YadePrompts(Prompts):
+            def in_prompt_tokens(self):
+                return [(Token.Prompt, 'Yade ['), (Token.PromptNum, str(self.shell.execution_count)), (Token.Prompt, ']: ')]
+
+            def out_prompt_tokens(self):
+                return [(Token.OutPrompt, '  -> ['), (Token.OutPromptNum, str(self.shell.execution_count)), (Token.OutPrompt, ']: ')]
+
+        shell = InteractiveShellEmbed(banner1='', exit_msg='', user_ns=ns)
+        shell.prompts = YadePrompts(shell)
+        shell.confirm_exit = True
+        shell()
+    except ImportError:
+        import code
+        ns.setdefault('quit', sys.exit)
+        ns.setdefault('exit', sys.exit)
+        try:
+            code.interact(banner='', local=ns, exitmsg='')
+        except SystemExit:
+            pass
+
+
+def _runTests():
+    import yade.tests
+    return yade.tests.runAll()
+
+
+def main(argv):
+    opts = _parser().parse_args(argv[1:])
+    from yade import config
+    if opts.version:
+        print('Yade version: %s' % config.version)
+        return 0
+    for k, what in _NOT_YET.items():
+        if getattr(opts, k):
+            print('yade: %s is not available in this version yet.' % what, file=sys.stderr)
+            return 2
+    if opts.nice is not None:
+        os.nice(opts.nice)
+    if opts.nogui:
+        os.environ.pop('DISPLAY', None)
+    _setThreads(opts)
+    import yade
+    yade.logLevel = opts.logLevel
+    if opts.test:
+        return _runTests()
+    ns = startupNamespace()
+    sys.argv = ([opts.script] + opts.args) if opts.script else ['']
+    status = 0
+    if opts.script:
+        if opts.script.endswith(_SCENE_EXTENSIONS):
+            print('yade: loading saved simulations (%s) is not available in this version yet.' % opts.script, file=sys.stderr)
+            return 2
+        if not os.path.exists(opts.script):
+            print('yade: no such script: %s' % opts.script, file=sys.stderr)
+            return 2
+        print('Running script ' + opts.script, file=sys.stderr)
+        try:
+            runScript(opts.script, ns)
+        except SystemExit as e:
+            return e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
+        except BaseException:
+            traceback.print_exc()
+            status = 1
+            if opts.exitAfter:
+                return status
+    if opts.exitAfter:
+        return status
+    _prompt(ns)
+    print('Yade: normal exit.')
+    return status
+
+
+def _finish():
+    """Called by the executable before the interpreter goes away: stop a simulation still running."""
+    try:
+        import yade
+        if yade.O.running:
+            yade.O.pause()
+    except Exception:
+        pass
+    for f in (sys.stdout, sys.stderr):
+        try:
+            f.flush()
+        except Exception:
+            pass

@@ -1,0 +1,222 @@
+"""Heap of functions that don't (yet) fit anywhere else: body construction, time steps, helpers."""
+import math
+import random
+import warnings
+
+from yade.minieigenHP import Quaternion, Vector3
+from yade.wrapper import Aabb, Body, Box, ElastMat, Facet, FrictMat, Material, Sphere, Wall
+
+from yade import O as _O
+
+__all__ = ['sphere', 'facet', 'wall', 'box', 'defaultMaterial', 'randomColor', 'PWaveTimeStep', 'SpherePWaveTimeStep',
+           'NormalRestitution2DampingRate', 'typedEngine', 'aabbExtrema', 'inscribedCircleCenter']
+
+
+def defaultMaterial():
+    """Return default material, when creating bodies with :func:`sphere` and friends, material is unspecified and
+    there is no shared material defined yet. By default, this function returns::
+
+        FrictMat(density=1e3,young=1e7,poisson=.3,frictionAngle=.5,label='defaultMat')
+    """
+    return FrictMat(density=1e3, young=1e7, poisson=.3, frictionAngle=.5, label='defaultMat')
+
+
+def randomColor(seed=None):
+    """Return random Vector3 with each component in interval 0…1 (uniform distribution)."""
+    if seed is not None:
+        random.seed(seed)
+    return Vector3(random.random(), random.random(), random.random())
+
+
+def _resolveMaterial(material):
+    mats = _O.materials
+    if isinstance(material, Material):
+        return material
+    if isinstance(material, bool):
+        raise TypeError('material must be an int, a label (str), a Material or a callable, not bool.')
+    if isinstance(material, int):
+        if material == -1 and len(mats) == 0:
+            mats.append(defaultMaterial())
+        return mats[material]
+    if isinstance(material, str):
+        return mats[material]
+    if callable(material):
+        m = material()
+        if not isinstance(m, Material):
+            raise TypeError('The material factory returned %r, not a Material.' % (m,))
+        return m
+    raise TypeError('material must be an int, a label (str), a Material or a callable, not %s.' % type(material).__name__)
+
+
+def _commonBodySetup(b, volume, geomInertia, material, pos, noBound=False, resetState=True, dynamic=None, fixed=False):
+    """Assign common body parameters."""
+    b.mat = _resolveMaterial(material)
+    if resetState:
+        b.state = b.mat.newAssocState()
+    mass = volume * b.mat.density
+    b.state.mass = mass
+    b.state.inertia = geomInertia * b.mat.density
+    b.state.pos = b.state.refPos = pos
+    b.bounded = not noBound
+    if not noBound:
+        b.bound = Aabb(color=(0, 1, 0))
+    if dynamic is not None:
+        warnings.warn('dynamic=%s is deprecated, use fixed=%s instead' % (dynamic, not dynamic), DeprecationWarning, stacklevel=3)
+        fixed = not dynamic
+    b.dynamic = not fixed
+
+
+def sphere(center, radius, dynamic=None, fixed=False, wire=False, color=None, highlight=False, material=-1, mask=1):
+    """Create sphere with given parameters; mass and inertia computed automatically.
+
+    Last assigned material is used by default (*material* = -1), and utils.defaultMaterial() will be used if no
+    material is defined at all. *material* may be an int (index in O.materials), a label, a Material instance or a
+    callable returning a Material. *color* None means a random color. Returns a Body instance.
+    """
+    if not radius > 0:
+        raise ValueError('sphere: radius must be positive (got %r).' % (radius,))
+    b = Body()
+    b.shape = Sphere(radius=radius, color=color if color is not None else randomColor(), wire=wire, highlight=highlight)
+    V = (4. / 3) * math.pi * radius ** 3
+    geomInert = (2. / 5.) * V * radius ** 2
+    _commonBodySetup(b, V, Vector3(geomInert, geomInert, geomInert), material, pos=center, dynamic=dynamic, fixed=fixed)
+    b.aspherical = False
+    b.mask = mask
+    return b
+
+
+def box(center, extents, orientation=Quaternion((1, 0, 0), 0), dynamic=None, fixed=False, wire=False, color=None, highlight=False,
+        material=-1, mask=1):
+    """Create box (cuboid) with given parameters. *extents* are half-sizes along x,y,z; *orientation* is assigned to
+    the body's orientation, which corresponds to rotating the extents axes."""
+    extents = Vector3(extents)
+    if not min(extents) > 0:
+        raise ValueError('box: extents must be positive (got %r).' % (extents,))
+    b = Body()
+    b.shape = Box(extents=extents, color=color if color is not None else randomColor(), wire=wire, highlight=highlight)
+    V = 8 * extents[0] * extents[1] * extents[2]
+    geomInert = Vector3(4 * (extents[1] ** 2 + extents[2] ** 2), 4 * (extents[0] ** 2 + extents[2] ** 2),
+                        4 * (extents[0] ** 2 + extents[1] ** 2))
+    _commonBodySetup(b, V, geomInert * (V / 12.), material, pos=center, dynamic=dynamic, fixed=fixed)
+    b.state.ori = b.state.refOri = orientation
+    b.aspherical = True
+    b.mask = mask
+    return b
+
+
+def wall(position, axis, sense=0, color=None, material=-1, mask=1):
+    """Return ready-made wall body.
+
+    :param float-or-Vector3 position: center of the wall. If float, it is the position along given axis, the other 2
+        components being zero
+    :param ∈{0,1,2} axis: orientation of the wall normal (0,1,2) for x,y,z (sc. planes yz, xz, xy)
+    :param ∈{-1,0,1} sense: sense in which to interact (0: both, -1: negative, +1: positive)
+    """
+    if axis not in (0, 1, 2):
+        raise ValueError('wall: axis must be 0, 1 or 2 (got %r).' % (axis,))
+    if sense not in (-1, 0, 1):
+        raise ValueError('wall: sense must be -1, 0 or 1 (got %r).' % (sense,))
+    b = Body()
+    b.shape = Wall(sense=sense, axis=axis, color=color if color is not None else randomColor())
+    if isinstance(position, (int, float)):
+        pos2 = Vector3(0, 0, 0)
+        pos2[axis] = position
+    else:
+        pos2 = position
+    _commonBodySetup(b, 0, Vector3(0, 0, 0), material, pos=pos2, fixed=True)
+    b.aspherical = False
+    b.mask = mask
+    return b
+
+
+def inscribedCircleCenter(v1, v2, v3):
+    """Return center of inscribed circle for triangle given by its vertices v1, v2, v3."""
+    v1, v2, v3 = Vector3(v1), Vector3(v2), Vector3(v3)
+    a, b, c = (v2 - v3).norm(), (v1 - v3).norm(), (v1 - v2).norm()
+    p = a + b + c
+    if p == 0:
+        return v1
+    return (v1 * a + v2 * b + v3 * c) / p
+
+
+def facet(vertices, dynamic=None, fixed=True, wire=True, color=None, highlight=False, noBound=False, material=-1, mask=1, chain=-1):
+    """Create facet with given parameters.
+
+    :param [Vector3,Vector3,Vector3] vertices: coordinates of vertices in the global coordinate system.
+    :param bool wire: if True, facets are shown as skeleton; otherwise facets are filled
+    :param bool noBound: set :yref:`Body.bounded`
+    :param Vector3-or-None color: color of the facet; random color will be assigned if None.
+    """
+    if len(vertices) != 3:
+        raise ValueError('facet: exactly 3 vertices are needed (got %d).' % len(vertices))
+    vs = [Vector3(v) for v in vertices]
+    if (vs[1] - vs[0]).cross(vs[2] - vs[0]).norm() == 0:
+        raise ValueError('facet: the vertices are collinear (zero area).')
+    b = Body()
+    center = inscribedCircleCenter(vs[0], vs[1], vs[2])
+    b.shape = Facet(color=color if color is not None else randomColor(), wire=wire, highlight=highlight)
+    b.shape.vertices = [v - center for v in vs]
+    _commonBodySetup(b, 0, Vector3(0, 0, 0), material, noBound=noBound, pos=center, dynamic=dynamic, fixed=fixed)
+    b.aspherical = False
+    b.mask = mask
+    b.chain = chain
+    return b
+
+
+def SpherePWaveTimeStep(radius, density, young):
+    r"""Compute P-wave critical timestep for a single (presumably representative) sphere, using formula for P-Wave
+    propagation speed :math:`\Delta t_c = \frac{r}{\sqrt{E/\rho}}`."""
+    return radius / math.sqrt(young / density)
+
+
+def PWaveTimeStep():
+    """Get timestep accoring to the velocity of P-Wave propagation; computed from sphere radii, rigidities and masses."""
+    dt = float('inf')
+    for b in _O.bodies:
+        if not isinstance(b.shape, Sphere) or not isinstance(b.mat, ElastMat):
+            continue
+        r = b.shape.radius
+        density = b.state.mass / ((4. / 3.) * math.pi * r ** 3)
+        if density <= 0 or b.mat.young <= 0:
+            continue
+        dt = min(dt, r / math.sqrt(b.mat.young / density))
+    return dt
+
+
+def NormalRestitution2DampingRate(en):
+    r"""Compute the normal damping rate as a function of the normal coefficient of restitution :math:`e_n`:
+    :math:`-\frac{\log e_n}{\sqrt{e_n^2 + \pi^2}}`."""
+    if en == 0:
+        return 0.999999999
+    if en == 1:
+        return 0.0
+    return -math.log(en) / math.sqrt(en ** 2 + math.pi ** 2)
+
+
+def typedEngine(name):
+    """Return first engine from current O.engines, identified by its type (as string)."""
+    for e in _O.engines:
+        if e.__class__.__name__ == name:
+            return e
+    return None
+
+
+def aabbExtrema(cutoff=0.0, centers=False):
+    """Return coordinates of box enclosing all spherical bodies.
+
+    :param bool centers: do not take sphere radii in account, only their centroids
+    :param float∈〈0…1〉 cutoff: relative dimension by which the box will be cut away at its boundaries.
+    """
+    if cutoff < 0 or cutoff > 1:
+        raise ValueError('cutoff must be in 0…1.')
+    inf = float('inf')
+    lo, hi = Vector3(inf, inf, inf), Vector3(-inf, -inf, -inf)
+    for b in _O.bodies:
+        if not isinstance(b.shape, Sphere):
+            continue
+        r = 0 if centers else b.shape.radius
+        for i in range(3):
+            lo[i] = min(lo[i], b.state.pos[i] - r)
+            hi[i] = max(hi[i], b.state.pos[i] + r)
+    dim = hi - lo
+    return [lo + cutoff * dim, hi - cutoff * dim]

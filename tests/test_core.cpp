@@ -1,0 +1,166 @@
+// Unit tests of the core: reflection, containers, the step.
+#include "core/Omega.hpp"
+#include "pkg/common/Shapes.hpp"
+#include "pkg/dem/Materials.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace yade;
+
+TEST(Reflection, AttributesComeFromTheDeclaration) {
+	const ClassInfo& ci = ClassRegistry::get("Sphere");
+	ASSERT_NE(ci.findAttr("radius"), nullptr);
+	ASSERT_NE(ci.findAttr("color"), nullptr);  // inherited from Shape
+	EXPECT_EQ(ci.findAttr("nonexistent"), nullptr);
+	EXPECT_TRUE(ci.isA(ClassRegistry::get("Shape")));
+	EXPECT_FALSE(ci.isA(ClassRegistry::get("Material")));
+	auto s = std::dynamic_pointer_cast<Sphere>(ClassRegistry::create("Sphere"));
+	ASSERT_TRUE(s);
+	EXPECT_TRUE(std::isnan(static_cast<double>(s->radius)));
+	EXPECT_EQ(s->color, Vector3r(1, 1, 1));
+	s->setAttr("radius", AttrValue(Real(2)));
+	EXPECT_EQ(s->radius, 2);
+	EXPECT_THROW(s->setAttr("radius", AttrValue(std::string("x"))), TypeError);
+	EXPECT_THROW(s->getAttr("bogus"), AttributeError);
+}
+
+TEST(Reflection, DefaultsOfMaterials) {
+	FrictMat m;
+	EXPECT_EQ(m.density, 1000);
+	EXPECT_EQ(m.young, 1e9);
+	EXPECT_EQ(m.poisson, .25);
+	EXPECT_EQ(m.frictionAngle, .5);
+	EXPECT_EQ(m.id, -1);
+}
+
+TEST(Reflection, AbstractClassesCannotBeCreated) { EXPECT_THROW(ClassRegistry::create("Shape"), TypeError); }
+
+TEST(Reflection, DispatchIndicesPerFamily) {
+	ClassRegistry::finalize();
+	const ClassInfo& sph = ClassRegistry::get("Sphere");
+	const ClassInfo& fac = ClassRegistry::get("Facet");
+	EXPECT_GE(sph.classIndex, 0);
+	EXPECT_NE(sph.classIndex, fac.classIndex);
+	EXPECT_EQ(sph.indexRoot, &ClassRegistry::get("Shape"));
+	EXPECT_EQ(ClassRegistry::get("Body").classIndex, -1);
+}
+
+TEST(Reflection, CloneKeepsSharingInside) {
+	auto b     = std::make_shared<Body>();
+	b->shape   = std::make_shared<Sphere>(3);
+	b->material = std::make_shared<FrictMat>();
+	auto c     = std::dynamic_pointer_cast<Body>(b->clone());
+	ASSERT_TRUE(c);
+	EXPECT_NE(c->shape, b->shape);
+	EXPECT_EQ(std::static_pointer_cast<Sphere>(c->shape)->radius, 3);
+}
+
+TEST(State, BlockedDofsAsString) {
+	EXPECT_EQ(State::dofFromString("xyzXYZ"), State::DOF_ALL);
+	EXPECT_EQ(State::dofToString(State::DOF_X | State::DOF_RZ), "xZ");
+	EXPECT_THROW(State::dofFromString("xq"), ValueError);
+	State s;
+	s.setAttr("blockedDOFs", AttrValue(std::string("zX")));
+	EXPECT_EQ(s.blockedDOFs, unsigned(State::DOF_Z | State::DOF_RX));
+	EXPECT_EQ(std::get<std::string>(s.getAttr("blockedDOFs")), "zX");
+}
+
+TEST(Facet, NormalAndAreaFromVertices) {
+	Facet f;
+	f.setVertices(Vector3r(0, 0, 0), Vector3r(1, 0, 0), Vector3r(0, 1, 0));
+	EXPECT_NEAR(static_cast<double>(f.area), .5, 1e-15);
+	EXPECT_NEAR(static_cast<double>((f.normal - Vector3r(0, 0, 1)).norm()), 0, 1e-15);
+}
+
+TEST(BodyContainer, InsertEraseAndErrors) {
+	BodyContainer bc;
+	auto          b1 = std::make_shared<Body>(), b2 = std::make_shared<Body>();
+	EXPECT_EQ(bc.insert(b1), 0);
+	EXPECT_EQ(bc.insert(b2), 1);
+	EXPECT_THROW(bc.insert(b1), IndexError);
+	EXPECT_EQ(bc.at(-1, true), b2);
+	EXPECT_THROW(bc.at(2), IndexError);
+	EXPECT_TRUE(bc.erase(0));
+	EXPECT_FALSE(bc.exists(0));
+	EXPECT_EQ(bc.size(), 2u);
+	EXPECT_FALSE(bc.erase(0));
+}
+
+TEST(InteractionContainer, LookupInEitherOrderAndSwapErase) {
+	InteractionContainer ic;
+	for (int i = 0; i < 5; i++)
+		ASSERT_TRUE(ic.insert(std::make_shared<Interaction>(i, i + 1)));
+	EXPECT_FALSE(ic.insert(std::make_shared<Interaction>(1, 0)));
+	EXPECT_TRUE(ic.find(1, 0));
+	EXPECT_TRUE(ic.find(0, 1));
+	EXPECT_FALSE(ic.find(0, 2));
+	EXPECT_EQ(ic.withBody(1).size(), 2u);
+	EXPECT_TRUE(ic.erase(1, 0));
+	EXPECT_FALSE(ic.find(0, 1));
+	EXPECT_EQ(ic.size(), 4u);
+	// the moved last interaction is still found
+	EXPECT_TRUE(ic.find(4, 5));
+	EXPECT_EQ(ic.find(4, 5)->linIx, 0);
+	EXPECT_THROW(ic.insert(std::make_shared<Interaction>(3, 3)), ValueError);
+}
+
+TEST(ForceContainer, OneStepAndPermanentForces) {
+	ForceContainer f;
+	f.addForce(3, Vector3r(1, 2, 3));
+	f.addForce(3, Vector3r(1, 0, 0));
+	EXPECT_EQ(f.getForce(3), Vector3r(2, 2, 3));
+	f.setPermForce(3, Vector3r(0, 0, 1));
+	EXPECT_EQ(f.totalForce(3), Vector3r(2, 2, 4));
+	f.reset(false);
+	EXPECT_EQ(f.totalForce(3), Vector3r(0, 0, 1));
+	f.reset(true);
+	EXPECT_EQ(f.totalForce(3), Vector3r::Zero());
+	EXPECT_EQ(f.getForce(1000), Vector3r::Zero());
+	EXPECT_THROW(f.addForce(-1, Vector3r::Zero()), IndexError);
+}
+
+namespace {
+struct CountingEngine : public GlobalEngine {
+	int  n = 0;
+	void action() override { n++; }
+};
+}
+
+TEST(Scene, StepRunsLiveEnginesAndAdvancesTime) {
+	Scene s;
+	auto  e1 = std::make_shared<CountingEngine>(), e2 = std::make_shared<CountingEngine>();
+	e2->dead = true;
+	s.engines = { e1, e2 };
+	s.dt      = .5;
+	s.moveToNextTimeStep();
+	s.moveToNextTimeStep();
+	EXPECT_EQ(e1->n, 2);
+	EXPECT_EQ(e2->n, 0);
+	EXPECT_EQ(s.iter, 2);
+	EXPECT_EQ(s.time, 1.);
+}
+
+TEST(Scene, Tags) {
+	Scene s;
+	s.fillDefaultTags();
+	bool found;
+	std::string id = s.getTag("id", found);
+	EXPECT_TRUE(found);
+	EXPECT_NE(id.find('p'), std::string::npos);
+	s.setTag("user", "x");
+	EXPECT_EQ(s.getTag("user", found), "x");
+	EXPECT_THROW(s.setTag("a=b", "c"), ValueError);
+	EXPECT_THROW(s.delTag("nope"), KeyError);
+}
+
+TEST(Omega, RunStopsAtIter) {
+	Omega& o = Omega::instance();
+	auto   e = std::make_shared<CountingEngine>();
+	o.scene()->engines = { e };
+	long i0            = o.scene()->iter;
+	o.run(50);
+	o.wait();
+	EXPECT_EQ(o.scene()->iter, i0 + 50);
+	EXPECT_EQ(e->n, 50);
+	EXPECT_FALSE(o.isRunning());
+}
