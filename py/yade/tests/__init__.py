@@ -1,0 +1,40 @@
+"""The regression suite, run by ``yade --test``. Exit status: 0 all passed, 1 a test failed, 2 an unexpected error."""
+import os
+import sys
+import unittest
+
+# modules of the suite, in the order they run
+allTests = ['test_objectmodel', 'test_containers', 'test_omega', 'test_utils', 'test_cli']
+
+
+def suite():
+    loader = unittest.TestLoader()
+    s = unittest.TestSuite()
+    for name in allTests:
+        mod = __import__('yade.tests.' + name, fromlist=[name])
+        s.addTests(loader.loadTestsFromModule(mod))
+    return s
+
+
+def runAll():
+    try:
+        import yade
+        yade.O.reset()
+        result = unittest.TextTestRunner(stream=sys.stdout, verbosity=2).run(suite())
+    except Exception:
+        import traceback
+        traceback.print_exc()
+        return 2
+    failed = len(result.failures) + len(result.errors) + len(result.unexpectedSuccesses)
+    passed = result.testsRun - failed - len(result.skipped)
+    print('%d passed, %d failed, %d skipped' % (passed, failed, len(result.skipped)))
+    if failed:
+        print('*** SOME TESTS FAILED ***')
+        return 1
+    print('*** ALL TESTS PASSED ***')
+    return 0
+
+
+def yadeExecutable():
+    """Path of the running yade executable (for tests that start another process)."""
+    return os.readlink('/proc/self/exe')

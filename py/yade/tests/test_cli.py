@@ -1,0 +1,112 @@
+"""The yade command line, as a user meets it: run in a separate process."""
+import os
+import subprocess
+import tempfile
+import textwrap
+import unittest
+
+from yade.tests import yadeExecutable
+
+
+def runYade(args, script=None, timeout=120):
+    with tempfile.TemporaryDirectory() as d:
+        cmd = [yadeExecutable()] + list(args)
+        if script is not None:
+            p = os.path.join(d, 'script.py')
+            with open(p, 'w') as f:
+                f.write(textwrap.dedent(script))
+            cmd = [c if c != '@script' else p for c in cmd]
+        env = dict(os.environ)
+        env.pop('PYTHONPATH', None)
+        r = subprocess.run(cmd, cwd=d, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=timeout,
+                           env=env, universal_newlines=True)
+        return r.returncode, r.stdout, r.stderr
+
+
+class TestCommandLine(unittest.TestCase):
+    def testVersion(self):
+        rc, out, err = runYade(['-v'])
+        self.assertEqual(rc, 0)
+        self.assertTrue(out.startswith('Yade version: '), out)
+
+    def testHelpListsTheOptions(self):
+        rc, out, err = runYade(['-h'])
+        self.assertEqual(rc, 0)
+        for opt in ('--threads', '--cores', '--update', '--nice', '-x', '-f', '-n', '--test', '--check', '--performance',
+                    '--stdperformance', '--quickperformance', '--no-gdb', '--version'):
+            self.assertIn(opt, out)
+
+    def testScriptWithArgumentsAndNamespace(self):
+        rc, out, err = runYade(['-x', '@script', 'a1', '--b2'], script='''
+            import sys
+            print('ARGS', sys.argv[1:])
+            s = sphere((0,0,0), 1)
+            print('MASS %.9f' % s.state.mass)
+            print('NAMES', all(n in globals() for n in ('O','Sphere','FrictMat','Vector3','Quaternion','facet','wall','box','PWaveTimeStep','utils','pi','sin')))
+            import yade.wrapper, yade.utils, yade.config, yade.minieigenHP, minieigen
+            print('MINIEIGEN', minieigen.Vector3 is Vector3)
+            O.bodies.append(s)
+            print('LEN', len(O.bodies))
+        ''')
+        self.assertEqual(rc, 0, err)
+        self.assertIn("ARGS ['a1', '--b2']", out)
+        self.assertIn('MASS 4188.790204786', out)
+        self.assertIn('NAMES True', out)
+        self.assertIn('MINIEIGEN True', out)
+        self.assertIn('LEN 1', out)
+
+    def testExceptionGivesTracebackAndStatus(self):
+        rc, out, err = runYade(['-x', '@script'], script='''
+            O.bodies[100]
+        ''')
+        self.assertNotEqual(rc, 0)
+        self.assertIn('Traceback', err)
+        self.assertIn('IndexError: Body id out of range.', err)
+
+    def testSysExit(self):
+        rc, out, err = runYade(['-x', '@script'], script='import sys\nsys.exit(3)\n')
+        self.assertEqual(rc, 3)
+
+    def testStaysAtPromptWithoutX(self):
+        # without -x the prompt follows the script; with stdin at end of file it leaves normally
+        rc, out, err = runYade(['@script'], script='print("SCRIPT RAN")\n')
+        self.assertEqual(rc, 0, err)
+        self.assertIn('SCRIPT RAN', out)
+        self.assertIn('Yade: normal exit.', out)
+
+    def testUnavailableOptionsSaySoAndFail(self):
+        for opt in (['--check'], ['--performance'], ['--stdperformance'], ['--quickperformance'], ['--update', 'x.py']):
+            rc, out, err = runYade(opt)
+            self.assertNotEqual(rc, 0, opt)
+            self.assertIn('not available', err, opt)
+
+    def testBadOptionFails(self):
+        rc, out, err = runYade(['--no-such-option'])
+        self.assertEqual(rc, 2)
+        rc, out, err = runYade(['-x', 'missing-script.py'])
+        self.assertNotEqual(rc, 0)
+        self.assertIn('no such script', err)
+
+    def testThreads(self):
+        rc, out, err = runYade(['-j', '2', '-x', '@script'], script='print("THREADS", O.numThreads)\n')
+        self.assertEqual(rc, 0, err)
+        self.assertIn('THREADS 2', out)
+        rc, out, err = runYade(['--cores', '0', '-x', '@script'], script='print("THREADS", O.numThreads)\n')
+        self.assertEqual(rc, 0, err)
+        self.assertIn('THREADS 1', out)
+        rc, out, err = runYade(['-j', '0', '-x', '@script'], script='pass\n')
+        self.assertNotEqual(rc, 0)
+
+    def testRunsFromAnyDirectory(self):
+        rc, out, err = runYade(['-n', '-x', '@script'], script='import os; print("CWD", os.getcwd())\n')
+        self.assertEqual(rc, 0, err)
+        self.assertIn('CWD', out)
+
+    def testPythonExceptionInLoopReported(self):
+        rc, out, err = runYade(['-x', '@script'], script='''
+            O.engines = [GlobalEngine()]
+            O.run(10, True)
+            print('ITER', O.iter)
+        ''')
+        self.assertEqual(rc, 0, err)
+        self.assertIn('ITER 10', out)

@@ -1,0 +1,118 @@
+"""Omega: step counters, time, tags, engines and labels, scenes, the loop thread."""
+import builtins
+import re
+import time
+import unittest
+
+from yade import O
+from yade.wrapper import Engine, GlobalEngine, PartialEngine
+
+
+class TestOmega(unittest.TestCase):
+    def setUp(self):
+        O.reset()
+
+    def testTimeAndIter(self):
+        self.assertEqual(O.iter, 0)
+        self.assertEqual(O.time, 0)
+        self.assertEqual(O.dt, 1e-8)
+        O.dt = 1e-4
+        self.assertFalse(O.dynDt)
+        self.assertFalse(O.dynDtAvailable)
+        O.step()
+        self.assertEqual(O.iter, 1)
+        self.assertAlmostEqual(O.time, 1e-4, delta=1e-18)
+        with self.assertRaises(ValueError):
+            O.dt = -1
+        with self.assertRaises(RuntimeError):
+            O.dynDt = True
+        O.resetTime()
+        self.assertEqual((O.iter, O.time), (0, 0))
+
+    def testRunInBackground(self):
+        O.engines = [GlobalEngine()]
+        O.run(200, True)
+        self.assertEqual(O.iter, 200)
+        self.assertFalse(O.running)
+        O.stopAtIter = 500
+        O.run()
+        O.wait()
+        self.assertEqual(O.iter, 500)
+        O.run()
+        self.assertTrue(O.running or O.iter > 500)
+        time.sleep(.05)
+        O.pause()
+        self.assertFalse(O.running)
+        it = O.iter
+        time.sleep(.05)
+        self.assertEqual(O.iter, it)
+        self.assertGreater(O.realtime, 0)
+
+    def testEnginesAndLabels(self):
+        self.assertEqual(O.engines, [])
+        e = GlobalEngine(label='myEngineLabel')
+        O.engines = [Engine(), e]
+        self.assertEqual(len(O.engines), 2)
+        self.assertEqual(O.engines[-1], e)
+        self.assertEqual(builtins.myEngineLabel, e)
+        self.assertEqual(O.labeledEngine('myEngineLabel'), e)
+        O.engines = O.engines + [PartialEngine(ids=[1, 2])]
+        self.assertEqual(O.engines[2].ids, [1, 2])
+        with self.assertRaises(TypeError):
+            O.engines = [3]
+        with self.assertRaises(KeyError):
+            O.labeledEngine('noSuchLabel')
+
+    def testTags(self):
+        t = O.tags
+        self.assertTrue(re.match(r'^\d{8}T\d{6}p\d+$', t['id']), t['id'])
+        self.assertTrue(re.match(r'^\d{8}T\d{6}$', t['isoTime']))
+        self.assertEqual(t['d.id'], t['id'])
+        self.assertEqual(t['id.d'], t['id'])
+        self.assertIn('author', t.keys())
+        t['user'] = 'someone'
+        self.assertEqual(O.tags['user'], 'someone')
+        self.assertIn('user', O.tags)
+        self.assertEqual(dict(O.tags.items())['user'], 'someone')
+        with self.assertRaises(KeyError):
+            O.tags['nonexistent']
+        with self.assertRaises(ValueError):
+            O.tags['a=b'] = 'c'
+
+    def testScenes(self):
+        from yade import utils
+        O.bodies.append(utils.sphere((0, 0, 0), 1))
+        self.assertEqual(O.thisScene, 0)
+        n = O.addScene()
+        self.assertEqual(n, 1)
+        O.switchToScene(1)
+        self.assertEqual(len(O.bodies), 0)
+        O.switchScene()
+        self.assertEqual(O.thisScene, 0)
+        self.assertEqual(len(O.bodies), 1)
+        O.switchWorld()
+        self.assertEqual(O.thisScene, 1)
+        O.switchToScene(0)
+        with self.assertRaises(IndexError):
+            O.switchToScene(7)
+        O.resetThisScene()
+        self.assertEqual(len(O.bodies), 0)
+
+    def testEnergyMapping(self):
+        self.assertEqual(O.energy.keys(), [])
+        O.energy['kinetic'] = 3.0
+        O.energy['gravWork'] = -1.0
+        self.assertEqual(O.energy.keys(), ['kinetic', 'gravWork'])
+        self.assertEqual(O.energy.total(), 2.0)
+        self.assertEqual(dict(**O.energy), {'kinetic': 3.0, 'gravWork': -1.0})
+        with self.assertRaises(KeyError):
+            O.energy['nope']
+        O.energy.clear()
+        self.assertEqual(len(O.energy), 0)
+
+    def testPluginsAndThreads(self):
+        self.assertIn('Sphere', O.plugins())
+        self.assertGreaterEqual(O.numThreads, 1)
+        self.assertIsNone(O.cell)
+        self.assertFalse(O.periodic)
+        self.assertIsNone(O.filename)
