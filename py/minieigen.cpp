@@ -199,6 +199,44 @@ template <class M> struct SeqToEigen {
 	static void registerConverter() { py::converter::registry::push_back(&convertible, &construct, py::type_id<M>()); }
 };
 
+// Scalars from numpy (and other) number objects which boost::python's builtin converters refuse: its double
+// converter takes only int and float (and their subclasses, e.g. numpy.float64), its integer converters
+// only int. These fallbacks (tried after the builtin ones) add numpy.int64, numpy.float32 etc. and anything
+// with __index__ (integers) or __float__ (double); registered once, they apply to every wrapped function.
+template <class T> struct NumberFallback {
+	static bool read(PyObject* o, T& out)
+	{
+		if constexpr (std::is_integral<T>::value) {
+			if (PyFloat_Check(o) || !PyIndex_Check(o)) return false;
+			long long v = PyLong_AsLongLong(o);
+			if ((v == -1 && PyErr_Occurred()) || v < (long long)std::numeric_limits<T>::min() || v > (long long)std::numeric_limits<T>::max()) {
+				PyErr_Clear();
+				return false;
+			}
+			out = T(v);
+			return true;
+		} else {
+			double d;
+			if (!readScalar(o, d)) return false;
+			out = d;
+			return true;
+		}
+	}
+	static void* convertible(PyObject* o)
+	{
+		T tmp;
+		return read(o, tmp) ? o : nullptr;
+	}
+	static void construct(PyObject* o, py::converter::rvalue_from_python_stage1_data* data)
+	{
+		void* storage = reinterpret_cast<py::converter::rvalue_from_python_storage<T>*>(data)->storage.bytes;
+		T*    t       = new (storage) T;
+		if (!read(o, *t)) raise(PyExc_TypeError, "number conversion failed");
+		data->convertible = storage;
+	}
+	static void registerConverter() { py::converter::registry::push_back(&convertible, &construct, py::type_id<T>()); }
+};
+
 // ───────────────────────────── operations shared by vectors and matrices ─────────────────────────────
 
 template <class M> struct Dense {
@@ -210,6 +248,7 @@ template <class M> struct Dense {
 
 	static M          add(const M& a, const M& b) { return a + b; }
 	static M          sub(const M& a, const M& b) { return a - b; }
+	static M          rsub(const M& a, const M& b) { return b - a; }
 	static M          neg(const M& a) { return -a; }
 	static M          mulS(const M& a, PS s) { return a * fromPy<S>(s); }
 	static M          divS(const M& a, PS s) { return a / fromPy<S>(s); }
@@ -260,16 +299,20 @@ template <class M> struct Dense {
 	static bool   isApprox(const M& a, const M& b, double prec) { return a.isApprox(b, fromPy<S>(prec)); }
 	static M      pruned(const M& a, double absTol)
 	{
-		M ret(a);
+		using std::abs;  // and abs() found by ADL for multiprecision Reals
+		M       ret(a);
+		const S tol(fromPy<S>(absTol));
 		for (Eigen::Index i = 0; i < ret.size(); ++i)
-			if (math::abs(ret.data()[i]) < fromPy<S>(absTol)) ret.data()[i] = S(0);
+			if (abs(ret.data()[i]) < tol) ret.data()[i] = S(0);
 		return ret;
 	}
 
 	template <class Cls> static void common(Cls& cl)
 	{
 		cl.def("__add__", &add)
+		        .def("__radd__", &add)  // (1,2,3)+v is not reached (tuple.__add__ raises), numpy_array+v is
 		        .def("__sub__", &sub)
+		        .def("__rsub__", &rsub)
 		        .def("__neg__", &neg)
 		        .def("__mul__", &mulS)
 		        .def("__rmul__", &mulS)
@@ -296,6 +339,8 @@ template <class M> struct Dense {
 		        .def("cols", &cols);
 		// mutable value types: unhashable (like list)
 		cl.setattr("__hash__", py::object());
+		// numpy defers binary operators to us: numpy.float64(2)*v is a vector (via __rmul__), not an ndarray
+		cl.setattr("__array_ufunc__", py::object());
 		if constexpr (Fp) {
 			cl.def("__truediv__", &divS)
 			        .def("__itruediv__", &idivS)
@@ -809,6 +854,13 @@ template <class Box> struct BoxW {
 
 void exposeMinieigen()
 {
+	static bool scalarConvertersDone = false;  // global registrations: once per process
+	if (!scalarConvertersDone) {
+		scalarConvertersDone = true;
+		NumberFallback<double>::registerConverter();
+		NumberFallback<int>::registerConverter();
+		NumberFallback<long>::registerConverter();
+	}
 	py::docstring_options docOpts(/*user*/ true, /*py signatures*/ true, /*c++ signatures*/ false);
 
 	Vec<Vector2r>::expose("Vector2", "2-dimensional float vector.");

@@ -614,6 +614,17 @@ namespace {
 		omp_set_num_threads(n);
 	}
 	std::string realType() { return realTypeName(); }
+	// for tests of the container before there are functors to make contacts: adds an interaction directly
+	std::shared_ptr<Interaction> insertInteraction(long id1, long id2, const std::shared_ptr<IGeom>& g, const std::shared_ptr<IPhys>& p) {
+		StepLock l;
+		if (!scene().bodies->exists(Body::id_t(id1)) || !scene().bodies->exists(Body::id_t(id2))) throw IndexError("Body id out of range.");
+		auto I  = std::make_shared<Interaction>(Body::id_t(id1), Body::id_t(id2));
+		I->geom = g;
+		I->phys = p;
+		if (I->isReal()) I->iterMadeReal = scene().iter;
+		if (!scene().interactions->insert(I)) throw ValueError("Interaction #" + std::to_string(id1) + "+#" + std::to_string(id2) + " exists already.");
+		return I;
+	}
 }  // namespace
 
 void exposeOmega() {
@@ -747,6 +758,7 @@ void exposeOmega() {
 	        .def("disableGdb", &pyOmega::disableGdb, "Revert SEGV and ABRT handlers to system defaults.");
 	def("_setNumThreads", &setNumThreads);
 	def("_realType", &realType);
+	def("_insertInteraction", &insertInteraction, (arg("id1"), arg("id2"), arg("geom") = std::shared_ptr<IGeom>(), arg("phys") = std::shared_ptr<IPhys>()));
 }
 
 }}  // namespace yade::py

@@ -126,6 +126,53 @@ class TestInteractions(unittest.TestCase):
             O.interactions.erase(0, 1)
 
 
+class TestInteractionsWithContent(unittest.TestCase):
+    def setUp(self):
+        O.reset()
+        O.bodies.append([utils.sphere((0, 0, i), 1) for i in range(5)])
+        from yade.wrapper import IGeom, IPhys, _insertInteraction
+        self.real = [(0, 1), (1, 2), (3, 1)]
+        for a, b in self.real:
+            _insertInteraction(a, b, IGeom(), IPhys())
+        _insertInteraction(2, 4)  # potential only
+
+    def testAccess(self):
+        i = O.interactions[1, 0]
+        self.assertEqual((i.id1, i.id2), (0, 1))
+        self.assertEqual(O.interactions[0, 1], i)
+        self.assertTrue(i.isReal)
+        self.assertEqual(i.iterMadeReal, 0)
+        self.assertFalse(O.interactions[4, 2].isReal)
+        self.assertEqual(len(O.interactions), 4)
+        self.assertEqual(O.interactions.countReal(), 3)
+        self.assertEqual(sorted((i.id1, i.id2) for i in O.interactions), sorted(self.real))
+        self.assertEqual(len(O.interactions.all()), 4)
+        self.assertEqual(len(O.interactions.all(onlyReal=True)), 3)
+        self.assertEqual(sorted(i.id1 + i.id2 for i in O.interactions.withBody(1)), [1, 3, 4])
+        self.assertEqual(len(O.interactions.withBody(2)), 1)
+        self.assertEqual(len(O.interactions.withBodyAll(2)), 2)
+        self.assertEqual(len(O.bodies[1].intrs()), 3)
+        self.assertTrue(O.interactions.nth(2).isReal)
+        with self.assertRaises(IndexError):
+            O.interactions.nth(3)
+        self.assertTrue(O.interactions.has(2, 4))
+        self.assertFalse(O.interactions.has(2, 4, onlyReal=True))
+
+    def testErase(self):
+        O.interactions.erase(1, 0)
+        self.assertFalse(O.interactions.has(0, 1))
+        with self.assertRaises(IndexError):
+            O.interactions[0, 1]
+        O.interactions.eraseNonReal()
+        self.assertEqual(len(O.interactions), 2)
+        O.bodies.erase(1)  # takes its interactions along
+        self.assertEqual(len(O.interactions), 0)
+        _insertInteraction = __import__('yade.wrapper', fromlist=['_insertInteraction'])._insertInteraction
+        _insertInteraction(2, 3)
+        O.interactions.clear()
+        self.assertEqual(len(O.interactions), 0)
+
+
 class TestForces(unittest.TestCase):
     def setUp(self):
         O.reset()

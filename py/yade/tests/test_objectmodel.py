@@ -147,6 +147,11 @@ class TestObjectModel(unittest.TestCase):
         with self.assertRaises(AttributeError):
             f.area = 3  # derived, read-only
 
+    def testTabCompletionSeesAttributes(self):
+        d = dir(Body())
+        for n in ('state', 'shape', 'material', 'mat', 'bound', 'mask', 'dynamic', 'intrs', 'dict', 'updateAttrs'):
+            self.assertIn(n, d)
+
     def testHiddenNotExposed(self):
         self.assertFalse(hasattr(wrapper.Interaction(), 'linIx'))
 
