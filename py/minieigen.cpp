@@ -58,16 +58,17 @@ Eigen::Index normIndex(long i, long n)
 // double first (see the note at the top of this file).
 std::string num2str(double x)
 {
-	char*       s = PyOS_double_to_string(x, 'r', 0, 0, nullptr);
-	std::string ret(s ? s : "nan");
-	if (s) PyMem_Free(s);
+	char* s = PyOS_double_to_string(x, 'r', 0, 0, nullptr);
+	if (!s) py::throw_error_already_set();  // MemoryError
+	std::string ret(s);
+	PyMem_Free(s);
 	if (ret.size() > 2 && ret.compare(ret.size() - 2, 2, ".0") == 0) ret.resize(ret.size() - 2);
 	return ret;
 }
 std::string num2str(int x) { return std::to_string(x); }
 template <class S> std::string scalar2str(const S& x) { return num2str(toPy(x)); }
 
-// "a,b,c" of coefficients [begin,end) of a dense object in row-major order (for matrices).
+// Coefficients of a dense object, row-major: "a,b,c" within a row, rows separated by rowSep.
 template <class M> std::string coeffs2str(const M& m, const char* rowSep)
 {
 	std::string ret;
@@ -816,6 +817,8 @@ template <class Box> struct BoxW {
 	static py::tuple reduce(const py::object& self)
 	{
 		const Box& b = ref<Box>(self);
+		// the default empty box has ±max(Real) corners, which overflow double when Real is wider
+		if (eq(b, Box())) return py::make_tuple(self.attr("__class__"), py::tuple());
 		return py::make_tuple(self.attr("__class__"), py::make_tuple(V(b.min()), V(b.max())));
 	}
 

@@ -1,0 +1,152 @@
+#include "core/Dispatching.hpp"
+#include "core/Scene.hpp"
+
+namespace yade {
+
+YADE_ABSTRACT(BoundFunctor)
+YADE_ABSTRACT(IGeomFunctor)
+YADE_ABSTRACT(IPhysFunctor)
+YADE_ABSTRACT(LawFunctor)
+YADE_ABSTRACT(Dispatcher)
+YADE_PLUGIN(BoundDispatcher)
+YADE_PLUGIN(IGeomDispatcher)
+YADE_PLUGIN(IPhysDispatcher)
+YADE_PLUGIN(LawDispatcher)
+
+std::string functorTypesString(const std::vector<std::string>& t) {
+	std::string r;
+	for (size_t i = 0; i < t.size(); i++)
+		r += (i ? "+" : "") + t[i];
+	return r;
+}
+
+namespace {
+	// how many levels up from c to the class named `base`; -1 if c does not derive from it
+	int distanceTo(const ClassInfo& c, const std::string& base) {
+		int d = 0;
+		for (const ClassInfo* a = &c; a; a = a->base, d++)
+			if (a->name == base) return d;
+		return -1;
+	}
+	size_t familySize(const ClassInfo& c) {
+		size_t n = 0;
+		for (const ClassInfo* x : ClassRegistry::all())
+			if (x->indexRoot == c.indexRoot) n++;
+		return n;
+	}
+}
+
+const DispatchEntry& DispatcherBase::resolve1(const ClassInfo& c) {
+	if (matrix.empty()) {
+		ClassRegistry::finalize();
+		nClasses = familySize(c);
+		arity    = 1;
+		matrix.assign(nClasses, DispatchEntry());
+	}
+	if (c.classIndex < 0 || size_t(c.classIndex) >= nClasses) throw std::runtime_error("Class " + c.name + " is not dispatchable.");
+	DispatchEntry& e = matrix[c.classIndex];
+	if (e.known) return e;
+	int best = 1 << 30;
+	for (auto& ft : functorTypes()) {
+		if (ft.second.size() != 1) continue;
+		int d = distanceTo(c, ft.second[0]);
+		if (d >= 0 && d < best) {
+			best = d;
+			e.f  = ft.first;
+		}
+	}
+	e.known = true;
+	return e;
+}
+
+const DispatchEntry& DispatcherBase::resolve2(const ClassInfo& c1, const ClassInfo& c2) {
+	if (matrix.empty()) {
+		ClassRegistry::finalize();
+		nClasses = std::max(familySize(c1), familySize(c2));
+		arity    = 2;
+		matrix.assign(nClasses * nClasses, DispatchEntry());
+	}
+	if (c1.classIndex < 0 || c2.classIndex < 0) throw std::runtime_error("Classes " + c1.name + ", " + c2.name + " are not dispatchable.");
+	DispatchEntry& e = matrix[size_t(c1.classIndex) * nClasses + size_t(c2.classIndex)];
+	if (e.known) return e;
+	int best = 1 << 30;
+	for (auto& ft : functorTypes()) {
+		if (ft.second.size() != 2) continue;
+		int d1 = distanceTo(c1, ft.second[0]), d2 = distanceTo(c2, ft.second[1]);
+		if (d1 >= 0 && d2 >= 0 && d1 + d2 < best) {
+			best   = d1 + d2;
+			e.f    = ft.first;
+			e.swap = false;
+		}
+		if (!symmetric()) continue;
+		int r1 = distanceTo(c1, ft.second[1]), r2 = distanceTo(c2, ft.second[0]);
+		if (r1 >= 0 && r2 >= 0 && r1 + r2 < best) {
+			best   = r1 + r2;
+			e.f    = ft.first;
+			e.swap = true;
+		}
+	}
+	e.known = true;
+	return e;
+}
+
+template <class F> static std::vector<std::pair<Functor*, std::vector<std::string>>> typesOf(const std::vector<std::shared_ptr<F>>& fs) {
+	std::vector<std::pair<Functor*, std::vector<std::string>>> r;
+	for (auto& f : fs)
+		if (f) r.emplace_back(f.get(), f->argTypes());
+	return r;
+}
+std::vector<std::pair<Functor*, std::vector<std::string>>> BoundDispatcher::functorTypes() const { return typesOf(functors); }
+std::vector<std::pair<Functor*, std::vector<std::string>>> IGeomDispatcher::functorTypes() const { return typesOf(functors); }
+std::vector<std::pair<Functor*, std::vector<std::string>>> IPhysDispatcher::functorTypes() const { return typesOf(functors); }
+std::vector<std::pair<Functor*, std::vector<std::string>>> LawDispatcher::functorTypes() const { return typesOf(functors); }
+
+void BoundDispatcher::processBody(Body& b, Real sweep) {
+	if (!b.shape || !b.isBounded()) {
+		b.bound.reset();
+		return;
+	}
+	const DispatchEntry& e = resolve1(b.shape->classInfo());
+	if (!e.f) {
+		b.bound.reset();
+		return;
+	}
+	static_cast<BoundFunctor*>(e.f)->go(*b.shape, b.bound, *b.state, sweep);
+	if (b.bound) {
+		b.bound->refPos         = b.state->pos;
+		b.bound->sweepLength    = sweep;
+		b.bound->lastUpdateIter = int(scene ? scene->iter : 0);
+	}
+}
+
+void BoundDispatcher::action() {
+	for (auto& f : functors)
+		f->scene = scene;
+	for (auto& b : *scene->bodies)
+		if (b) processBody(*b, sweepDist);
+}
+
+bool IGeomDispatcher::explicitAction(Scene& sc, const std::shared_ptr<Body>& b1, const std::shared_ptr<Body>& b2, Interaction& I, bool force) {
+	if (!b1->shape || !b2->shape) throw std::runtime_error("Both bodies need a shape to create an interaction.");
+	const DispatchEntry& e = get(*b1->shape, *b2->shape);
+	if (!e.f)
+		throw std::runtime_error("No IGeomFunctor for " + b1->shape->getClassName() + "+" + b2->shape->getClassName() +
+		                         " (add one to the InteractionLoop).");
+	e.f->scene = &sc;
+	if (e.swap) std::swap(I.id1, I.id2);
+	const Body& B1 = e.swap ? *b2 : *b1;
+	const Body& B2 = e.swap ? *b1 : *b2;
+	return static_cast<IGeomFunctor*>(e.f)->go(*B1.shape, *B2.shape, *B1.state, *B2.state, Vector3r::Zero(), force, I);
+}
+
+void IPhysDispatcher::explicitAction(const std::shared_ptr<Material>& m1, const std::shared_ptr<Material>& m2, Interaction& I) {
+	if (!m1 || !m2) throw std::runtime_error("Both bodies need a material to create interaction physics.");
+	const DispatchEntry& e = get(*m1, *m2);
+	if (!e.f)
+		throw std::runtime_error("IPhysDispatcher: no IPhysFunctor accepts the materials " + m1->getClassName() + "+" + m2->getClassName() +
+		                         " of interaction #" + std::to_string(I.id1) + "+#" + std::to_string(I.id2) + ".");
+	if (e.swap) static_cast<IPhysFunctor*>(e.f)->go(m2, m1, I);
+	else static_cast<IPhysFunctor*>(e.f)->go(m1, m2, I);
+}
+
+}  // namespace yade

@@ -1,0 +1,136 @@
+// Functors and dispatchers: a dispatcher picks, for a type (or a pair of types), the functor registered for
+// the nearest base classes, and caches the choice in a matrix indexed by the classes' dispatch indices.
+#pragma once
+
+#include "core/Engine.hpp"
+#include "core/Interaction.hpp"
+
+namespace yade {
+
+class Scene;
+
+class BoundFunctor : public Functor {
+public:
+	YADE_CLASS_BASE_DOC(BoundFunctor, Functor, "Functor for creating/updating :yref:`Body::bound`.");
+	virtual std::vector<std::string> argTypes() const { return {}; }
+	// updates b's bound; sweep is the length by which to enlarge it (Verlet distance)
+	virtual void go(const Shape& shape, std::shared_ptr<Bound>& bound, const State& state, Real sweep) { }
+};
+
+class IGeomFunctor : public Functor {
+public:
+	YADE_CLASS_BASE_DOC(IGeomFunctor, Functor, "Functor for creating/updating :yref:`Interaction::geom` objects.");
+	virtual std::vector<std::string> argTypes() const { return {}; }
+	// returns whether there is geometrical contact; creates or updates I->geom. `force` creates geometry regardless of distance.
+	virtual bool go(const Shape& s1, const Shape& s2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) { return false; }
+};
+
+class IPhysFunctor : public Functor {
+public:
+	YADE_CLASS_BASE_DOC(IPhysFunctor, Functor, "Functor for creating/updating :yref:`Interaction::phys` objects.");
+	virtual std::vector<std::string> argTypes() const { return {}; }
+	virtual void go(const std::shared_ptr<Material>& m1, const std::shared_ptr<Material>& m2, Interaction& I) { }
+};
+
+class LawFunctor : public Functor {
+public:
+	YADE_CLASS_BASE_DOC(LawFunctor, Functor, "Functor for applying constitutive laws on :yref:`interactions<Interaction>`.");
+	virtual std::vector<std::string> argTypes() const { return {}; }
+	// returns false if the interaction should be erased (made potential)
+	virtual bool go(IGeom& g, IPhys& p, Interaction& I) { return true; }
+};
+
+// The functor chosen for one cell of a dispatch matrix.
+struct DispatchEntry {
+	Functor* f       = nullptr;
+	bool     swap    = false;
+	bool     known   = false;  // resolved already
+};
+
+// Shared machinery of the four dispatchers: functors in a list, a lazily filled matrix over class indices.
+class DispatcherBase {
+public:
+	// index of the root family classes (Shape, Material, IGeom, IPhys)
+	const DispatchEntry& resolve1(const ClassInfo& c);
+	const DispatchEntry& resolve2(const ClassInfo& c1, const ClassInfo& c2);
+	void                 invalidate() {
+                matrix.clear();
+                ++generation;
+	}
+	long generation = 0;
+
+protected:
+	virtual std::vector<std::pair<Functor*, std::vector<std::string>>> functorTypes() const = 0;
+	virtual bool                                                       symmetric() const { return true; }
+	std::vector<DispatchEntry>                                         matrix;
+	size_t                                                             nClasses = 0;
+	size_t                                                             arity    = 1;
+};
+
+class Dispatcher : public GlobalEngine {
+public:
+	YADE_CLASS_BASE_DOC(Dispatcher, GlobalEngine, "Engine dispatching control to its associated functors, based on types of argument it receives. This abstract base class provides no functionality in itself.");
+};
+
+class BoundDispatcher : public Dispatcher, public DispatcherBase {
+public:
+	YADE_CLASS_BASE_DOC_ATTRS(BoundDispatcher, Dispatcher, "Dispatcher calling :yref:`functors<BoundFunctor>` based on received argument type(s).",
+	        ((std::vector<std::shared_ptr<BoundFunctor>>, functors, , Attr::triggerPostLoad, "Functors active in the dispatch mechanism [overridden]."))
+	        ((bool, activated, true, 0, "Whether the engine is activated (only should be changed by the collider)"))
+	        ((Real, sweepDist, 0, 0, "Distance by which enlarge all bounding boxes, to prevent collider from being run at every step (only should be changed by the collider)."))
+	        ((Real, minSweepDistFactor, 0.2, 0, "Minimal distance by which enlarge all bounding boxes; superseeds computed value of sweepDist when lower that (minSweepDistFactor x sweepDist). Updated by the collider. |yupdate|."))
+	        ((Real, targetInterv, -1, 0, "see :yref:`InsertionSortCollider::targetInterv` |yupdate|"))
+	        ((Real, updatingDispFactor, -1, 0, "see :yref:`InsertionSortCollider::updatingDispFactor` |yupdate|")));
+	void action() override;
+	bool isActivated() override { return activated; }
+	void postLoad(const std::string&) override { invalidate(); }
+	// updates the bound of one body
+	void processBody(Body& b, Real sweep);
+
+protected:
+	std::vector<std::pair<Functor*, std::vector<std::string>>> functorTypes() const override;
+};
+
+class IGeomDispatcher : public Dispatcher, public DispatcherBase {
+public:
+	YADE_CLASS_BASE_DOC_ATTRS(IGeomDispatcher, Dispatcher, "Dispatcher calling :yref:`functors<IGeomFunctor>` based on received argument type(s).",
+	        ((std::vector<std::shared_ptr<IGeomFunctor>>, functors, , Attr::triggerPostLoad, "Functors active in the dispatch mechanism [overridden].")));
+	void postLoad(const std::string&) override { invalidate(); }
+	// the functor for a pair of shapes, or nullptr (a missing Ig2 is not an error: bodies pass through each other)
+	const DispatchEntry& get(const Shape& s1, const Shape& s2) { return resolve2(s1.classInfo(), s2.classInfo()); }
+	// creates geometry for an interaction regardless of distance (utils.createInteraction)
+	bool explicitAction(Scene& scene, const std::shared_ptr<Body>& b1, const std::shared_ptr<Body>& b2, Interaction& I, bool force);
+
+protected:
+	std::vector<std::pair<Functor*, std::vector<std::string>>> functorTypes() const override;
+};
+
+class IPhysDispatcher : public Dispatcher, public DispatcherBase {
+public:
+	YADE_CLASS_BASE_DOC_ATTRS(IPhysDispatcher, Dispatcher, "Dispatcher calling :yref:`functors<IPhysFunctor>` based on received argument type(s).",
+	        ((std::vector<std::shared_ptr<IPhysFunctor>>, functors, , Attr::triggerPostLoad, "Functors active in the dispatch mechanism [overridden].")));
+	void postLoad(const std::string&) override { invalidate(); }
+	const DispatchEntry& get(const Material& m1, const Material& m2) { return resolve2(m1.classInfo(), m2.classInfo()); }
+	// creates physics for I; throws if no functor accepts the pair of materials
+	void explicitAction(const std::shared_ptr<Material>& m1, const std::shared_ptr<Material>& m2, Interaction& I);
+
+protected:
+	std::vector<std::pair<Functor*, std::vector<std::string>>> functorTypes() const override;
+};
+
+class LawDispatcher : public Dispatcher, public DispatcherBase {
+public:
+	YADE_CLASS_BASE_DOC_ATTRS(LawDispatcher, Dispatcher, "Dispatcher calling :yref:`functors<LawFunctor>` based on received argument type(s).",
+	        ((std::vector<std::shared_ptr<LawFunctor>>, functors, , Attr::triggerPostLoad, "Functors active in the dispatch mechanism [overridden].")));
+	void postLoad(const std::string&) override { invalidate(); }
+	const DispatchEntry& get(const IGeom& g, const IPhys& p) { return resolve2(g.classInfo(), p.classInfo()); }
+
+protected:
+	std::vector<std::pair<Functor*, std::vector<std::string>>> functorTypes() const override;
+	bool                                                       symmetric() const override { return false; }
+};
+
+// human-readable name of a functor's argument types, for messages
+std::string functorTypesString(const std::vector<std::string>& t);
+
+}  // namespace yade
