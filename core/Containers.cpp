@@ -1,5 +1,7 @@
 #include "core/Containers.hpp"
 
+#include <omp.h>
+
 namespace yade {
 
 YADE_PLUGIN(BodyContainer)
@@ -124,12 +126,55 @@ void InteractionContainer::postLoad(const std::string&) {
 		link(i);
 }
 
+ForceContainer::ForceContainer() {
+	int n = omp_get_max_threads();
+	force.resize(n);
+	torque.resize(n);
+}
+void ForceContainer::resize(size_t n) {
+	if (n <= size_) return;
+	if (int(force.size()) < omp_get_max_threads()) {
+		force.resize(omp_get_max_threads(), std::vector<Vector3r>(size_, Vector3r::Zero()));
+		torque.resize(omp_get_max_threads(), std::vector<Vector3r>(size_, Vector3r::Zero()));
+	}
+	for (auto& f : force)
+		f.resize(n, Vector3r::Zero());
+	for (auto& t : torque)
+		t.resize(n, Vector3r::Zero());
+	size_ = n;
+}
 void ForceContainer::grow(Body::id_t id) {
 	if (id < 0) throw IndexError("Body id out of range.");
-	if (size_t(id) >= force.size()) {
-		force.resize(id + 1, Vector3r::Zero());
-		torque.resize(id + 1, Vector3r::Zero());
+	if (size_t(id) >= size_) {
+		if (omp_in_parallel()) throw std::logic_error("ForceContainer must be resized before a parallel region.");
+		resize(size_t(id) + 1);
 	}
+}
+void ForceContainer::addForce(Body::id_t id, const Vector3r& f) {
+	grow(id);
+	int t = omp_in_parallel() ? omp_get_thread_num() : 0;
+	force[t][id] += f;
+	if (t) synced = false;
+}
+void ForceContainer::addTorque(Body::id_t id, const Vector3r& tq) {
+	grow(id);
+	int t = omp_in_parallel() ? omp_get_thread_num() : 0;
+	torque[t][id] += tq;
+	if (t) synced = false;
+}
+void ForceContainer::sync() {
+	if (synced) return;
+	for (size_t t = 1; t < force.size(); t++) {
+		if (force[t].size() < size_) continue;
+		for (size_t i = 0; i < size_; i++) {
+			force[0][i] += force[t][i];
+			torque[0][i] += torque[t][i];
+			force[t][i]  = Vector3r::Zero();
+			torque[t][i] = Vector3r::Zero();
+		}
+	}
+	synced = true;
+	syncCount++;
 }
 void ForceContainer::setPermForce(Body::id_t id, const Vector3r& f) {
 	grow(id);
@@ -144,8 +189,11 @@ void ForceContainer::setPermTorque(Body::id_t id, const Vector3r& t) {
 	permUsed       = true;
 }
 void ForceContainer::reset(bool resetAll) {
-	std::fill(force.begin(), force.end(), Vector3r::Zero());
-	std::fill(torque.begin(), torque.end(), Vector3r::Zero());
+	for (auto& f : force)
+		std::fill(f.begin(), f.end(), Vector3r::Zero());
+	for (auto& t : torque)
+		std::fill(t.begin(), t.end(), Vector3r::Zero());
+	synced = true;
 	if (resetAll) {
 		permForce.clear();
 		permTorque.clear();

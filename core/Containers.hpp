@@ -53,32 +53,39 @@ private:
 };
 
 // Forces and torques acting on bodies during one step, plus permanent ones that persist.
+// Inside OpenMP parallel regions each thread accumulates into its own buffer (no locks); sync() sums them.
 class ForceContainer {
 public:
-	const Vector3r& getForce(Body::id_t id) const { return size_t(id) < force.size() ? force[id] : zero; }
-	const Vector3r& getTorque(Body::id_t id) const { return size_t(id) < torque.size() ? torque[id] : zero; }
+	ForceContainer();
+	// read access: call sync() first when threads have been adding (the engines and Python accessors do)
+	const Vector3r& getForce(Body::id_t id) const { return size_t(id) < size_ ? force[0][id] : zero; }
+	const Vector3r& getTorque(Body::id_t id) const { return size_t(id) < size_ ? torque[0][id] : zero; }
 	const Vector3r& getPermForce(Body::id_t id) const { return size_t(id) < permForce.size() ? permForce[id] : zero; }
 	const Vector3r& getPermTorque(Body::id_t id) const { return size_t(id) < permTorque.size() ? permTorque[id] : zero; }
 	// force plus the permanent force
 	Vector3r        totalForce(Body::id_t id) const { return getForce(id) + getPermForce(id); }
 	Vector3r        totalTorque(Body::id_t id) const { return getTorque(id) + getPermTorque(id); }
-	void            addForce(Body::id_t id, const Vector3r& f) { grow(id), force[id] += f; }
-	void            addTorque(Body::id_t id, const Vector3r& t) { grow(id), torque[id] += t; }
+	// thread-safe inside parallel regions when resize() was called before for the ids used
+	void            addForce(Body::id_t id, const Vector3r& f);
+	void            addTorque(Body::id_t id, const Vector3r& t);
 	void            setPermForce(Body::id_t id, const Vector3r& f);
 	void            setPermTorque(Body::id_t id, const Vector3r& t);
 	bool            permForceUsed() const { return permUsed; }
 	// zero the forces of this step; resetAll also the permanent ones
 	void            reset(bool resetAll = false);
-	void            resize(size_t n) { grow(Body::id_t(n) - 1); }
-	size_t          size() const { return force.size(); }
+	void            resize(size_t n);
+	void            sync();
+	size_t          size() const { return size_; }
 	long            syncCount = 0;
 	std::vector<Vector3r> permForce, permTorque;  // saved with the scene
 	bool            permUsed = false;
 
 private:
-	void                  grow(Body::id_t id);
-	std::vector<Vector3r> force, torque;
-	Vector3r              zero = Vector3r::Zero();
+	void                               grow(Body::id_t id);
+	std::vector<std::vector<Vector3r>> force, torque;  // [thread][body]; thread 0 holds the synced sum
+	size_t                             size_  = 0;
+	bool                               synced = true;
+	Vector3r                           zero   = Vector3r::Zero();
 };
 
 }  // namespace yade

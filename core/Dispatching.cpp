@@ -1,6 +1,8 @@
 #include "core/Dispatching.hpp"
 #include "core/Scene.hpp"
 
+#include <atomic>
+
 namespace yade {
 
 YADE_ABSTRACT(BoundFunctor)
@@ -12,6 +14,11 @@ YADE_PLUGIN(BoundDispatcher)
 YADE_PLUGIN(IGeomDispatcher)
 YADE_PLUGIN(IPhysDispatcher)
 YADE_PLUGIN(LawDispatcher)
+
+long DispatcherBase::newGeneration() {
+	static std::atomic<long> g { 0 };
+	return ++g;
+}
 
 std::string functorTypesString(const std::vector<std::string>& t) {
 	std::string r;

@@ -53,11 +53,13 @@ public:
 	// index of the root family classes (Shape, Material, IGeom, IPhys)
 	const DispatchEntry& resolve1(const ClassInfo& c);
 	const DispatchEntry& resolve2(const ClassInfo& c1, const ClassInfo& c2);
-	void                 invalidate() {
-                matrix.clear();
-                ++generation;
+	DispatcherBase() : generation(newGeneration()) { }
+	void invalidate() {
+		matrix.clear();
+		generation = newGeneration();
 	}
-	long generation = 0;
+	long        generation;  // unique among all dispatchers, changes whenever the functors change
+	static long newGeneration();
 
 protected:
 	virtual std::vector<std::pair<Functor*, std::vector<std::string>>> functorTypes() const = 0;

@@ -29,6 +29,12 @@ public:
 	        ((long, iterBorn, -1, 0, "Step number at which the interaction was added to simulation."))
 	        ((bool, isActive, true, 0, "If this flag is set to false, the interaction is ignored by the InteractionLoop.")));
 
+	// dispatch resolved once per interaction (InteractionLoop); valid while cacheGen matches the loop's generation
+	class Functor* geomF = nullptr;
+	class Functor* physF = nullptr;
+	class Functor* lawF  = nullptr;
+	long           cacheGen = 0;
+
 	Interaction() = default;
 	Interaction(Body::id_t a, Body::id_t b) : id1(a), id2(b) { }
 	bool isReal() const { return geom && phys; }
@@ -37,6 +43,7 @@ public:
 		geom.reset();
 		phys.reset();
 		iterMadeReal = -1;
+		lawF         = nullptr;  // the law depends on the geometry and physics classes
 	}
 };
 

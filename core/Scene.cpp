@@ -25,6 +25,30 @@ void EnergyTracker::add(const std::string& name, Real val, bool reset) {
 	}
 	energies[id] += val;
 }
+void EnergyTracker::addThreadSafe(const std::string& name, Real val, bool reset, int& idCache) {
+	int id = idCache;
+	if (id < 0 || size_t(id) >= names.size() || names[id] != name) {
+#pragma omp critical(yadeEnergyNames)
+		{
+			id = findId(name);
+			if (id < 0) {
+				names.push_back(name);
+				energies.push_back(0);
+				resetStep.push_back(reset ? 1 : 0);
+				id = int(names.size()) - 1;
+			}
+		}
+		idCache = id;
+	}
+#if defined(YADE_REAL_DOUBLE) || !(defined(YADE_REAL_LONG_DOUBLE) || defined(YADE_REAL_FLOAT128))
+#pragma omp atomic
+	energies[id] += val;
+#else
+#pragma omp critical(yadeEnergyAdd)
+	energies[id] += val;
+#endif
+}
+
 Real EnergyTracker::get(const std::string& name) const {
 	int id = findId(name);
 	if (id < 0) throw KeyError("Unknown energy name '" + name + "'.");
@@ -52,11 +76,16 @@ void Scene::moveToNextTimeStep() {
 		nextEngines.clear();
 		nextEnginesSet = false;
 	}
-	if (trackEnergy) energy->resetResettables();
 	auto runEngine = [this](const std::shared_ptr<Engine>& e) {
 		e->scene = this;
 		if (e->dead || !e->isActivated()) return;
-		e->action();
+		if (timingEnabled) {
+			auto t0 = std::chrono::steady_clock::now();
+			e->action();
+			e->execTime += std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+			e->execCount++;
+		} else
+			e->action();
 	};
 	if (!subStepping) {
 		subStep = 0;

@@ -15,13 +15,27 @@ public:
 	        ((std::vector<std::string>, names, , Attr::hidden, "Names of the energies, in order of first use."))
 	        ((std::vector<Real>, energies, , 0, "Energy values, in linear array"))
 	        ((std::vector<int>, resetStep, , Attr::hidden, "Whether an energy is reset every step (1) or accumulated (0).")));
-	// add to (or, with reset, set for this step) the energy `name`
+	EnergyTracker() { reserveSlots(); }
+	// room for the names, so that adding one from a parallel region never moves the values of others
+	void reserveSlots() {
+		names.reserve(64);
+		energies.reserve(64);
+		resetStep.reserve(64);
+	}
+	// add to the energy `name` (reset: it is zeroed at the start of every step, by ForceResetter)
 	void add(const std::string& name, Real val, bool reset = false);
+	// the same from inside OpenMP parallel regions; idCache (one per call site, initially -1) saves the name lookup
+	void addThreadSafe(const std::string& name, Real val, bool reset, int& idCache);
+	void addThreadSafe(const std::string& name, Real val, bool reset) {
+		int c = -1;
+		addThreadSafe(name, val, reset, c);
+	}
 	int  findId(const std::string& name) const;
 	Real get(const std::string& name) const;  // KeyError if unknown
 	Real total() const;
 	void clear();
 	void resetResettables();
+	void postLoad(const std::string&) override { reserveSlots(); }
 };
 
 class Scene : public Serializable {
@@ -51,6 +65,8 @@ public:
 	        ((std::vector<Vector3r>, permTorques, , Attr::hidden, "Permanent torques (saved copy of the force container's).")));
 
 	ForceContainer forces;
+	// O.timingEnabled: engines' execTime/execCount are measured (program-wide, as in the original)
+	static inline bool timingEnabled = false;
 	// engines assigned from inside a step take effect at the start of the next one
 	std::vector<std::shared_ptr<Engine>> nextEngines;
 	bool                                 nextEnginesSet = false;

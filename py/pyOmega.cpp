@@ -46,9 +46,11 @@ namespace {
 			return;  // labels live on engines and functors and what they contain
 		for (const AttrInfo* a : ci.allAttrs()) {
 			if (a->type == VariantIndex<SerPtr, AttrValue>::value) collectLabeled(std::get<SerPtr>(a->get(*p)), out, depth + 1);
-			else if (a->type == VariantIndex<SerPtrVec, AttrValue>::value)
-				for (auto& q : std::get<SerPtrVec>(a->get(*p)))
+			else if (a->type == VariantIndex<SerPtrVec, AttrValue>::value) {
+				AttrValue v = a->get(*p);  // keep the vector alive while iterating
+				for (auto& q : std::get<SerPtrVec>(v))
 					collectLabeled(q, out, depth + 1);
+			}
 		}
 	}
 	void updateLabels(const std::vector<std::shared_ptr<Engine>>& engines) {
@@ -194,8 +196,14 @@ namespace {
 			if (id < 0 || size_t(id) >= scene().bodies->size()) throw IndexError("Body id out of range.");
 			return Body::id_t(id);
 		}
-		Vector3r f(long id, bool) { return scene().forces.totalForce(checked(id)); }
-		Vector3r t(long id, bool) { return scene().forces.totalTorque(checked(id)); }
+		Vector3r f(long id, bool) {
+			scene().forces.sync();
+			return scene().forces.totalForce(checked(id));
+		}
+		Vector3r t(long id, bool) {
+			scene().forces.sync();
+			return scene().forces.totalTorque(checked(id));
+		}
 		void     addF(long id, const Vector3r& v, bool permanent) {
                         if (permanent) setPermF(id, scene().forces.getPermForce(checked(id)) + v);
                         else scene().forces.addForce(checked(id), v);
@@ -355,9 +363,8 @@ namespace {
 		bool       subStepping() { return scene().subStepping; }
 		void       setSubStepping(bool s) { scene().subStepping = s; }
 		int        numThreads() { return omp_get_max_threads(); }
-		bool       timingEnabled() { return timing; }
-		void       setTimingEnabled(bool t) { timing = t; }
-		static inline bool timing = false;
+		bool       timingEnabled() { return Scene::timingEnabled; }
+		void       setTimingEnabled(bool t) { Scene::timingEnabled = t; }
 		long       forceSyncCount() { return scene().forces.syncCount; }
 		void       setForceSyncCount(long c) { scene().forces.syncCount = c; }
 		bp::object filename() { return o().sceneFile.empty() ? bp::object() : bp::object(o().sceneFile); }
@@ -627,6 +634,7 @@ namespace {
 	}
 }  // namespace
 
+void exposePkg();
 void exposeOmega() {
 	using namespace boost::python;
 	registerTranslator<TypeError>();
@@ -652,6 +660,7 @@ void exposeOmega() {
 
 	exposeSerializables(scope());
 	addCoreMethods();
+	exposePkg();
 
 	class_<pyBodyContainer>("BodyContainer", "Access to the bodies of the simulation: ``O.bodies[id]``, ``len(O.bodies)``, iteration.", no_init)
 	        .def("__getitem__", &pyBodyContainer::get)

@@ -390,7 +390,15 @@ AttrValue attrFromPython(PyObject* o, const AttrInfo& a, const std::string& what
 		case VariantIndex<std::vector<Real>, AttrValue>::value: return AttrValue(seqOf<Real>(o, what, "float", &toReal));
 		case VariantIndex<std::vector<Vector3r>, AttrValue>::value: return AttrValue(seqOf<Vector3r>(o, what, "Vector3", &toVec3));
 		case VariantIndex<std::vector<std::string>, AttrValue>::value: return AttrValue(seqOf<std::string>(o, what, "str", &toStr));
-		case VariantIndex<SerPtr, AttrValue>::value: return AttrValue(fromPython(o, a.ptrBase, what));
+		case VariantIndex<SerPtr, AttrValue>::value:
+			// a number where a MatchMaker is expected is a constant MatchMaker (documented converter)
+			if (a.ptrBase && a.ptrBase->name == "MatchMaker" && (PyFloat_Check(o) || PyLong_Check(o)) && !PyBool_Check(o)) {
+				SerPtr mm = ClassRegistry::create("MatchMaker");
+				mm->setAttr("algo", AttrValue(std::string("val")));
+				mm->setAttr("val", AttrValue(toReal(o, what)));
+				return AttrValue(mm);
+			}
+			return AttrValue(fromPython(o, a.ptrBase, what));
 		case VariantIndex<SerPtrVec, AttrValue>::value: {
 			if (!PySequence_Check(o) || PyUnicode_Check(o) || isSer(o))
 				throw TypeError(what + ": expected a sequence of " + a.ptrBase->name + ", got " + typeNameOf(o) + ".");

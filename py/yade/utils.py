@@ -8,8 +8,13 @@ from yade.wrapper import Aabb, Body, Box, ElastMat, Facet, FrictMat, Material, S
 
 from yade import O as _O
 
+from yade._utils import (PWaveTimeStep, calm, createInteraction, getSpheresMass, getSpheresVolume, kineticEnergy, momentum,
+                         scalarOnColorScale, unbalancedForce)
+
 __all__ = ['sphere', 'facet', 'wall', 'box', 'defaultMaterial', 'randomColor', 'PWaveTimeStep', 'SpherePWaveTimeStep',
-           'NormalRestitution2DampingRate', 'typedEngine', 'aabbExtrema', 'inscribedCircleCenter']
+           'NormalRestitution2DampingRate', 'typedEngine', 'aabbExtrema', 'aabbDim', 'aabbWalls', 'inscribedCircleCenter',
+           'unbalancedForce', 'kineticEnergy', 'avgNumInteractions', 'createInteraction', 'getSpheresVolume', 'getSpheresMass',
+           'momentum', 'calm', 'scalarOnColorScale', 'facetBox', 'runningInBatch', 'waitIfBatch']
 
 
 def defaultMaterial():
@@ -169,20 +174,6 @@ def SpherePWaveTimeStep(radius, density, young):
     return radius / math.sqrt(young / density)
 
 
-def PWaveTimeStep():
-    """Get timestep accoring to the velocity of P-Wave propagation; computed from sphere radii, rigidities and masses."""
-    dt = float('inf')
-    for b in _O.bodies:
-        if not isinstance(b.shape, Sphere) or not isinstance(b.mat, ElastMat):
-            continue
-        r = b.shape.radius
-        density = b.state.mass / ((4. / 3.) * math.pi * r ** 3)
-        if density <= 0 or b.mat.young <= 0:
-            continue
-        dt = min(dt, r / math.sqrt(b.mat.young / density))
-    return dt
-
-
 def NormalRestitution2DampingRate(en):
     r"""Compute the normal damping rate as a function of the normal coefficient of restitution :math:`e_n`:
     :math:`-\frac{\log e_n}{\sqrt{e_n^2 + \pi^2}}`."""
@@ -220,3 +211,93 @@ def aabbExtrema(cutoff=0.0, centers=False):
             hi[i] = max(hi[i], b.state.pos[i] + r)
     dim = hi - lo
     return [lo + cutoff * dim, hi - cutoff * dim]
+
+
+def aabbDim(cutoff=0., centers=False):
+    """Return dimensions of the axis-aligned box containing all spheres (see :func:`aabbExtrema`)."""
+    a = aabbExtrema(cutoff, centers)
+    return a[1] - a[0]
+
+
+def aabbWalls(extrema=None, thickness=0, oversizeFactor=1.5, **kw):
+    """Return 6 boxes that will wrap existing packing as walls from all sides; extrema are extremal points of the
+    Aabb of the packing (will be calculated if not specified); thickness is wall thickness (will be 1/10 of the X-dimension
+    if not specified); walls will be enlarged in their plane by oversizeFactor. The boxes come in the order minX, maxX,
+    minY, maxY, minZ, maxZ. `**kw` go to :func:`box`."""
+    walls = []
+    if not extrema:
+        extrema = aabbExtrema()
+    mn, mx = Vector3(extrema[0]), Vector3(extrema[1])
+    if not thickness:
+        thickness = (mx[0] - mn[0]) / 10.
+    center = (mn + mx) * .5
+    ext = (mx - mn) * .5 * oversizeFactor
+    for axis in range(3):
+        for i, sgn in enumerate((-1, 1)):
+            c = Vector3(center)
+            c[axis] = (mn if sgn < 0 else mx)[axis] + sgn * thickness * .5
+            e = Vector3(ext)
+            e[axis] = thickness * .5
+            walls.append(box(c, e, **kw))
+    return walls
+
+
+def avgNumInteractions(cutoff=0., skipFree=False, considerClumps=False):
+    r"""Return average numer of interactions per particle, also known as *coordination number* $Z$. This number is
+    defined as $Z=2C/N$, where $C$ is number of contacts and $N$ is number of particles. With *skipFree*, particles not
+    contributing to stable state of the packing are skipped, following equation (8) given in [Thornton2000]_:
+    $Z_m=\frac{2C-N_1}{N-N_0-N_1}$
+
+    :param cutoff: cut some relative part of the sample's bounding box away.
+    :param skipFree: see above.
+    :param considerClumps: also consider clumps if True (clumps are counted as one particle).
+    """
+    if cutoff == 0 and not skipFree and not considerClumps:
+        n = len([b for b in _O.bodies])
+        return 2 * _O.interactions.countReal() * 1. / n if n else 0.
+    lo, hi = aabbExtrema(cutoff)
+
+    def inside(p):
+        return all(lo[i] <= p[i] <= hi[i] for i in range(3))
+    nums = {}
+    for b in _O.bodies:
+        if not b.dynamic or (not considerClumps and b.isClump) or (considerClumps and b.isClumpMember):
+            continue
+        if not inside(b.state.pos):
+            continue
+        nums[b.id] = 0
+    key = (lambda i: _O.bodies[i].clumpId if considerClumps and _O.bodies[i].isClumpMember else i)
+    C = 0
+    for i in _O.interactions:
+        a, b = key(i.id1), key(i.id2)
+        if a in nums:
+            nums[a] += 1
+        if b in nums:
+            nums[b] += 1
+        if a in nums or b in nums:
+            C += 1
+    N = len(nums)
+    if not skipFree:
+        return 2. * C / N if N else 0.
+    N0 = len([k for k, v in nums.items() if v == 0])
+    N1 = len([k for k, v in nums.items() if v == 1])
+    return (2. * C - N1) / (N - N0 - N1) if N - N0 - N1 else 0.
+
+
+def facetBox(*args, **kw):
+    """Same as :func:`yade.geom.facetBox` (the name the tutorial prose uses)."""
+    from yade import geom
+    return geom.facetBox(*args, **kw)
+
+
+def runningInBatch():
+    """Tell whether we are running inside the batch or separately."""
+    import os
+    return 'PARAM_TABLE' in os.environ
+
+
+def waitIfBatch():
+    """Block the simulation if running inside a batch. Typically used at the end of script so that it does not finish
+    prematurely in batch mode (the execution would be ended in such a case)."""
+    if runningInBatch():
+        _O.wait()

@@ -1,0 +1,178 @@
+#include "pkg/common/Collider.hpp"
+#include "pkg/common/Shapes.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace yade {
+
+YADE_ABSTRACT(Collider)
+YADE_PLUGIN(InsertionSortCollider)
+
+bool Collider::mayCollide(const Body& b1, const Body& b2) const {
+	if (!(b1.groupMask & b2.groupMask)) return false;
+	if (b1.isClumpMember() && b2.isClumpMember() && b1.clumpId == b2.clumpId) return false;
+	if (avoidSelfInteractionMask && b1.groupMask == b2.groupMask && (b1.groupMask & avoidSelfInteractionMask)) return false;
+	return true;
+}
+
+bool InsertionSortCollider::isActivated() {
+	if (doSort || lastBodyCount != scene->bodies->size()) return true;
+	for (auto& b : *scene->bodies) {
+		if (!b || !b->shape) continue;
+		if (!b->isBounded()) {
+			if (b->bound) return true;
+			continue;
+		}
+		if (!b->bound) return true;
+		const Real s = b->bound->sweepLength;
+		// NaN (never bounded) compares false and triggers a run as well
+		if (!((b->state->pos - b->bound->refPos).squaredNorm() <= s * s)) return true;
+	}
+	return false;
+}
+
+void InsertionSortCollider::action() {
+	Scene& sc = *scene;
+	doSort    = false;
+	if (lastBodyCount == size_t(-1)) numReinit++;
+	// the Verlet distance: negative means relative to the smallest sphere radius
+	if (verletDist < 0) {
+		Real minR = std::numeric_limits<Real>::infinity();
+		for (auto& b : *sc.bodies)
+			if (b && b->shape)
+				if (auto* s = dynamic_cast<const Sphere*>(b->shape.get())) minR = std::min(minR, s->radius);
+		effectiveVerletDist = std::isfinite(static_cast<double>(minR)) ? -verletDist * minR : Real(0);
+	} else
+		effectiveVerletDist = verletDist;
+	boundDispatcher->scene     = scene;
+	boundDispatcher->sweepDist = effectiveVerletDist;
+	for (auto& f : boundDispatcher->functors)
+		f->scene = scene;
+	for (auto& b : *sc.bodies)
+		if (b) boundDispatcher->processBody(*b, effectiveVerletDist);
+
+	detectPairs();
+	auto&      ic   = *sc.interactions;
+	const long iter = sc.iter;
+	auto&      bs   = *sc.bodies;
+	for (auto& p : pairs) {
+		const Body& b1 = *bs[p.first];
+		const Body& b2 = *bs[p.second];
+		if (!mayCollide(b1, b2)) continue;
+		const auto& I = ic.find(p.first, p.second);
+		if (I) {
+			I->iterLastSeen = iter;
+			continue;
+		}
+		auto n          = std::make_shared<Interaction>(p.first, p.second);
+		n->iterLastSeen = iter;
+		n->iterBorn     = iter;
+		ic.insert(n);
+	}
+	// potential interactions whose bounds do not overlap any more are gone
+	std::vector<std::pair<Body::id_t, Body::id_t>> dead;
+	for (auto& I : ic)
+		if (!I->isReal() && I->iterLastSeen < iter) dead.emplace_back(I->id1, I->id2);
+	for (auto& d : dead)
+		ic.erase(d.first, d.second);
+	lastBodyCount = bs.size();
+	lastRunIter   = iter;
+	numAction++;
+}
+
+void InsertionSortCollider::detectPairs() {
+	pairs.clear();
+	auto&            bs = scene->bodies->body;
+	std::vector<int> small, big;
+	std::vector<Real> ext;
+	for (size_t i = 0; i < bs.size(); i++) {
+		const auto& b = bs[i];
+		if (!b || !b->bound || !b->isBounded()) continue;
+		const Vector3r d = b->bound->max - b->bound->min;
+		if (!d.allFinite()) {
+			big.push_back(int(i));
+			continue;
+		}
+		small.push_back(int(i));
+		ext.push_back(d.maxCoeff());
+	}
+	// bodies much larger than the typical one (facets of a box, walls) are checked against all others
+	if (!ext.empty()) {
+		std::vector<Real> sorted(ext);
+		std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+		const Real       limit = 4 * sorted[sorted.size() / 2];
+		std::vector<int> keep;
+		std::vector<Real> keepExt;
+		for (size_t k = 0; k < small.size(); k++) {
+			if (ext[k] > limit) big.push_back(small[k]);
+			else keep.push_back(small[k]), keepExt.push_back(ext[k]);
+		}
+		small.swap(keep);
+		ext.swap(keepExt);
+	}
+	auto overlap = [&](int i, int j) {
+		const Bound &a = *bs[i]->bound, &b = *bs[j]->bound;
+		return a.min[0] <= b.max[0] && b.min[0] <= a.max[0] && a.min[1] <= b.max[1] && b.min[1] <= a.max[1] && a.min[2] <= b.max[2] &&
+		       b.min[2] <= a.max[2];
+	};
+	if (!small.empty()) {
+		Real     h  = *std::max_element(ext.begin(), ext.end());
+		Vector3r lo = Vector3r::Constant(std::numeric_limits<Real>::infinity()), hi = -lo;
+		for (int i : small) {
+			lo = lo.cwiseMin(bs[i]->bound->min);
+			hi = hi.cwiseMax(bs[i]->bound->min);
+		}
+		if (!(h > 0)) h = std::max(Real(1e-12), (hi - lo).maxCoeff());
+		// keep the grid no larger than a few cells per body (sparse scenes get coarser cells)
+		Vector3i dims;
+		for (int pass = 0; pass < 60; pass++) {
+			for (int a = 0; a < 3; a++)
+				dims[a] = int(std::floor(static_cast<double>((hi[a] - lo[a]) / h))) + 1;
+			double cells = double(dims[0]) * dims[1] * dims[2];
+			if (cells <= 4.0 * small.size() + 64) break;
+			h *= Real(std::max(1.26, std::cbrt(cells / (4.0 * small.size() + 64))));
+		}
+		const size_t nCells = size_t(dims[0]) * dims[1] * dims[2];
+		auto         cellOf = [&](const Vector3r& p, int a) { return std::min(dims[a] - 1, std::max(0, int(std::floor(static_cast<double>((p[a] - lo[a]) / h))))); };
+		cellStart.assign(nCells + 1, 0);
+		bodyCell.resize(small.size());
+		for (size_t k = 0; k < small.size(); k++) {
+			const Vector3r& m = bs[small[k]]->bound->min;
+			size_t          c = (size_t(cellOf(m, 2)) * dims[1] + cellOf(m, 1)) * dims[0] + cellOf(m, 0);
+			bodyCell[k]       = int(c);
+			cellStart[c + 1]++;
+		}
+		for (size_t c = 0; c < nCells; c++)
+			cellStart[c + 1] += cellStart[c];
+		cellBodies.resize(small.size());
+		{
+			std::vector<int> fill(cellStart.begin(), cellStart.end() - 1);
+			for (size_t k = 0; k < small.size(); k++)
+				cellBodies[fill[bodyCell[k]]++] = small[k];
+		}
+		for (size_t k = 0; k < small.size(); k++) {
+			const int i  = small[k];
+			const int c  = bodyCell[k];
+			const int cx = c % dims[0], cy = (c / dims[0]) % dims[1], cz = c / (dims[0] * dims[1]);
+			for (int z = std::max(0, cz - 1); z <= std::min(dims[2] - 1, cz + 1); z++)
+				for (int y = std::max(0, cy - 1); y <= std::min(dims[1] - 1, cy + 1); y++)
+					for (int x = std::max(0, cx - 1); x <= std::min(dims[0] - 1, cx + 1); x++) {
+						const size_t cc = (size_t(z) * dims[1] + y) * dims[0] + x;
+						for (int q = cellStart[cc]; q < cellStart[cc + 1]; q++) {
+							const int j = cellBodies[q];
+							if (j > i && overlap(i, j)) pairs.emplace_back(i, j);
+						}
+					}
+		}
+	}
+	for (size_t a = 0; a < big.size(); a++) {
+		const int i = big[a];
+		for (int j : small)
+			if (overlap(i, j)) pairs.emplace_back(std::min(i, j), std::max(i, j));
+		for (size_t b = a + 1; b < big.size(); b++)
+			if (overlap(i, big[b])) pairs.emplace_back(std::min(i, big[b]), std::max(i, big[b]));
+	}
+}
+
+}  // namespace yade

@@ -1,0 +1,50 @@
+// Collision detection: finds pairs of bodies whose bounds overlap and makes potential interactions of them.
+#pragma once
+
+#include "core/Dispatching.hpp"
+#include "core/Scene.hpp"
+
+namespace yade {
+
+class Collider : public GlobalEngine {
+public:
+	YADE_CLASS_BASE_DOC_ATTRS(Collider, GlobalEngine, "Abstract class for finding spatial collisions between bodies. \n\n.. admonition:: Special constructor\n\n\tDerived colliders (unless they override ``pyHandleCustomCtorArgs``) can be given list of :yref:`BoundFunctors <BoundFunctor>` which is used to initialize the internal :yref:`boundDispatcher <Collider.boundDispatcher>` instance.",
+	        ((std::shared_ptr<BoundDispatcher>, boundDispatcher, (std::make_shared<BoundDispatcher>()), Attr::readonly, ":yref:`BoundDispatcher` object that is used for creating :yref:`bounds <Body.bound>` on collider's request as necessary."))
+	        ((int, avoidSelfInteractionMask, 0, 0, "This mask is used to avoid the interactions inside a group of particles. To do so, the particles must have the exact same mask and that mask should have one bit in common with this :yref:`avoidSelfInteractionMask<Collider.avoidSelfInteractionMask>` as for their binary representations.")));
+	// whether two bodies may interact at all (masks, clumps)
+	bool mayCollide(const Body& b1, const Body& b2) const;
+};
+
+// Sweep-and-prune interface of the original; the pairs are found with a uniform grid over the bounds (see
+// doc/decisions.md): the set of potential interactions is the same, every pair of overlapping bounds.
+class InsertionSortCollider : public Collider {
+public:
+	YADE_CLASS_BASE_DOC_ATTRS(InsertionSortCollider, Collider, "Collider with O(n log(n)) complexity, using :yref:`Aabb` for bounds.\n\nAt the initial step, Bodies' bounds (along sortAxis) are first std::sort'ed along this (sortAxis) axis, then collided. The initial sort has :math:`O(n^2)` complexity, see `Colliders' performance <https://yade-dem.org/index.php/Colliders_performace>`_ for some information (There are scripts in examples/collider-perf for measurements).\n\nInsertion sort is used for sorting the bound list that is already pre-sorted from last iteration, where each inversion calls checkOverlap which then handles either overlap (by creating interaction if necessary) or its absence (by deleting interaction if it is only potential).\n\nBodies without bounding volume (such as clumps) are handled gracefully and never collide. Deleted bodies are handled gracefully as well.\n\n**Stride** can be used to avoid running collider at every step by enlarging the particle's bounds, tracking their displacements and only re-run if they might have gone out of that bounds (see `Verlet list <http://en.wikipedia.org/wiki/Verlet_list>`_ for brief description and background) .",
+	        ((int, sortAxis, 0, 0, "Axis for the initial contact detection."))
+	        ((bool, sortThenCollide, false, 0, "Separate sorting and colliding phase; it is MUCH slower, but all interactions are processed at every step; this effectively makes the collider non-persistent, not remembering last state. (The default behavior relies on the fact that inversions during insertion sort are overlaps of bounding boxes that just started/ceased to exist, and only processes those; this makes the collider much more efficient.)"))
+	        ((int, targetInterv, 100, 0, "(experimental) Target number of iterations between bound update, used to define a smaller sweep distance for slower grains if >0, else always use 1*verletDist. Useful in simulations with strong velocity contrasts between slow bodies and fast bodies."))
+	        ((Real, updatingDispFactor, -1, 0, "(experimental) Displacement factor used to trigger bound update: the bound is updated only if updatingDispFactor*disp>sweepDist when >0, else all bounds are updated."))
+	        ((Real, verletDist, -.5, 0, "Length by which to enlarge particle bounds, to avoid running collider at every step. Stride disabled if zero. Negative value will trigger automatic computation, so that the real value will be \\|verletDist\\| × minimum spherical particle radius; if there are no spherical particles, it will be disabled. The actual length added to one bound can be only a fraction of verletDist when :yref:`InsertionSortCollider::targetInterv` is > 0."))
+	        ((Real, minSweepDistFactor, 0.1, 0, "Minimal distance by which enlarge all bounding boxes; superseeds computed value of verletDist when lower that (minSweepDistFactor x verletDist)."))
+	        ((Real, fastestBodyMaxDist, 0, Attr::noSave, "Normalized maximum displacement of the fastest body since last run; if >= 1, we could get out of bboxes and will trigger full run. |yupdate|"))
+	        ((int, numReinit, 0, Attr::readonly | Attr::noSave, "Cummulative number of bound array re-initialization."))
+	        ((int, numAction, 0, Attr::readonly | Attr::noSave, "Cummulative number of collision detection."))
+	        ((bool, doSort, false, 0, "Do forced resorting of interactions."))
+	        ((bool, keepListsShort, false, 0, "if true remove bounds of non-existent or unbounded bodies from the lists |yupdate|; turned true automatically in MPI mode and if bodies are erased with :yref:`BodyContainer.enableRedirection`=True."))
+	        ((bool, smartInsertErase, false, 0, "Use an algorithm optimized for heavy insert/delete (avoid initializing everything from scratch)."))
+	        ((bool, allowBiggerThanPeriod, false, 0, "If true, tests on bodies sizes will be disabled, and the simulation will run normaly even if bodies larger than period are found. It can be useful when the periodic problem include e.g. a floor modelized with wall/box/facet.\nBe sure you know what you are doing if you touch this flag. The result is undefined if one large body moves out of the (0,0,0) period."))
+	        ((Real, overlapTolerance, 1e-7, 0, "Tolerance on determining overlap. In rare cases different parts of the code can inconsistently lead to different results in terms of overlap, with false negative by spheres.containsPoint(...) resulting in infinite loop and/or floating point exceptions.")));
+	bool isActivated() override;
+	void action() override;
+	// the Verlet distance actually used (after the automatic computation)
+	Real effectiveVerletDist = -1;
+
+private:
+	size_t lastBodyCount = size_t(-1);
+	long   lastRunIter   = -1;
+	void   detectPairs();
+	std::vector<std::pair<int, int>> pairs;          // found overlapping pairs (scratch)
+	std::vector<int>                 cellStart, cellBodies, bodyCell;  // grid scratch
+};
+
+}  // namespace yade

@@ -1,0 +1,151 @@
+#include "pkg/dem/NewtonIntegrator.hpp"
+
+#include <omp.h>
+
+namespace yade {
+
+YADE_PLUGIN(NewtonIntegrator)
+
+namespace {
+	// Cundall's damping (2.9) applied to an acceleration: a_w *= 1 - λ sgn(a_w (v_w + a_w Δt/2))
+	inline void cundallDamp(Real dt, Real damping, const Vector3r& vel, Vector3r& accel) {
+		for (int i = 0; i < 3; i++)
+			accel[i] *= 1 - damping * math::sign(accel[i] * (vel[i] + Real(0.5) * dt * accel[i]));
+	}
+	inline Vector3r blockedZero(Vector3r v, unsigned blocked, int shift) {
+		for (int i = 0; i < 3; i++)
+			if (blocked & (1u << (i + shift))) v[i] = 0;
+		return v;
+	}
+	// one Fincham/Allen step for aspherical rotation (§2.1.5); updates angMom, angVel and ori
+	void asphericalRotate(State& s, const Vector3r& M, Real dt) {
+		Matrix3r A = s.ori.conjugate().toRotationMatrix();  // global -> local
+		Vector3r lHalf = s.angMom + Real(0.5) * dt * M;      // L° (on-step estimate)
+		s.angMom += dt * M;                                   // L⊕
+		Vector3r lLoc  = A * lHalf, lLocNext = A * s.angMom;
+		Vector3r wLoc  = lLoc.cwiseQuotient(s.inertia);
+		Vector3r wNext = lLocNext.cwiseQuotient(s.inertia);
+		auto     dq    = [](const Quaternionr& q, const Vector3r& w) {
+                        // q̇ = ½ Q(q)·(0, w)
+                        Quaternionr d;
+                        d.w() = Real(0.5) * (-q.x() * w[0] - q.y() * w[1] - q.z() * w[2]);
+                        d.x() = Real(0.5) * (q.w() * w[0] - q.z() * w[1] + q.y() * w[2]);
+                        d.y() = Real(0.5) * (q.z() * w[0] + q.w() * w[1] - q.x() * w[2]);
+                        d.z() = Real(0.5) * (-q.y() * w[0] + q.x() * w[1] + q.w() * w[2]);
+                        return d;
+		};
+		Quaternionr q0 = s.ori, d0 = dq(q0, wLoc);
+		Quaternionr qHalf(q0.w() + d0.w() * dt / 2, q0.x() + d0.x() * dt / 2, q0.y() + d0.y() * dt / 2, q0.z() + d0.z() * dt / 2);
+		Quaternionr d1 = dq(qHalf, wNext);
+		s.ori          = Quaternionr(q0.w() + d1.w() * dt, q0.x() + d1.x() * dt, q0.y() + d1.y() * dt, q0.z() + d1.z() * dt);
+		s.ori.normalize();
+		s.angVel = s.ori.toRotationMatrix() * wNext;
+	}
+}
+
+void NewtonIntegrator::action() {
+	Scene&     sc      = *scene;
+	const Real dt      = sc.dt;
+	const bool energy  = sc.trackEnergy;
+	auto&      bodies  = sc.bodies->body;
+	const long nb      = long(bodies.size());
+	sc.forces.resize(bodies.size());
+	sc.forces.sync();
+	const bool usePerm = sc.forces.permForceUsed();
+	Real       maxV2 = 0, eKin = 0, eKinT = 0, eKinR = 0, eDamp = 0, eGrav = 0;
+
+	auto integrate = [&](long i, Real& mv2, Real& kin, Real& kinT, Real& kinR, Real& damp, Real& grav) {
+		const auto& bp = bodies[i];
+		if (!bp || bp->isClumpMember()) return;
+		Body&    b = *bp;
+		State&   s = *b.state;
+		Vector3r f = sc.forces.getForce(b.id), m = sc.forces.getTorque(b.id);
+		if (usePerm) f += sc.forces.getPermForce(b.id), m += sc.forces.getPermTorque(b.id);
+		if (energy) {
+			// energies at the start of the step, with the mid-step velocities of the previous step
+			Real et = Real(0.5) * s.mass * s.vel.squaredNorm();
+			Real er;
+			if (b.isAspherical()) {
+				Vector3r wl = s.ori.conjugate() * s.angVel;
+				er          = Real(0.5) * wl.dot(s.inertia.cwiseProduct(wl));
+			} else
+				er = Real(0.5) * s.angVel.dot(s.inertia.cwiseProduct(s.angVel));
+			if (kinSplit) kinT += et, kinR += er;
+			else kin += et + er;
+			if (gravity != Vector3r::Zero() && s.blockedDOFs != State::DOF_ALL) grav += -gravity.dot(s.vel) * s.mass * dt;
+		}
+		if (s.blockedDOFs != State::DOF_ALL && s.mass > 0) {
+			// translation
+			Vector3r linAccel = f / s.mass;
+			if (dampGravity) linAccel += gravity;
+			if (damping != 0 && s.isDamped) {
+				Vector3r undamped = linAccel;
+				cundallDamp(dt, damping, s.vel, linAccel);
+				if (energy) damp += ((undamped - linAccel) * s.mass).cwiseProduct(s.vel).cwiseAbs().sum() * dt;
+			}
+			if (!dampGravity) linAccel += gravity;
+			s.vel += dt * blockedZero(linAccel, s.blockedDOFs, 0);
+			// rotation
+			if (!b.isAspherical() || !exactAsphericalRot) {
+				Vector3r angAccel = m.cwiseQuotient(s.inertia);
+				for (int k = 0; k < 3; k++)
+					if (!(s.inertia[k] > 0)) angAccel[k] = 0;
+				if (damping != 0 && s.isDamped) {
+					Vector3r undamped = angAccel;
+					cundallDamp(dt, damping, s.angVel, angAccel);
+					if (energy) damp += ((undamped - angAccel).cwiseProduct(s.inertia)).cwiseProduct(s.angVel).cwiseAbs().sum() * dt;
+				}
+				s.angVel += dt * blockedZero(angAccel, s.blockedDOFs, 3);
+			}
+		}
+		const bool move = mask <= 0 || (b.groupMask & mask);
+		if (!move) return;
+		// positions and orientations
+		s.pos += s.vel * dt;
+		if (b.isAspherical() && exactAsphericalRot && s.blockedDOFs != State::DOF_ALL && s.inertia.minCoeff() > 0) {
+			Vector3r M = m;
+			if (damping != 0 && s.isDamped)  // first-order form: the angular acceleration is not known in global axes
+				for (int k = 0; k < 3; k++)
+					M[k] *= 1 - damping * math::sign(M[k] * s.angVel[k]);
+			asphericalRotate(s, blockedZero(M, s.blockedDOFs, 3), dt);
+		} else {
+			Real w2 = s.angVel.squaredNorm();
+			if (w2 != 0) {
+				Real w = std::sqrt(w2);
+				s.ori  = Quaternionr(AngleAxisr(w * dt, s.angVel / w)) * s.ori;
+				s.ori.normalize();
+			}
+		}
+		mv2 = std::max(mv2, s.vel.squaredNorm());
+	};
+
+	const int nThreads = ompThreads > 0 ? ompThreads : omp_get_max_threads();
+	if (nThreads > 1 && nb > 2000) {
+#pragma omp parallel num_threads(nThreads)
+		{
+			Real mv2 = 0, kin = 0, kinT = 0, kinR = 0, damp = 0, grav = 0;
+#pragma omp for schedule(static)
+			for (long i = 0; i < nb; i++)
+				integrate(i, mv2, kin, kinT, kinR, damp, grav);
+#pragma omp critical(yadeNewtonReduce)
+			{
+				maxV2 = std::max(maxV2, mv2);
+				eKin += kin, eKinT += kinT, eKinR += kinR, eDamp += damp, eGrav += grav;
+			}
+		}
+	} else
+		for (long i = 0; i < nb; i++)
+			integrate(i, maxV2, eKin, eKinT, eKinR, eDamp, eGrav);
+	maxVelocitySq = maxV2;
+	if (energy) {
+		if (kinSplit) {
+			sc.energy->addThreadSafe("kinTrans", eKinT, true, kinTransIx);
+			sc.energy->addThreadSafe("kinRot", eKinR, true, kinRotIx);
+		} else
+			sc.energy->addThreadSafe("kinetic", eKin, true, kinIx);
+		if (damping != 0) sc.energy->addThreadSafe("nonviscDamp", eDamp, false, dampIx);
+		if (gravity != Vector3r::Zero()) sc.energy->addThreadSafe("gravWork", eGrav, false, gravIx);
+	}
+}
+
+}  // namespace yade

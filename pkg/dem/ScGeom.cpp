@@ -1,0 +1,174 @@
+#include "pkg/dem/ScGeom.hpp"
+#include "core/Scene.hpp"
+#include "pkg/common/Shapes.hpp"
+
+namespace yade {
+
+YADE_ABSTRACT(GenericSpheresContact)
+YADE_PLUGIN(ScGeom)
+YADE_PLUGIN(Ig2_Sphere_Sphere_ScGeom)
+YADE_PLUGIN(Ig2_Facet_Sphere_ScGeom)
+YADE_PLUGIN(Ig2_Wall_Sphere_ScGeom)
+YADE_PLUGIN(Ig2_Box_Sphere_ScGeom)
+
+Vector3r ScGeom::getIncidentVel(const State& st1, const State& st2, const Vector3r& shift2, bool avoidGranularRatcheting) const {
+	(void)shift2;  // (periodic cells will add the shift velocity here)
+	if (avoidGranularRatcheting) {
+		// McNamara: v12 = (r1+r2)/l (v2-v1) - (r2 ω2 + r1 ω1) × n, with l the branch length (ScGeom reference)
+		Real alpha = (refR1 + refR2) / (refR1 + refR2 - penetrationDepth);
+		return alpha * (st2.vel - st1.vel) - (refR2 * st2.angVel + refR1 * st1.angVel).cross(normal);
+	}
+	// velocities of both bodies at the contact point (§2.1.3)
+	Vector3r c1x = contactPoint - st1.pos, c2x = contactPoint - (st2.pos + shift2);
+	return (st2.vel + st2.angVel.cross(c2x)) - (st1.vel + st1.angVel.cross(c1x));
+}
+
+void ScGeom::precompute(const State& st1, const State& st2, const Scene& scene, const Vector3r& currentNormal, bool isNew, const Vector3r& shift2,
+                        bool avoidGranularRatcheting) {
+	if (!isNew) {
+		orthonormal_axis = normal.cross(currentNormal);
+		Real angle       = scene.dt * Real(0.5) * currentNormal.dot(st1.angVel + st2.angVel);
+		twist_axis       = angle * currentNormal;
+	} else {
+		twist_axis = orthonormal_axis = Vector3r::Zero();
+	}
+	normal            = currentNormal;
+	Vector3r relVel   = getIncidentVel(st1, st2, shift2, avoidGranularRatcheting);
+	relVel            = relVel - normal.dot(relVel) * normal;
+	shearInc          = relVel * scene.dt;
+}
+
+static ScGeom& scGeomOf(Interaction& I, bool& isNew) {
+	isNew = !I.geom;
+	if (isNew) I.geom = std::make_shared<ScGeom>();
+	return static_cast<ScGeom&>(*I.geom);
+}
+
+bool Ig2_Sphere_Sphere_ScGeom::go(const Shape& sh1, const Shape& sh2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) {
+	const Real r1 = static_cast<const Sphere&>(sh1).radius, r2 = static_cast<const Sphere&>(sh2).radius;
+	Vector3r   n  = (st2.pos + shift2) - st1.pos;
+	Real       d2 = n.squaredNorm();
+	if (!force && !I.isReal() && d2 > math::pow2(interactionDetectionFactor * (r1 + r2))) return false;
+	Real dist = std::sqrt(d2);
+	n /= dist;
+	bool    isNew;
+	ScGeom& g          = scGeomOf(I, isNew);
+	g.penetrationDepth = r1 + r2 - dist;
+	g.contactPoint     = st1.pos + (r1 - Real(0.5) * g.penetrationDepth) * n;
+	g.refR1            = r1;
+	g.refR2            = r2;
+	g.precompute(st1, st2, *scene, n, isNew, shift2, avoidGranularRatcheting);
+	return true;
+}
+
+namespace {
+	// closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5)
+	Vector3r closestOnTriangle(const Vector3r& p, const Vector3r& a, const Vector3r& b, const Vector3r& c) {
+		Vector3r ab = b - a, ac = c - a, ap = p - a;
+		Real     d1 = ab.dot(ap), d2 = ac.dot(ap);
+		if (d1 <= 0 && d2 <= 0) return a;
+		Vector3r bp = p - b;
+		Real     d3 = ab.dot(bp), d4 = ac.dot(bp);
+		if (d3 >= 0 && d4 <= d3) return b;
+		Real vc = d1 * d4 - d3 * d2;
+		if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
+		Vector3r cp = p - c;
+		Real     d5 = ab.dot(cp), d6 = ac.dot(cp);
+		if (d6 >= 0 && d5 <= d6) return c;
+		Real vb = d5 * d2 - d1 * d6;
+		if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
+		Real va = d3 * d6 - d5 * d4;
+		if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+		Real denom = 1 / (va + vb + vc);
+		return a + ab * (vb * denom) + ac * (vc * denom);
+	}
+}
+
+bool Ig2_Facet_Sphere_ScGeom::go(const Shape& sh1, const Shape& sh2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) {
+	const Facet& f = static_cast<const Facet&>(sh1);
+	const Real   r = static_cast<const Sphere&>(sh2).radius;
+	// sphere centre in the facet's local coordinates
+	Vector3r cl = st1.ori.conjugate() * (st2.pos + shift2 - st1.pos);
+	Real     L  = f.normal.dot(cl);
+	if (!force && !I.isReal() && std::abs(L) > r) return false;
+	Vector3r a = f.vertices[0], b = f.vertices[1], c = f.vertices[2];
+	if (shrinkFactor > 0) {
+		// shrink the triangle towards its inscribed-circle centre (the local origin) by r*shrinkFactor
+		Real sh = r * shrinkFactor, k = f.icr > 0 ? std::max(Real(0), (f.icr - sh) / f.icr) : Real(1);
+		a *= k, b *= k, c *= k;
+	}
+	Vector3r cp   = closestOnTriangle(cl, a, b, c);
+	Vector3r d    = cl - cp;
+	Real     dist = d.norm();
+	if (!force && !I.isReal() && dist > r) return false;
+	Vector3r nLoc;
+	if (dist > 1e-12 * r) nLoc = d / dist;
+	else nLoc = (L >= 0 ? f.normal : Vector3r(-f.normal));
+	Vector3r n = st1.ori * nLoc;  // from the facet towards the sphere
+	bool     isNew;
+	ScGeom&  g         = scGeomOf(I, isNew);
+	g.penetrationDepth = r - dist;
+	g.contactPoint     = st2.pos + shift2 - (r - Real(0.5) * g.penetrationDepth) * n;
+	g.refR1            = hertzian ? Real(1e8) * r : 2 * r;
+	g.refR2            = r;
+	g.precompute(st1, st2, *scene, n, isNew, shift2, false);
+	return true;
+}
+
+bool Ig2_Wall_Sphere_ScGeom::go(const Shape& sh1, const Shape& sh2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) {
+	const Wall& w    = static_cast<const Wall&>(sh1);
+	const Real  r    = static_cast<const Sphere&>(sh2).radius;
+	Real        dist = st2.pos[w.axis] + shift2[w.axis] - st1.pos[w.axis];
+	if (!force && !I.isReal() && std::abs(dist) > r) return false;
+	// which side: by the wall's sense, or by where the sphere is
+	Real side;
+	if (w.sense == 0) {
+		if (I.geom) side = static_cast<ScGeom&>(*I.geom).normal[w.axis] >= 0 ? 1 : -1;  // keep the side of an existing contact
+		else side = dist >= 0 ? 1 : -1;
+	} else side = w.sense;
+	Vector3r n    = Vector3r::Zero();
+	n[w.axis]     = side;
+	bool    isNew;
+	ScGeom& g          = scGeomOf(I, isNew);
+	g.penetrationDepth = r - side * dist;
+	g.contactPoint     = st2.pos + shift2 - (r - Real(0.5) * g.penetrationDepth) * n;
+	g.refR1            = hertzian ? Real(1e8) * r : r;
+	g.refR2            = r;
+	g.precompute(st1, st2, *scene, n, isNew, shift2, noRatch);
+	return true;
+}
+
+bool Ig2_Box_Sphere_ScGeom::go(const Shape& sh1, const Shape& sh2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) {
+	const Box& bx = static_cast<const Box&>(sh1);
+	const Real r  = static_cast<const Sphere&>(sh2).radius * interactionDetectionFactor;
+	Vector3r   cl = st1.ori.conjugate() * (st2.pos + shift2 - st1.pos);  // sphere centre in box coordinates
+	Vector3r   cp = cl.cwiseMax(-bx.extents).cwiseMin(bx.extents);
+	Vector3r   d  = cl - cp;
+	Real       dist;
+	Vector3r   nLoc;
+	if (d.squaredNorm() > 0) {
+		dist = d.norm();
+		if (!force && !I.isReal() && dist > r) return false;
+		nLoc = d / dist;
+	} else {
+		// centre inside the box: leave through the nearest face
+		Vector3r depth = bx.extents - cl.cwiseAbs();
+		int      ax;
+		depth.minCoeff(&ax);
+		nLoc     = Vector3r::Zero();
+		nLoc[ax] = cl[ax] >= 0 ? 1 : -1;
+		dist     = -depth[ax];
+	}
+	Vector3r n = st1.ori * nLoc;
+	bool     isNew;
+	ScGeom&  g         = scGeomOf(I, isNew);
+	Real     rs        = static_cast<const Sphere&>(sh2).radius;
+	g.penetrationDepth = rs - dist;
+	g.contactPoint     = st2.pos + shift2 - (rs - Real(0.5) * g.penetrationDepth) * n;
+	g.refR1            = rs;
+	g.refR2            = rs;
+	g.precompute(st1, st2, *scene, n, isNew, shift2, false);
+	return true;
+}
+
+}  // namespace yade

@@ -1,0 +1,71 @@
+// Contact geometry of spheres with spheres, facets, walls and boxes (ScGeom), and the Ig2 functors making it.
+#pragma once
+
+#include "core/Dispatching.hpp"
+
+namespace yade {
+
+class Scene;
+
+class GenericSpheresContact : public IGeom {
+public:
+	YADE_CLASS_BASE_DOC_ATTRS(GenericSpheresContact, IGeom, "Class uniting :yref:`ScGeom` and :yref:`L3Geom`, for the purposes of :yref:`GlobalStiffnessTimeStepper`. (It might be removed in the future). Do not use this class directly.",
+	        ((Vector3r, normal, (Vector3r::Zero()), 0, "Unit vector oriented along the interaction, from particle #1, towards particle #2. |yupdate|"))
+	        ((Vector3r, contactPoint, (Vector3r::Zero()), 0, "some reference point for the interaction (usually in the middle). |ycomp|"))
+	        ((Real, refR1, 0, 0, "Reference radius of particle #1. |ycomp|"))
+	        ((Real, refR2, 0, 0, "Reference radius of particle #2. |ycomp|")));
+};
+
+class ScGeom : public GenericSpheresContact {
+public:
+	YADE_CLASS_BASE_DOC_ATTRS(ScGeom, GenericSpheresContact, "Class representing :yref:`geometry<IGeom>` of a contact point between two :yref:`bodies<Body>`. It is more general than sphere-sphere contact even though it is primarily focused on spheres contact interactions (reason for the 'Sc' naming); it is also used for representing contacts of a :yref:`Sphere` with non-spherical bodies (:yref:`Facet`, :yref:`Plane`, :yref:`Box`, :yref:`ChainedCylinder`), or between two non-spherical bodies (:yref:`ChainedCylinder`). The contact has 3 DOFs (normal and 2×shear) and uses incremental algorithm for updating shear.",
+	        ((Real, penetrationDepth, math::NaN(), 0, "Penetration distance of spheres (positive if overlapping)"))
+	        ((Vector3r, shearInc, (Vector3r::Zero()), 0, "Shear displacement increment in the last step"))
+	        ((Vector3r, twist_axis, (Vector3r::Zero()), Attr::hidden, "Rotation of the contact plane about the normal during the last step (for rotate)."))
+	        ((Vector3r, orthonormal_axis, (Vector3r::Zero()), Attr::hidden, "Rotation of the normal during the last step (for rotate).")));
+	// updates normal, and the quantities of the shear-increment algorithm (documentation §2.1.3)
+	void precompute(const State& st1, const State& st2, const Scene& scene, const Vector3r& currentNormal, bool isNew, const Vector3r& shift2,
+	                bool avoidGranularRatcheting);
+	// brings a vector of the contact plane of the previous step into the current one: (Δu)1 and (Δu)2 of §2.1.3
+	Vector3r rotate(const Vector3r& u) const { return u - u.cross(orthonormal_axis) - u.cross(twist_axis); }
+	// relative velocity at the contact (of #2 with respect to #1)
+	Vector3r getIncidentVel(const State& st1, const State& st2, const Vector3r& shift2, bool avoidGranularRatcheting) const;
+	Vector3r getRelAngVel(const State& st1, const State& st2) const { return st2.angVel - st1.angVel; }
+};
+
+class Ig2_Sphere_Sphere_ScGeom : public IGeomFunctor {
+public:
+	YADE_CLASS_BASE_DOC_ATTRS(Ig2_Sphere_Sphere_ScGeom, IGeomFunctor, "Create/update a :yref:`ScGeom` instance representing the geometry of a contact point between two :yref:`Spheres<Sphere>` s.",
+	        ((Real, interactionDetectionFactor, 1, 0, "Enlarge both radii by this factor (if >1), to permit creation of distant interactions.\n\nInteractionGeometry will be computed when interactionDetectionFactor*(rad1+rad2) > distance.\n\n.. note::\n\t This parameter is functionally coupled with :yref:`Bo1_Sphere_Aabb::aabbEnlargeFactor`, which will create larger bounding boxes and should be of the same value."))
+	        ((bool, avoidGranularRatcheting, true, 0, "Define relative velocity so that ratcheting is avoided. It applies for sphere-sphere contacts. It eventualy also apply for sphere-emulating interactions (i.e. convertible into the ScGeom type), if the virtual sphere's motion is defined correctly (see e.g. :yref:`Ig2_Sphere_ChainedCylinder_CylScGeom`).")));
+	std::vector<std::string> argTypes() const override { return { "Sphere", "Sphere" }; }
+	bool go(const Shape& s1, const Shape& s2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) override;
+};
+
+class Ig2_Facet_Sphere_ScGeom : public IGeomFunctor {
+public:
+	YADE_CLASS_BASE_DOC_ATTRS(Ig2_Facet_Sphere_ScGeom, IGeomFunctor, "Create/update a :yref:`ScGeom` instance representing intersection of :yref:`Facet` and :yref:`Sphere`.",
+	        ((Real, shrinkFactor, 0, 0, "The radius of the inscribed circle of the facet is decreased by the value of the sphere's radius multipled by *shrinkFactor*. From the definition of contact point on the surface made of facets, the given surface is not continuous and becomes in effect surface covered with triangular tiles, with gap between the separate tiles equal to the sphere's radius multiplied by 2×*shrinkFactor*. If zero, no shrinking is done."))
+	        ((bool, hertzian, false, 0, "Set to true to compute contact radius (:yref:`GenericSpheresContact::refR1`) as 1e8 times the sphere radius (the facet then behaves as a flat body in Hertzian contact models); by default refR1 is twice the sphere radius.")));
+	std::vector<std::string> argTypes() const override { return { "Facet", "Sphere" }; }
+	bool go(const Shape& s1, const Shape& s2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) override;
+};
+
+class Ig2_Wall_Sphere_ScGeom : public IGeomFunctor {
+public:
+	YADE_CLASS_BASE_DOC_ATTRS(Ig2_Wall_Sphere_ScGeom, IGeomFunctor, "Create/update a :yref:`ScGeom` instance representing intersection of :yref:`Wall` and :yref:`Sphere`.",
+	        ((bool, hertzian, false, 0, "Set to true to compute contact radius (:yref:`GenericSpheresContact::refR1`) as 1e8 times the sphere radius; by default refR1 is the sphere radius."))
+	        ((bool, noRatch, true, 0, "Avoid granular ratcheting")));
+	std::vector<std::string> argTypes() const override { return { "Wall", "Sphere" }; }
+	bool go(const Shape& s1, const Shape& s2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) override;
+};
+
+class Ig2_Box_Sphere_ScGeom : public IGeomFunctor {
+public:
+	YADE_CLASS_BASE_DOC_ATTRS(Ig2_Box_Sphere_ScGeom, IGeomFunctor, "Create an interaction geometry :yref:`ScGeom` from :yref:`Box` and :yref:`Sphere`, representing the box with a projected virtual sphere of same radius.",
+	        ((Real, interactionDetectionFactor, 1, 0, "Enlarge sphere radii by this factor (if >1), to permit creation of distant interactions.\n\nInteractionGeometry will be computed when interactionDetectionFactor*(rad1+rad2) > distance.\n\n.. note::\n\t This parameter is functionally coupled with :yref:`Bo1_Sphere_Aabb::aabbEnlargeFactor`, which will create larger bounding boxes and should be of the same value.")));
+	std::vector<std::string> argTypes() const override { return { "Box", "Sphere" }; }
+	bool go(const Shape& s1, const Shape& s2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) override;
+};
+
+}  // namespace yade

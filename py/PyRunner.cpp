@@ -1,0 +1,73 @@
+// PyRunner: a periodic engine running a Python command in the __main__ namespace (lives with the binding,
+// since it needs the interpreter).
+#include "pkg/common/Engines.hpp"
+#include "py/pySerializable.hpp"
+
+#include <iostream>
+
+namespace yade {
+
+class PyRunner : public PeriodicEngine {
+public:
+	YADE_CLASS_BASE_DOC_ATTRS(PyRunner, PeriodicEngine, "Execute a python command periodically, with defined (and adjustable) periodicity. See :yref:`PeriodicEngine` documentation for details.",
+	        ((std::string, command, "", 0, "Command to be run by python interpreter. Not run if empty."))
+	        ((bool, ignoreErrors, false, 0, "Debug only: set this value to true to tell PyRunner to ignore any errors encountered during command execution."))
+	        ((bool, updateGlobals, true, 0, "Whether to update the global namespace of the command (__main__) with the variables it defines; the command always runs in __main__.")));
+	void action() override;
+};
+YADE_PLUGIN(PyRunner)
+
+namespace py {
+	std::string fetchPythonError() {
+		PyObject *t, *v, *tb;
+		PyErr_Fetch(&t, &v, &tb);
+		if (!t) return "";
+		PyErr_NormalizeException(&t, &v, &tb);
+		std::string msg;
+		PyObject*   mod = PyImport_ImportModule("traceback");
+		if (mod) {
+			PyObject* lines = PyObject_CallMethod(mod, "format_exception", "OOO", t, v ? v : Py_None, tb ? tb : Py_None);
+			if (lines) {
+				PyObject* empty  = PyUnicode_FromString("");
+				PyObject* joined = PyUnicode_Join(empty, lines);
+				if (joined) msg = PyUnicode_AsUTF8(joined);
+				Py_XDECREF(joined);
+				Py_XDECREF(empty);
+				Py_DECREF(lines);
+			}
+			Py_DECREF(mod);
+		}
+		if (msg.empty() && v) {
+			PyObject* s = PyObject_Str(v);
+			if (s) msg = PyUnicode_AsUTF8(s);
+			Py_XDECREF(s);
+		}
+		PyErr_Clear();
+		Py_XDECREF(t);
+		Py_XDECREF(v);
+		Py_XDECREF(tb);
+		return msg;
+	}
+}
+
+void PyRunner::action() {
+	if (command.empty()) return;
+	PyGILState_STATE gil = PyGILState_Ensure();
+	PyObject*        d   = PyModule_GetDict(PyImport_AddModule("__main__"));
+	PyObject*        r   = PyRun_String(command.c_str(), Py_file_input, d, d);
+	if (r) {
+		Py_DECREF(r);
+		PyGILState_Release(gil);
+		return;
+	}
+	bool        exit = PyErr_ExceptionMatches(PyExc_SystemExit);
+	std::string msg  = py::fetchPythonError();
+	PyGILState_Release(gil);
+	if (ignoreErrors && !exit) {
+		std::cerr << "PyRunner: error in command '" << command << "' (ignored):\n" << msg;
+		return;
+	}
+	throw std::runtime_error("PyRunner command '" + command + "' raised:\n" + msg);
+}
+
+}  // namespace yade

@@ -1,0 +1,247 @@
+// Python side of the engines, functors and scene measures: dispatcher introspection, functor methods and the
+// C++ part of yade.utils (module yade._utils).
+#include "core/Omega.hpp"
+#include "pkg/common/Collider.hpp"
+#include "pkg/common/Engines.hpp"
+#include "pkg/common/Shapes.hpp"
+#include "pkg/dem/FrictPhys.hpp"
+#include "pkg/dem/NewtonIntegrator.hpp"
+#include "pkg/dem/ScGeom.hpp"
+#include "pkg/dem/TimeStepper.hpp"
+#include "py/pySerializable.hpp"
+
+namespace yade { namespace py {
+
+std::string fetchPythonError();
+
+namespace {
+	Scene& scene() { return *Omega::instance().scene(); }
+
+	// ---- dispatchers ----
+	template <class D> bp::dict dispMatrix(D& d, bool names) {
+		bp::dict r;
+		ClassRegistry::finalize();
+		std::vector<const ClassInfo*> roots;
+		for (auto& f : d.functors) {
+			if (!f) continue;
+			auto types = f->argTypes();
+			// every pair of concrete classes below the functor's argument types
+			std::vector<std::vector<const ClassInfo*>> cands(types.size());
+			for (size_t k = 0; k < types.size(); k++)
+				for (const ClassInfo* c : ClassRegistry::all())
+					if (c->isA(ClassRegistry::get(types[k]))) cands[k].push_back(c);
+			if (types.size() == 1) {
+				for (auto* c : cands[0]) {
+					const DispatchEntry& e = d.resolve1(*c);
+					if (e.f) r[names ? bp::object(c->name) : bp::object(c->classIndex)] = e.f->getClassName();
+				}
+			} else if (types.size() == 2) {
+				for (auto* a : cands[0])
+					for (auto* b : cands[1]) {
+						const DispatchEntry& e = d.resolve2(*a, *b);
+						if (!e.f) continue;
+						bp::tuple k = names ? bp::make_tuple(a->name, b->name) : bp::make_tuple(a->classIndex, b->classIndex);
+						r[k]        = e.f->getClassName();
+					}
+			}
+		}
+		return r;
+	}
+	bp::dict boundDispMatrix(BoundDispatcher& d, bool names) { return dispMatrix(d, names); }
+	bp::dict geomDispMatrix(IGeomDispatcher& d, bool names) { return dispMatrix(d, names); }
+	bp::dict physDispMatrix(IPhysDispatcher& d, bool names) { return dispMatrix(d, names); }
+	bp::dict lawDispMatrix(LawDispatcher& d, bool names) { return dispMatrix(d, names); }
+
+	SerPtr entryFunctor(const DispatchEntry& e) { return e.f ? e.f->shared_from_this() : SerPtr(); }
+	SerPtr boundDispFunctor(BoundDispatcher& d, const std::shared_ptr<Shape>& s) {
+		if (!s) throw TypeError("dispFunctor needs a Shape.");
+		return entryFunctor(d.resolve1(s->classInfo()));
+	}
+	SerPtr geomDispFunctor(IGeomDispatcher& d, const std::shared_ptr<Shape>& a, const std::shared_ptr<Shape>& b) {
+		if (!a || !b) throw TypeError("dispFunctor needs two Shapes.");
+		return entryFunctor(d.get(*a, *b));
+	}
+	SerPtr physDispFunctor(IPhysDispatcher& d, const std::shared_ptr<Material>& a, const std::shared_ptr<Material>& b) {
+		if (!a || !b) throw TypeError("dispFunctor needs two Materials.");
+		return entryFunctor(d.get(*a, *b));
+	}
+	SerPtr lawDispFunctor(LawDispatcher& d, const std::shared_ptr<IGeom>& a, const std::shared_ptr<IPhys>& b) {
+		if (!a || !b) throw TypeError("dispFunctor needs an IGeom and an IPhys.");
+		return entryFunctor(d.get(*a, *b));
+	}
+	bp::list functorBases(const Functor& f) {
+		bp::list l;
+		std::vector<std::string> t;
+		if (auto* x = dynamic_cast<const BoundFunctor*>(&f)) t = x->argTypes();
+		else if (auto* x = dynamic_cast<const IGeomFunctor*>(&f)) t = x->argTypes();
+		else if (auto* x = dynamic_cast<const IPhysFunctor*>(&f)) t = x->argTypes();
+		else if (auto* x = dynamic_cast<const LawFunctor*>(&f)) t = x->argTypes();
+		for (auto& s : t)
+			l.append(s);
+		return l;
+	}
+
+	// ---- ScGeom, laws, MatchMaker ----
+	const State& stateOf(long id) {
+		const auto& b = scene().bodies->at(id);
+		if (!b) throw IndexError("Body id out of range.");
+		return *b->state;
+	}
+	Vector3r incidentVel(const ScGeom& g, const std::shared_ptr<Interaction>& I, bool avoidGranularRatcheting) {
+		return g.getIncidentVel(stateOf(I->id1), stateOf(I->id2), Vector3r::Zero(), avoidGranularRatcheting);
+	}
+	Vector3r relAngVel(const ScGeom& g, const std::shared_ptr<Interaction>& I) { return g.getRelAngVel(stateOf(I->id1), stateOf(I->id2)); }
+	double   csElasticEnergy(Law2_ScGeom_FrictPhys_CundallStrack& l) {
+                l.scene = &scene();
+                return static_cast<double>(l.elasticEnergy());
+	}
+	double csPlasticDissipation(const Law2_ScGeom_FrictPhys_CundallStrack& l) { return static_cast<double>(l.plasticDissipationValue); }
+	void   csInitPlasticDissipation(Law2_ScGeom_FrictPhys_CundallStrack& l, double v) { l.plasticDissipationValue = v; }
+	double mmCall(const MatchMaker& m, int id1, int id2, double v1, double v2) { return static_cast<double>(m(id1, id2, v1, v2)); }
+	double mmFallback(const MatchMaker& m, double v1, double v2) { return static_cast<double>(m.computeFallback(v1, v2)); }
+	bool   colliderIsActivated(InsertionSortCollider& c) {
+                c.scene = &scene();
+                return c.isActivated();
+	}
+	bp::tuple dumpBounds(InsertionSortCollider&) {
+		bp::list ax[3];
+		for (auto& b : *scene().bodies)
+			if (b && b->bound)
+				for (int a = 0; a < 3; a++) {
+					ax[a].append(bp::make_tuple(static_cast<double>(b->bound->min[a]), -b->id));
+					ax[a].append(bp::make_tuple(static_cast<double>(b->bound->max[a]), b->id));
+				}
+		for (auto& l : ax)
+			l.sort();
+		return bp::make_tuple(ax[0], ax[1], ax[2]);
+	}
+
+	// ---- yade._utils ----
+	double PWaveTimeStep() { return static_cast<double>(shop::PWaveTimeStep(scene())); }
+	double unbalancedForce(bool useMaxForce) { return static_cast<double>(shop::unbalancedForce(scene(), useMaxForce)); }
+	bp::object kineticEnergy(bool findMaxId) {
+		int  id = -1;
+		Real e  = shop::kineticEnergy(scene(), findMaxId ? &id : nullptr);
+		if (findMaxId) return bp::make_tuple(static_cast<double>(e), id);
+		return bp::object(static_cast<double>(e));
+	}
+	std::shared_ptr<Interaction> createInteraction(long id1, long id2, bool virtualI) {
+		Scene& s  = scene();
+		auto&  b1 = s.bodies->at(id1);
+		auto&  b2 = s.bodies->at(id2);
+		if (!b1 || !b2) throw IndexError("Body id out of range.");
+		if (s.interactions->find(Body::id_t(id1), Body::id_t(id2))) throw std::runtime_error("Interaction #" + std::to_string(id1) + "+#" + std::to_string(id2) + " already exists.");
+		InteractionLoop* il = nullptr;
+		for (auto& e : s.engines)
+			if ((il = dynamic_cast<InteractionLoop*>(e.get()))) break;
+		if (!il) throw std::runtime_error("createInteraction needs an InteractionLoop in O.engines (its functors make the interaction).");
+		auto I      = std::make_shared<Interaction>(Body::id_t(id1), Body::id_t(id2));
+		I->iterBorn = s.iter;
+		for (auto& f : il->geomDispatcher->functors)
+			f->scene = &s;
+		for (auto& f : il->physDispatcher->functors)
+			f->scene = &s;
+		il->geomDispatcher->explicitAction(s, b1, b2, *I, true);
+		if (!virtualI) {
+			const auto& m1 = s.bodies->at(I->id1)->material;
+			const auto& m2 = s.bodies->at(I->id2)->material;
+			il->physDispatcher->explicitAction(m1, m2, *I);
+			I->iterMadeReal = s.iter;
+		}
+		s.interactions->insert(I);
+		return I;
+	}
+	double getSpheresVolume(int mask) {
+		Real v = 0;
+		for (auto& b : *scene().bodies)
+			if (b && b->shape && b->maskOk(mask))
+				if (auto* s = dynamic_cast<const Sphere*>(b->shape.get())) v += Real(4) / 3 * math::pi * math::pow3(s->radius);
+		return static_cast<double>(v);
+	}
+	double getSpheresMass(int mask) {
+		Real m = 0;
+		for (auto& b : *scene().bodies)
+			if (b && b->shape && b->maskOk(mask) && dynamic_cast<const Sphere*>(b->shape.get())) m += b->state->mass;
+		return static_cast<double>(m);
+	}
+	Vector3r momentum() {
+		Vector3r r = Vector3r::Zero();
+		for (auto& b : *scene().bodies)
+			if (b && b->isDynamic()) r += b->state->mass * b->state->vel;
+		return r;
+	}
+	void calm(int mask) {
+		for (auto& b : *scene().bodies)
+			if (b && b->maskOk(mask)) {
+				b->state->vel = b->state->angVel = b->state->angMom = Vector3r::Zero();
+			}
+	}
+	Vector3r scalarOnColorScale(double x, double xmin, double xmax) {
+		// blue at xmin, through cyan, green and yellow, to red at xmax
+		double t = xmax > xmin ? (x - xmin) / (xmax - xmin) : 0.5;
+		t        = std::min(1.0, std::max(0.0, t));
+		if (t < .25) return Vector3r(0, 4 * t, 1);
+		if (t < .5) return Vector3r(0, 1, 1 - 4 * (t - .25));
+		if (t < .75) return Vector3r(4 * (t - .5), 1, 0);
+		return Vector3r(1, 1 - 4 * (t - .75), 0);
+	}
+	bp::list timingEngines() {
+		bp::list l;
+		for (auto& e : scene().engines)
+			l.append(bp::make_tuple(toObject(e), e->execTime, e->execCount));
+		return l;
+	}
+}  // namespace
+
+void exposePkg() {
+	SerConverters<BoundDispatcher>::reg();
+	SerConverters<IGeomDispatcher>::reg();
+	SerConverters<IPhysDispatcher>::reg();
+	SerConverters<LawDispatcher>::reg();
+	SerConverters<ScGeom>::reg();
+	SerConverters<Law2_ScGeom_FrictPhys_CundallStrack>::reg();
+	SerConverters<MatchMaker>::reg();
+	SerConverters<InsertionSortCollider>::reg();
+	using bp::arg;
+	using bp::make_function;
+	addMethod("BoundDispatcher", "dispMatrix", make_function(boundDispMatrix, bp::default_call_policies(), (arg("self"), arg("names") = true)));
+	addMethod("IGeomDispatcher", "dispMatrix", make_function(geomDispMatrix, bp::default_call_policies(), (arg("self"), arg("names") = true)));
+	addMethod("IPhysDispatcher", "dispMatrix", make_function(physDispMatrix, bp::default_call_policies(), (arg("self"), arg("names") = true)));
+	addMethod("LawDispatcher", "dispMatrix", make_function(lawDispMatrix, bp::default_call_policies(), (arg("self"), arg("names") = true)));
+	addMethod("BoundDispatcher", "dispFunctor", make_function(boundDispFunctor));
+	addMethod("IGeomDispatcher", "dispFunctor", make_function(geomDispFunctor));
+	addMethod("IPhysDispatcher", "dispFunctor", make_function(physDispFunctor));
+	addMethod("LawDispatcher", "dispFunctor", make_function(lawDispFunctor));
+	addProperty("Functor", "bases", make_function(functorBases), bp::object(), "Ordered list of types (as strings) this functor accepts.");
+	addMethod("ScGeom", "incidentVel", make_function(incidentVel, bp::default_call_policies(), (arg("self"), arg("i"), arg("avoidGranularRatcheting") = true)));
+	addMethod("ScGeom", "relAngVel", make_function(relAngVel, bp::default_call_policies(), (arg("self"), arg("i"))));
+	addMethod("Law2_ScGeom_FrictPhys_CundallStrack", "elasticEnergy", make_function(csElasticEnergy));
+	addMethod("Law2_ScGeom_FrictPhys_CundallStrack", "plasticDissipation", make_function(csPlasticDissipation));
+	addMethod("Law2_ScGeom_FrictPhys_CundallStrack", "initPlasticDissipation", make_function(csInitPlasticDissipation));
+	addMethod("MatchMaker", "__call__", make_function(mmCall, bp::default_call_policies(), (arg("self"), arg("id1"), arg("id2"), arg("val1") = std::numeric_limits<double>::quiet_NaN(), arg("val2") = std::numeric_limits<double>::quiet_NaN())));
+	addMethod("MatchMaker", "computeFallback", make_function(mmFallback, bp::default_call_policies(), (arg("self"), arg("val1"), arg("val2"))));
+	addMethod("InsertionSortCollider", "isActivated", make_function(colliderIsActivated));
+	addMethod("InsertionSortCollider", "dumpBounds", make_function(dumpBounds));
+
+	Omega::instance().describePythonError = [] {
+		PyGILState_STATE g = PyGILState_Ensure();
+		std::string      m = PyErr_Occurred() ? fetchPythonError() : std::string();
+		PyGILState_Release(g);
+		return m;
+	};
+
+	bp::object   u(bp::handle<>(bp::borrowed(PyImport_AddModule("yade._utils"))));
+	bp::scope    s(u);
+	bp::def("PWaveTimeStep", &PWaveTimeStep, "Get timestep accoring to the velocity of P-Wave propagation; computed from sphere radii, rigidities and masses.");
+	bp::def("unbalancedForce", &unbalancedForce, (arg("useMaxForce") = false), "Compute the ratio of mean (or maximum, if *useMaxForce*) summary force on bodies and mean force magnitude on interactions. For perfectly static equilibrium, summary force on all bodies is zero (since forces from interactions cancel out and induce no acceleration of particles); this ratio will tend to zero as simulation stabilizes, though zero is never reached because of finite precision computation. Sufficiently small value can be e.g. 1e-2 or smaller, depending on how much equilibrium it should be.");
+	bp::def("kineticEnergy", &kineticEnergy, (arg("findMaxId") = false), "Compute overall kinetic energy of the simulation as\n\n.. math:: \\sum\\frac{1}{2}\\left(m_i\\vec{v}_i^2+\\vec{\\omega}(\\mat{I}\\vec{\\omega}^T)\\right).\n\nFor :yref:`aspherical<Body.aspherical>` bodies, the inertia tensor $\\mat{I}$ is transformed to global frame, before multiplied by $\\vec{\\omega}$, therefore the value should be accurate.");
+	bp::def("createInteraction", &createInteraction, (arg("id1"), arg("id2"), arg("virtualI") = false), "Create interaction between given bodies by hand.\n\nIf virtualI=False, current engines are searched for :yref:`IGeomDispatcher` and :yref:`IPhysDispatcher` (might be both hidden in :yref:`InteractionLoop`). Geometry is created using ``force`` parameter of the :yref:`geometry dispatcher<IGeomDispatcher>`, wherefore the interaction will exist even if bodies do not spatially overlap and the functor would return ``false`` under normal circumstances.\n\nIf virtualI=True the interaction is left in a virtual state.\n\n.. warning:: This function will very likely behave incorrectly for periodic simulations (though it could be extended it to handle it farily easily).");
+	bp::def("getSpheresVolume", &getSpheresVolume, (arg("mask") = -1), "Compute the total volume of spheres in the simulation, mask parameter is considered");
+	bp::def("getSpheresMass", &getSpheresMass, (arg("mask") = -1), "Compute the total mass of spheres in the simulation, mask parameter is considered");
+	bp::def("momentum", &momentum, "Total linear momentum of dynamic bodies.");
+	bp::def("calm", &calm, (arg("mask") = -1), "Set translational and rotational velocities of bodies to zero. Applied to all bodies by default. To calm only some bodies, use mask parameter, it will calm only bodies with groupMask compatible to given value");
+	bp::def("scalarOnColorScale", &scalarOnColorScale, (arg("x"), arg("xmin") = 0., arg("xmax") = 1.), "Map a scalar to a color: blue at xmin, red at xmax.");
+	bp::def("_timingEngines", &timingEngines);
+}
+
+}}  // namespace yade::py

@@ -1,0 +1,32 @@
+"""Functions for accessing timing information stored in engines and functors (see :yref:`O.timingEnabled`)."""
+from yade import O
+from yade import _utils
+
+__all__ = ['stats', 'reset']
+
+
+def _name(e):
+    return '"%s"' % e.label if e.label else e.__class__.__name__
+
+
+def stats():
+    """Print summary table of timing information from engines and functors. Absolute times as well as percentages are
+    given. Sum of times of all engines is summarized."""
+    rows = _utils._timingEngines()
+    total = sum(t for _, t, _ in rows)
+    print('Name' + ' ' * 44 + 'Count' + ' ' * 16 + 'Time' + ' ' * 12 + 'Rel. time')
+    print('-' * 104)
+    for e, t, c in rows:
+        pct = (100. * t / total) if total else 0.
+        print('%-48s%9d%19dus%15.2f%%' % (_name(e), c, t // 1000, pct))
+        for d in getattr(e.timingDeltas, 'data', []) or []:
+            pass
+    print('%-48s%9s%19dus%15.2f%%' % ('TOTAL', '', total // 1000, 100.))
+    if not O.timingEnabled:
+        print('(timing is off: set O.timingEnabled=True to collect it)')
+
+
+def reset():
+    """Zero all timing data."""
+    for e in O.engines:
+        e.execTime, e.execCount = 0, 0
