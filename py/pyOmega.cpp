@@ -445,6 +445,36 @@ namespace {
 			o().setScene(o().newScene());
 		}
 		void resetTime() { o().resetTime(); }
+		// in-memory snapshots (a deep copy through the attributes; files come with the saving issue)
+		static inline std::map<std::string, std::shared_ptr<Scene>> tmpScenes;
+		std::shared_ptr<Scene> snapshot() {
+			StepLock l;
+			scene().storePermForces();
+			auto c = std::dynamic_pointer_cast<Scene>(scene().clone());
+			if (!c) throw std::runtime_error("Could not copy the scene.");
+			return c;
+		}
+		void saveTmp(const std::string& mark, bool quiet) {
+			(void)quiet;
+			tmpScenes[mark] = snapshot();
+		}
+		void loadTmp(const std::string& mark, bool quiet) {
+			(void)quiet;
+			auto it = tmpScenes.find(mark);
+			if (it == tmpScenes.end()) throw std::runtime_error("No memory-saved simulation named '" + mark + "' (O.lsTmp() lists them).");
+			if (o().isRunning() && o().inLoopThread())
+				throw std::runtime_error("O.loadTmp() cannot be called from inside the simulation loop (e.g. from a PyRunner): it would wait for the very step that calls it.");
+			pause();
+			auto c = std::dynamic_pointer_cast<Scene>(it->second->clone());
+			o().setScene(c);
+			updateLabels(c->engines);
+		}
+		bp::list lsTmp() {
+			bp::list l;
+			for (auto& kv : tmpScenes)
+				l.append(kv.first);
+			return l;
+		}
 		int  addScene() {
                         StepLock l;
                         o().scenes.push_back(o().newScene());
@@ -753,6 +783,9 @@ void exposeOmega() {
 	        .def("resetThisScene", &pyOmega::resetThisScene, "Reset current scene.")
 	        .def("resetCurrentScene", &pyOmega::resetThisScene, "Reset current scene.")
 	        .def("resetAllScenes", &pyOmega::resetAllScenes, "Reset all scenes.")
+	        .def("saveTmp", &pyOmega::saveTmp, (arg("self"), arg("mark") = "", arg("quiet") = false), "Save simulation to memory (disappears at shutdown), can be loaded later with loadTmp. *mark* optionally distinguishes different memory-saved simulations.")
+	        .def("loadTmp", &pyOmega::loadTmp, (arg("self"), arg("mark") = "", arg("quiet") = false), "Load simulation previously stored in memory by saveTmp. *mark* optionally distinguishes multiple saved simulations")
+	        .def("lsTmp", &pyOmega::lsTmp, "Return list of all memory-saved simulations.")
 	        .def("resetTime", &pyOmega::resetTime, "Reset simulation time: step number, virtual and real time. (Doesn't touch anything else, including timings).")
 	        .def("addScene", &pyOmega::addScene, "Add new scene to Omega, returns its number")
 	        .def("switchScene", &pyOmega::switchScene, "Switch to alternative simulation (while keeping the old one). Calling the function again switches back to the first one. Note that most variables from the first simulation will still refer to the first simulation even after the switch\n(e.g. b=O.bodies[4]; O.switchScene(); [b still refers to the body in the first simulation here])")

@@ -83,7 +83,8 @@ def startupNamespace():
     import math
     import yade
     from yade import utils
-    ns = {'__name__': '__main__', '__builtins__': __builtins__}
+    # the script, the prompt and PyRunner commands share __main__'s namespace
+    ns = sys.modules['__main__'].__dict__
     for k in dir(math):
         if not k.startswith('_'):
             ns[k] = getattr(math, k)
@@ -134,6 +135,11 @@ def _prompt(ns):
         shell = InteractiveShellEmbed(banner1='', exit_msg='', user_ns=ns)
         shell.prompts = YadePrompts(shell)
         shell.confirm_exit = True
+        if 'matplotlib.pyplot' in sys.modules:
+            try:  # keep live plots (yade.plot) updating while the prompt waits for input
+                shell.enable_matplotlib()
+            except Exception:
+                pass
         shell()
     except ImportError:
         import code

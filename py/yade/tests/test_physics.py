@@ -1,0 +1,356 @@
+"""Physics checked against analytic results, with stated tolerances (documentation §2.1)."""
+import math
+import unittest
+
+from yade import O, utils
+from yade.minieigenHP import Vector3
+from yade.wrapper import *  # noqa: F401,F403
+
+
+def standardEngines(damping=0., gravity=(0, 0, -9.81), extraIg2=(), label=None):
+    return [
+        ForceResetter(),
+        InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Facet_Aabb(), Bo1_Wall_Aabb(), Bo1_Box_Aabb()]),
+        InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Facet_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom(), Ig2_Box_Sphere_ScGeom()],
+                        [Ip2_FrictMat_FrictMat_FrictPhys()], [Law2_ScGeom_FrictPhys_CundallStrack()]),
+        NewtonIntegrator(gravity=gravity, damping=damping),
+    ]
+
+
+class TestFreeFall(unittest.TestCase):
+    def setUp(self):
+        O.reset()
+
+    def testLeapfrogMatchesAnalytic(self):
+        # x(t) = x0 + v0 t + g t²/2. The leapfrog (velocity at half steps, v(-dt/2)=v0) gives exactly
+        # x_n = x0 + v0 n dt + g dt² n(n+1)/2, i.e. the analytic value shifted by g t dt/2.
+        b = utils.sphere((0, 0, 10), .1)
+        b.state.vel = (1, 0, 2)
+        O.bodies.append(b)
+        O.engines = [ForceResetter(), NewtonIntegrator(gravity=(0, 0, -9.81), damping=0)]
+        O.dt = 1e-3
+        n = 1000
+        O.run(n, True)
+        t = n * O.dt
+        p = O.bodies[0].state.pos
+        discrete = 10 + 2 * t - 9.81 * O.dt ** 2 * n * (n + 1) / 2
+        self.assertAlmostEqual(p[2], discrete, delta=1e-9)
+        self.assertAlmostEqual(p[2], 10 + 2 * t - 9.81 * t * t / 2, delta=9.81 * t * O.dt / 2 * 1.0001)
+        self.assertAlmostEqual(p[0], 1 * t, delta=1e-12)
+        self.assertAlmostEqual(O.bodies[0].state.vel[2], 2 - 9.81 * t, delta=1e-9)
+
+    def testFixedBodyDoesNotMove(self):
+        O.bodies.append([utils.sphere((0, 0, 0), 1, fixed=True), utils.sphere((5, 0, 0), 1)])
+        O.engines = [ForceResetter(), NewtonIntegrator(gravity=(0, 0, -10))]
+        O.dt = 1e-3
+        O.run(100, True)
+        self.assertEqual(O.bodies[0].state.pos, Vector3(0, 0, 0))
+        self.assertLess(O.bodies[1].state.pos[2], 0)
+
+    def testBlockedDOFs(self):
+        b = utils.sphere((0, 0, 0), 1)
+        b.state.blockedDOFs = 'z'
+        b.state.vel = (0, 0, 1)  # a blocked DOF keeps its (prescribed) velocity
+        O.bodies.append(b)
+        O.engines = [ForceResetter(), NewtonIntegrator(gravity=(1, 0, -10), damping=0)]
+        O.dt = 1e-2
+        O.run(100, True)
+        self.assertAlmostEqual(O.bodies[0].state.vel[2], 1, delta=1e-12)
+        self.assertAlmostEqual(O.bodies[0].state.vel[0], 1, delta=1e-9)
+
+    def testPermanentForceAndMask(self):
+        O.bodies.append([utils.sphere((0, 0, 0), 1), utils.sphere((5, 0, 0), 1, mask=2)])
+        O.forces.setPermF(0, (0, 0, O.bodies[0].state.mass))  # 1 m/s²
+        O.engines = [ForceResetter(), NewtonIntegrator(damping=0, mask=1)]
+        O.dt = 1e-2
+        O.run(100, True)
+        self.assertAlmostEqual(O.bodies[0].state.vel[2], 1, delta=1e-9)
+        self.assertEqual(O.bodies[1].state.pos, Vector3(5, 0, 0))  # mask: not moved
+
+
+class TestContact(unittest.TestCase):
+    def setUp(self):
+        O.reset()
+
+    def testNormalForceAndStiffness(self):
+        m1 = FrictMat(young=1e7, poisson=.3, density=1000)
+        m2 = FrictMat(young=3e7, poisson=.2, density=1000, frictionAngle=.3)
+        r1, r2 = .5, .3
+        O.bodies.append([utils.sphere((0, 0, 0), r1, material=m1, fixed=True), utils.sphere((0, 0, .79), r2, material=m2, fixed=True)])
+        O.engines = standardEngines(gravity=(0, 0, 0))
+        O.dt = 1e-6
+        O.step()
+        i = O.interactions[0, 1]
+        self.assertTrue(i.isReal)
+        E1R1, E2R2 = 1e7 * r1, 3e7 * r2
+        kn = 2 * E1R1 * E2R2 / (E1R1 + E2R2)
+        ks = 2 * E1R1 * .3 * E2R2 * .2 / (E1R1 * .3 + E2R2 * .2)
+        self.assertAlmostEqual(i.phys.kn / kn, 1, delta=1e-12)
+        self.assertAlmostEqual(i.phys.ks / ks, 1, delta=1e-12)
+        self.assertAlmostEqual(i.phys.tangensOfFrictionAngle, math.tan(.3), delta=1e-14)
+        overlap = r1 + r2 - .79
+        self.assertAlmostEqual(i.geom.penetrationDepth, overlap, delta=1e-14)
+        self.assertAlmostEqual((i.geom.normal - Vector3(0, 0, 1)).norm(), 0, delta=1e-14)
+        self.assertAlmostEqual(i.phys.normalForce[2] / (kn * overlap), 1, delta=1e-12)
+        self.assertAlmostEqual(O.forces.f(1)[2] / (kn * overlap), 1, delta=1e-12)
+        self.assertAlmostEqual(O.forces.f(0)[2] / (-kn * overlap), 1, delta=1e-12)
+        # contact point in the middle of the overlap
+        self.assertAlmostEqual(i.geom.contactPoint[2], r1 - overlap / 2, delta=1e-14)
+
+    def testSeparationErasesContact(self):
+        O.bodies.append([utils.sphere((0, 0, 0), .5, fixed=True), utils.sphere((0, 0, .99), .5, fixed=True)])
+        O.engines = standardEngines(gravity=(0, 0, 0))
+        O.dt = 1e-6
+        O.step()
+        self.assertEqual(O.interactions.countReal(), 1)
+        O.bodies[1].state.pos = (0, 0, 1.01)
+        O.step()
+        self.assertEqual(O.interactions.countReal(), 0)
+
+    def testBounceConservesEnergyWithoutDamping(self):
+        # elastic contact, no damping: the sphere returns to its drop height; total energy is conserved
+        O.bodies.append([utils.sphere((0, 0, 0), .5, fixed=True), utils.sphere((0, 0, 1.5), .5)])
+        O.engines = standardEngines(damping=0, gravity=(0, 0, -9.81))
+        O.dt = .02 * utils.PWaveTimeStep()
+        m = O.bodies[1].state.mass
+        E0 = m * 9.81 * 1.5
+        maxDev = 0
+        zmax_after = 0
+        bounced = False
+        while O.time < 1.0:
+            O.run(200, True)
+            b = O.bodies[1]
+            elastic = sum(.5 * i.phys.normalForce.squaredNorm() / i.phys.kn for i in O.interactions)
+            E = .5 * m * b.state.vel.squaredNorm() + m * 9.81 * b.state.pos[2] + elastic
+            maxDev = max(maxDev, abs(E - E0) / E0)
+            if b.state.vel[2] > 0:
+                bounced = True
+            if bounced:
+                zmax_after = max(zmax_after, b.state.pos[2])
+        self.assertTrue(bounced)
+        self.assertLess(maxDev, 5e-3)  # energy within 0.5 % (half-step velocity, contact resolution)
+        self.assertAlmostEqual(zmax_after, 1.5, delta=1.5 * 5e-3)
+
+    def testCoulombLimitInSliding(self):
+        # a sphere resting on a wall, pushed sideways hard: the tangential force is capped at tan(φ)|Fn|
+        mat = FrictMat(young=1e7, poisson=.5, density=2000, frictionAngle=.4)
+        s = utils.sphere((0, 0, 0), .1, material=mat)
+        s.state.pos = (0, 0, .1 - s.state.mass * 9.81 / (1e7 * .1))  # resting at the equilibrium overlap (kn = E r on a wall)
+        s.state.blockedDOFs = 'XYZ'  # no rolling: pushed at its centre a free ball would roll (friction 2/7 of the push)
+        O.bodies.append([utils.wall(0, axis=2, material=mat), s])
+        O.engines = standardEngines(damping=0, gravity=(0, 0, -9.81)) + [PyRunner(command='O.forces.addF(1,(50,0,0))', iterPeriod=1)]
+        # the push must come before Newton: put the PyRunner between InteractionLoop and Newton
+        O.engines = O.engines[:3] + [O.engines[4], O.engines[3]]
+        O.dt = .2 * utils.PWaveTimeStep()
+        O.run(2000, True)
+        i = O.interactions[0, 1]
+        fn = i.phys.normalForce.norm()
+        fs = i.phys.shearForce.norm()
+        self.assertGreater(fn, 0)
+        self.assertAlmostEqual(fs / fn, math.tan(.4), delta=1e-9)
+        self.assertGreater(O.bodies[1].state.vel[0], 0)  # it slides
+
+    def _rollingFinalSpeed(self, support, knPerEr):
+        # a ball thrown sliding on a plane with friction: slip stops at v = 5/7 v0 (rigid-body theory),
+        # then it rolls on at that speed (no rolling resistance)
+        mat = FrictMat(young=1e8, poisson=.5, density=2000, frictionAngle=.5)
+        O.materials.append(mat)
+        O.bodies.append(support)
+        b = utils.sphere((0, 0, 0), .1)
+        b.state.pos = (0, 0, .1 - b.state.mass * 9.81 / (knPerEr * 1e8 * .1))  # equilibrium overlap
+        b.state.vel = (2, 0, 0)
+        O.bodies.append(b)
+        O.engines = standardEngines(damping=0, gravity=(0, 0, -9.81))
+        O.dt = .2 * utils.PWaveTimeStep()
+        mu, v0 = math.tan(.5), 2.
+        tSlip = 2 * v0 / (7 * mu * 9.81)
+        O.run(int(2 * tSlip / O.dt), True)
+        v = O.bodies[-1].state.vel
+        w = O.bodies[-1].state.angVel
+        return v, w
+
+    def testRollingOnWall(self):
+        v, w = self._rollingFinalSpeed(utils.wall(0, axis=2), 1.)
+        self.assertAlmostEqual(v[0], 5. / 7 * 2, delta=2 * .01)  # 1 % of v0
+        self.assertAlmostEqual(w[1] * .1, v[0], delta=2 * .01)  # rolling: ω r = v
+
+    def testRollingOnFacet(self):
+        v, w = self._rollingFinalSpeed(utils.facet([(-10, -10, 0), (10, -10, 0), (0, 10, 0)]), 4. / 3)
+        self.assertAlmostEqual(v[0], 5. / 7 * 2, delta=2 * .01)
+        self.assertAlmostEqual(w[1] * .1, v[0], delta=2 * .01)
+
+
+class TestEnergies(unittest.TestCase):
+    def setUp(self):
+        O.reset()
+
+    def testDocumentedEnergyValues(self):
+        # the documentation's addAutoData example: a ball r=1, GravityEngine (g=10), damping .4, two steps
+        O.bodies.append(utils.sphere((0, 0, 0), 1))
+        O.dt = utils.PWaveTimeStep()
+        O.engines = [ForceResetter(), GravityEngine(gravity=(0, 0, -10), warnOnce=False), NewtonIntegrator(damping=.4, kinSplit=True),
+                     PyRunner(command='rows.append(dict(O.energy.items()))', iterPeriod=1, initRun=True)]
+        import __main__
+        __main__.rows = []
+        O.trackEnergy = True
+        O.run(2, True)
+        rows = __main__.rows
+        self.assertEqual(len(rows), 2)
+        self.assertEqual(rows[0]['gravWork'], 0)
+        self.assertAlmostEqual(rows[1]['gravWork'], -25.132741228718345, delta=1e-9)
+        self.assertAlmostEqual(rows[1]['kinTrans'], 7.5398223686155035, delta=1e-9)
+        self.assertAlmostEqual(rows[1]['nonviscDamp'], 10.053096491487338, delta=1e-9)
+        self.assertEqual(rows[1]['kinRot'], 0)
+        self.assertAlmostEqual(O.energy.total(), sum(O.energy[k] for k in O.energy.keys()), delta=1e-9)
+
+
+class TestDispatch(unittest.TestCase):
+    def setUp(self):
+        O.reset()
+
+    def testMissingIp2RaisesAndMissingIg2IsSilent(self):
+        O.bodies.append([utils.sphere((0, 0, 0), .5), utils.sphere((0, 0, .9), .5)])
+        O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]), InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [], []),
+                     NewtonIntegrator()]
+        O.dt = 1e-5
+        with self.assertRaisesRegex(RuntimeError, 'IPhysFunctor'):
+            O.run(1, True)
+        O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
+                     InteractionLoop([], [Ip2_FrictMat_FrictMat_FrictPhys()], [Law2_ScGeom_FrictPhys_CundallStrack()]), NewtonIntegrator()]
+        O.run(3, True)  # no Ig2: the spheres pass through each other
+        self.assertEqual(O.interactions.countReal(), 0)
+
+    def testMissingLawRaises(self):
+        O.bodies.append([utils.sphere((0, 0, 0), .5), utils.sphere((0, 0, .9), .5)])
+        O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
+                     InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()], []), NewtonIntegrator()]
+        O.dt = 1e-5
+        with self.assertRaisesRegex(RuntimeError, 'LawFunctor'):
+            O.run(1, True)
+
+    def testDispMatrixAndSwap(self):
+        il = InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Facet_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
+                             [Law2_ScGeom_FrictPhys_CundallStrack()])
+        gd = il.geomDispatcher
+        m = gd.dispMatrix()
+        self.assertEqual(m[('Sphere', 'Sphere')], 'Ig2_Sphere_Sphere_ScGeom')
+        self.assertEqual(m[('Facet', 'Sphere')], 'Ig2_Facet_Sphere_ScGeom')
+        self.assertEqual(gd.dispFunctor(Facet(), Sphere()).name, 'Ig2_Facet_Sphere_ScGeom')
+        self.assertEqual(gd.dispFunctor(Sphere(), Facet()).name, 'Ig2_Facet_Sphere_ScGeom')  # reverse pair
+        self.assertIsNone(gd.dispFunctor(Facet(), Facet()))
+        self.assertEqual(il.lawDispatcher.dispFunctor(ScGeom(), FrictPhys()).name, 'Law2_ScGeom_FrictPhys_CundallStrack')
+        self.assertEqual(Ig2_Facet_Sphere_ScGeom().bases, ['Facet', 'Sphere'])
+        # a sphere (id 0) on a facet (id 1): the interaction gets the facet as id1
+        O.bodies.append([utils.sphere((0, 0, .09), .1), utils.facet([(-1, -1, 0), (1, -1, 0), (0, 1, 0)])])
+        O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Facet_Aabb()]), il, NewtonIntegrator()]
+        O.dt = 1e-5
+        O.step()
+        i = O.interactions[0, 1]
+        self.assertEqual((i.id1, i.id2), (1, 0))
+        self.assertGreater(O.forces.f(0)[2], 0)
+
+    def testFunctorLabelsAndConstructors(self):
+        O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(label='bo1s')], verletDist=.1, label='collider'),
+                     InteractionLoop([Ig2_Sphere_Sphere_ScGeom(label='ig2ss')], [Ip2_FrictMat_FrictMat_FrictPhys()],
+                                     [Law2_ScGeom_FrictPhys_CundallStrack()]), NewtonIntegrator(label='newton')]
+        import builtins
+        self.assertEqual(builtins.ig2ss, O.engines[2].geomDispatcher.functors[0])
+        self.assertEqual(builtins.bo1s, O.engines[1].boundDispatcher.functors[0])
+        self.assertEqual(builtins.collider.verletDist, .1)
+        self.assertEqual(utils.typedEngine('NewtonIntegrator'), O.engines[3])
+        with self.assertRaises(TypeError):
+            InteractionLoop([1], [], [])
+        p = PyRunner('pass', iterPeriod=5)
+        self.assertEqual((p.command, p.iterPeriod), ('pass', 5))
+        k = Ip2_FrictMat_FrictMat_FrictPhys(frictAngle=.1)  # a number is a constant MatchMaker
+        self.assertEqual(k.frictAngle.algo, 'val')
+        self.assertEqual(k.frictAngle(0, 1), .1)
+
+    def testCreateInteraction(self):
+        O.bodies.append([utils.sphere((0, 0, 0), 1), utils.sphere((1000, 0, 0), 1)])
+        O.engines = standardEngines()
+        i = utils.createInteraction(0, 1)
+        self.assertTrue(i.isReal)
+        self.assertIsInstance(i.geom, ScGeom)
+        self.assertIsInstance(i.phys, FrictPhys)
+
+
+class TestLoop(unittest.TestCase):
+    def setUp(self):
+        O.reset()
+
+    def testPyRunnerPeriodsAndPause(self):
+        import __main__
+        __main__.calls = []
+        O.engines = [PyRunner(command='calls.append(O.iter)', iterPeriod=10), PyRunner(command='O.pause()' , iterPeriod=55, initRun=False)]
+        O.dt = 1
+        O.run()
+        O.wait()
+        self.assertEqual(__main__.calls, [10, 20, 30, 40, 50])
+        self.assertEqual(O.iter, 56)  # paused after the step that called O.pause()
+        __main__.calls = []
+        O.engines = [PyRunner(command='calls.append(O.iter)', iterPeriod=100, initRun=True, nDo=2)]
+        O.run(500, True)
+        self.assertEqual(__main__.calls, [56, 156])
+        __main__.calls = []
+        O.engines = [PyRunner(command='calls.append(O.time)', virtPeriod=2.5)]
+        O.run(10, True)
+        self.assertEqual(len(__main__.calls), 3)
+
+    def testExceptionInPyRunnerStopsTheRun(self):
+        O.engines = [PyRunner(command='if O.iter==7: raise ValueError("boom at seven")', iterPeriod=1)]
+        O.dt = 1
+        with self.assertRaisesRegex(RuntimeError, 'boom at seven'):
+            O.run(100, True)
+        self.assertEqual(O.iter, 7)
+        self.assertFalse(O.running)
+
+    def testEnginesReplacedFromInsideTheLoop(self):
+        import __main__
+        __main__.calls = []
+        O.engines = [PyRunner(command='O.engines=[PyRunner(command="calls.append(O.iter)",iterPeriod=1)]', iterPeriod=1, initRun=True)]
+        O.run(5, True)
+        # the new engines start at the next step (iter 1); without initRun their first call only starts counting
+        self.assertEqual(__main__.calls, [2, 3, 4])
+
+    def testAppendWhileRunning(self):
+        O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
+                     InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()], [Law2_ScGeom_FrictPhys_CundallStrack()]),
+                     NewtonIntegrator(gravity=(0, 0, -10))]
+        O.dt = 1e-4
+        O.run()
+        for i in range(50):
+            O.bodies.append(utils.sphere((0, 0, 3 * i), 1))
+        O.pause()
+        self.assertEqual(len(O.bodies), 50)
+        O.run(10, True)
+
+    def testTiming(self):
+        O.engines = [ForceResetter(), NewtonIntegrator()]
+        O.timingEnabled = True
+        try:
+            O.run(20, True)
+            self.assertEqual(O.engines[1].execCount, 20)
+            self.assertGreater(O.engines[1].execTime, 0)
+            from yade import timing
+            timing.stats()
+            timing.reset()
+            self.assertEqual(O.engines[1].execCount, 0)
+        finally:
+            O.timingEnabled = False
+
+    def testSaveTmpLoadTmp(self):
+        O.bodies.append(utils.sphere((0, 0, 0), 1))
+        O.engines = [ForceResetter(), NewtonIntegrator(gravity=(0, 0, -10), label='newt')]
+        O.dt = 1e-3
+        O.saveTmp()
+        O.run(100, True)
+        z = O.bodies[0].state.pos[2]
+        O.loadTmp()
+        self.assertEqual(O.iter, 0)
+        self.assertEqual(O.bodies[0].state.pos[2], 0)
+        O.run(100, True)
+        self.assertEqual(O.bodies[0].state.pos[2], z)
+        self.assertIn('', O.lsTmp())
+        with self.assertRaises(RuntimeError):
+            O.loadTmp('nonexistent')
