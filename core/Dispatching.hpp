@@ -23,6 +23,9 @@ public:
 	virtual std::vector<std::string> argTypes() const { return {}; }
 	// returns whether there is geometrical contact; creates or updates I->geom. `force` creates geometry regardless of distance.
 	virtual bool go(const Shape& s1, const Shape& s2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) { return false; }
+	// a functor for two spheres that rejects a potential contact exactly when |x2-x1| > factor*(r1+r2) returns the
+	// factor, which lets the InteractionLoop reject such pairs from contiguous position arrays (no body access)
+	virtual Real sphereDetectionFactor() const { return -1; }
 };
 
 class IPhysFunctor : public Functor {

@@ -1,6 +1,7 @@
 #include "core/Omega.hpp"
 
 #include <iostream>
+#include <omp.h>
 
 namespace yade {
 
@@ -36,6 +37,11 @@ void Omega::resetTime() {
 	startTime     = std::chrono::steady_clock::now();
 }
 
+void Omega::setNumThreads(int n) {
+	numThreads = std::max(1, n);
+	omp_set_num_threads(numThreads);
+}
+
 void Omega::step() {
 	if (running && !inLoopThread()) throw std::runtime_error("O.step(): the simulation is running; call O.pause() first.");
 	std::lock_guard<std::recursive_mutex> lock(stepMutex);
@@ -55,6 +61,7 @@ void Omega::run(long nSteps) {
 
 void Omega::loop() {
 	loopThreadId = std::this_thread::get_id();
+	omp_set_num_threads(numThreads);  // OpenMP settings are per thread: the loop thread needs its own
 	speedT0      = std::chrono::steady_clock::now();
 	speedIter0   = scene()->iter;
 	try {

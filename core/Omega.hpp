@@ -39,6 +39,9 @@ public:
 	std::function<std::string()> describePythonError;
 
 	std::chrono::steady_clock::time_point startTime = std::chrono::steady_clock::now();
+	// OpenMP threads of the simulation (yade -j); applied in every thread that runs steps
+	int  numThreads = 1;
+	void setNumThreads(int n);
 	~Omega();
 
 private:

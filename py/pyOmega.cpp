@@ -362,7 +362,7 @@ namespace {
 		int        subStep() { return scene().subStep; }
 		bool       subStepping() { return scene().subStepping; }
 		void       setSubStepping(bool s) { scene().subStepping = s; }
-		int        numThreads() { return omp_get_max_threads(); }
+		int        numThreads() { return Omega::instance().numThreads; }
 		bool       timingEnabled() { return Scene::timingEnabled; }
 		void       setTimingEnabled(bool t) { Scene::timingEnabled = t; }
 		long       forceSyncCount() { return scene().forces.syncCount; }
@@ -648,7 +648,7 @@ namespace {
 
 	void setNumThreads(int n) {
 		if (n < 1) throw ValueError("The number of threads must be at least 1.");
-		omp_set_num_threads(n);
+		Omega::instance().setNumThreads(n);
 	}
 	std::string realType() { return realTypeName(); }
 	// for tests of the container before there are functors to make contacts: adds an interaction directly

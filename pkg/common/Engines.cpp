@@ -1,4 +1,5 @@
 #include "pkg/common/Engines.hpp"
+#include "pkg/common/Shapes.hpp"
 
 #include <chrono>
 #include <iostream>
@@ -90,8 +91,35 @@ void InteractionLoop::action() {
 	std::string error;
 	bool        missingBodies = false;
 
+	// potential sphere-sphere pairs are rejected from contiguous arrays, without touching the bodies
+	Functor* sphereFunctor = nullptr;
+	Real     sphereFactor  = -1;
+	for (auto& f : geomDispatcher->functors)
+		if (f && f->sphereDetectionFactor() > 0) {
+			sphereFunctor = f.get();
+			sphereFactor  = f->sphereDetectionFactor();
+			break;
+		}
+	if (sphereFunctor) {
+		quickPos.resize(nb);
+		quickRad.resize(nb);
+		const ClassInfo& sphereClass = Sphere::staticClassInfo();
+		for (size_t i = 0; i < nb; i++) {
+			const Body* b = bodies[i].get();
+			if (b && b->shape && &b->shape->classInfo() == &sphereClass) {
+				quickPos[i] = b->state->pos;
+				quickRad[i] = static_cast<const Sphere&>(*b->shape).radius;
+			} else
+				quickRad[i] = -1;
+		}
+	}
+
 	auto process = [&](Interaction& I) {
 		if (!I.isActive) return;
+		if (sphereFunctor && I.geomF == sphereFunctor && I.cacheGen == gen && !I.geom && size_t(I.id1) < nb && size_t(I.id2) < nb) {
+			const Real r1 = quickRad[I.id1], r2 = quickRad[I.id2];
+			if (r1 >= 0 && r2 >= 0 && (quickPos[I.id2] - quickPos[I.id1]).squaredNorm() > math::pow2(sphereFactor * (r1 + r2))) return;  // as the Ig2 does
+		}
 		if (size_t(I.id1) >= nb || size_t(I.id2) >= nb || !bodies[I.id1] || !bodies[I.id2]) {
 			missingBodies = true;
 			return;

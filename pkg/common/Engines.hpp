@@ -55,6 +55,9 @@ public:
 	        ((bool, loopOnSortedInteractions, false, 0, "If true, the main interaction loop will occur on a sorted list of interactions. This is SLOW but useful to workaround floating point force addition non-reproducibility when debugging parallel programs.")));
 	void action() override;
 	// the functor generation the interactions' caches were resolved with
+	// scratch arrays of the quick rejection of potential sphere pairs
+	std::vector<Vector3r> quickPos;
+	std::vector<Real>     quickRad;
 	long cacheGeneration() const { return (geomDispatcher->generation << 40) ^ (physDispatcher->generation << 20) ^ lawDispatcher->generation; }
 };
 

@@ -39,6 +39,7 @@ public:
 	        ((Real, interactionDetectionFactor, 1, 0, "Enlarge both radii by this factor (if >1), to permit creation of distant interactions.\n\nInteractionGeometry will be computed when interactionDetectionFactor*(rad1+rad2) > distance.\n\n.. note::\n\t This parameter is functionally coupled with :yref:`Bo1_Sphere_Aabb::aabbEnlargeFactor`, which will create larger bounding boxes and should be of the same value."))
 	        ((bool, avoidGranularRatcheting, true, 0, "Define relative velocity so that ratcheting is avoided. It applies for sphere-sphere contacts. It eventualy also apply for sphere-emulating interactions (i.e. convertible into the ScGeom type), if the virtual sphere's motion is defined correctly (see e.g. :yref:`Ig2_Sphere_ChainedCylinder_CylScGeom`).")));
 	std::vector<std::string> argTypes() const override { return { "Sphere", "Sphere" }; }
+	Real                     sphereDetectionFactor() const override { return interactionDetectionFactor; }
 	bool go(const Shape& s1, const Shape& s2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) override;
 };
 

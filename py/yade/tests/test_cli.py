@@ -110,3 +110,32 @@ class TestCommandLine(unittest.TestCase):
         ''')
         self.assertEqual(rc, 0, err)
         self.assertIn('ITER 10', out)
+
+
+class TestThreads(unittest.TestCase):
+    def testResultsDoNotDependOnThreadCount(self):
+        # the same deposition on 1 and 2 threads: only the order of force summation differs (round-off). Collisions
+        # amplify round-off chaotically (measured: 0 at 1000 steps, 3e-14 m at 2000, 1e-3 m at 3000), so compare
+        # at 1500 steps, where any real dependence on threads (a race, a lost force) would show far above 1e-9 m.
+        script = '''
+            from yade import pack
+            O.bodies.append(geom.facetBox((.5,.5,.5),(.5,.5,.5),wallMask=31))
+            sp = pack.SpherePack(); sp.makeCloud((0,0,0),(1,1,1),rMean=.04,rRelFuzz=.3,seed=7); sp.toSimulation()
+            O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(),Bo1_Facet_Aabb()]),
+                InteractionLoop([Ig2_Sphere_Sphere_ScGeom(),Ig2_Facet_Sphere_ScGeom()],[Ip2_FrictMat_FrictMat_FrictPhys()],[Law2_ScGeom_FrictPhys_CundallStrack()]),
+                NewtonIntegrator(gravity=(0,0,-9.81),damping=0.4)]
+            O.dt = .5*PWaveTimeStep()
+            O.run(1500, True)
+            print('THREADS', O.numThreads, 'CONTACTS', O.interactions.countReal(), 'ALL', len(O.interactions))
+            for b in O.bodies: print('P %d %.17g %.17g %.17g' % (b.id, b.state.pos[0], b.state.pos[1], b.state.pos[2]))
+        '''
+        res = {}
+        for j in ('1', '2'):
+            rc, out, err = runYade(['-j', j, '-x', '@script'], script=script, timeout=300)
+            self.assertEqual(rc, 0, err)
+            self.assertIn('THREADS ' + j, out)
+            self.assertGreater(int(out.split('ALL ')[1].split()[0]), 1000)  # large enough for the parallel loop
+            res[j] = {int(l.split()[1]): [float(x) for x in l.split()[2:]] for l in out.splitlines() if l.startswith('P ')}
+        self.assertEqual(res['1'].keys(), res['2'].keys())
+        worst = max(max(abs(a - b) for a, b in zip(res['1'][k], res['2'][k])) for k in res['1'])
+        self.assertLess(worst, 1e-9)  # metres; the spheres fell ~0.1 m by then

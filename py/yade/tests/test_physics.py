@@ -354,3 +354,35 @@ class TestLoop(unittest.TestCase):
         self.assertIn('', O.lsTmp())
         with self.assertRaises(RuntimeError):
             O.loadTmp('nonexistent')
+
+
+class TestTimeStepper(unittest.TestCase):
+    def setUp(self):
+        O.reset()
+
+    def testGlobalStiffnessTimeStepper(self):
+        # one free sphere resting on a fixed one: K_zz = kn, K_xx = K_yy = ks, rotational ks r² (branch = radius);
+        # Δt = safety · √2 · min √(m/K) over DOFs (2.12), here set by rotation: √(I/(ks r²)) with I = 2/5 m r²
+        O.bodies.append([utils.sphere((0, 0, 0), .5, fixed=True), utils.sphere((0, 0, .999), .5)])
+        O.engines = standardEngines(gravity=(0, 0, 0)) + [GlobalStiffnessTimeStepper(timestepSafetyCoefficient=.8, label='gsts')]
+        O.dt = 1e-6
+        self.assertTrue(O.dynDtAvailable)
+        self.assertTrue(O.dynDt)
+        O.step()
+        i = O.interactions[0, 1]
+        m = O.bodies[1].state.mass
+        I = O.bodies[1].state.inertia[0]
+        kn, ks = i.phys.kn, i.phys.ks
+        expected = .8 * math.sqrt(2) * min(math.sqrt(m / kn), math.sqrt(m / ks), math.sqrt(I / (ks * .5 ** 2)))
+        self.assertAlmostEqual(O.dt / expected, 1, delta=1e-12)
+        O.dynDt = False
+        self.assertFalse(O.dynDt)
+        O.dt = 1e-7
+        O.step()
+        self.assertEqual(O.dt, 1e-7)
+
+    def testDefaultDtWithoutContacts(self):
+        O.bodies.append([utils.sphere((0, 0, 0), .5), utils.sphere((0, 0, 5), .5)])
+        O.engines = standardEngines(gravity=(0, 0, 0)) + [GlobalStiffnessTimeStepper()]
+        O.step()
+        self.assertAlmostEqual(O.dt / (.8 * utils.PWaveTimeStep()), 1, delta=1e-12)

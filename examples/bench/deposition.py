@@ -1,0 +1,66 @@
+# Benchmark: 10,000 spheres deposited in a box of five walls, settled, then timed over 1,000 steps.
+# Uses only the documented Python API. Run with:
+#   yade -n -x -j1 examples/bench/deposition.py [--spheres N] [--steps N] [--settle N] [--cache FILE]
+# It prints steps/s, the number of contacts and ns per contact-step (figures in doc/performance.md).
+import argparse
+import os
+import sys
+import time
+
+from yade import pack
+
+ap = argparse.ArgumentParser(prog='deposition.py')
+ap.add_argument('--spheres', type=int, default=10000)
+ap.add_argument('--steps', type=int, default=1000, help='steps timed after settling')
+ap.add_argument('--settle', type=int, default=20000, help='at most this many steps to settle')
+ap.add_argument('--cache', default=None, help='sphere packing file: loaded if it exists (skips settling), else written after settling')
+args = ap.parse_args(sys.argv[1:])
+
+r = .01
+mat = FrictMat(young=1e7, poisson=.25, density=2600, frictionAngle=atan(.5))
+O.materials.append(mat)
+# box 0.4 x 0.4, open at the top: five walls
+O.bodies.append([wall(0, axis=0), wall(.4, axis=0), wall(0, axis=1), wall(.4, axis=1), wall(0, axis=2)])
+height = args.spheres * (4 / 3. * pi * r ** 3) / .2 / (.4 * .4) + 2 * r  # a loose cloud (solid fraction 0.2, so that all spheres fit)
+sp = pack.SpherePack()
+settled = bool(args.cache and os.path.exists(args.cache))
+if settled:
+    sp.load(args.cache)
+else:
+    sp.makeCloud((r, r, r), (.4 - r, .4 - r, height), rMean=r, num=args.spheres, seed=1)
+sp.toSimulation()
+O.engines = [
+    ForceResetter(),
+    InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]),
+    InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
+                    [Law2_ScGeom_FrictPhys_CundallStrack()]),
+    NewtonIntegrator(gravity=(0, 0, -9.81), damping=0.4),
+]
+O.dt = .5 * PWaveTimeStep()
+print('%d spheres, dt=%.3g s, %d threads' % (len(O.bodies) - 5, O.dt, O.numThreads))
+
+t0 = time.time()
+if not settled:
+    chunk = 1000
+    while O.iter < args.settle:
+        O.run(chunk, True)
+        if O.iter >= 3000 and unbalancedForce() < .01:
+            break
+    print('settled in %d steps (%.1f s), unbalanced force %.3g' % (O.iter, time.time() - t0, unbalancedForce()))
+    if args.cache:
+        sp.fromSimulation()
+        sp.save(args.cache)
+else:
+    O.run(200, True)  # contacts form again from the saved positions
+print('contacts before timing: %d' % O.interactions.countReal())
+
+O.timingEnabled = True
+t1 = time.time()
+O.run(args.steps, True)
+elapsed = time.time() - t1
+c = O.interactions.countReal()
+print('steps/s: %.1f' % (args.steps / elapsed))
+print('contacts: %d' % c)
+print('ns per contact-step: %.1f' % (elapsed / args.steps / max(c, 1) * 1e9))
+from yade import timing
+timing.stats()
