@@ -18,12 +18,12 @@ public:
 class Bound : public Serializable {
 public:
 	YADE_CLASS_BASE_DOC_ATTRS(Bound, Serializable, "Object bounding part of space taken by associated body; might be larger, used to optimize collision detection",
-	        ((int, lastUpdateIter, 0, Attr::noSave, "record iteration of last reference position update |yupdate|"))
-	        ((Vector3r, refPos, (Vector3r::Constant(math::NaN())), Attr::noSave, "Reference position, updated at current body position each time the bound dispatcher update bounds |yupdate|"))
-	        ((Real, sweepLength, 0, Attr::noSave, "The length used to increase the bounding boxe size, can be adjusted on the basis of previous displacement if :yref:`BoundDispatcher::targetInterv`>0. |yupdate|"))
+	        ((int, lastUpdateIter, 0, 0, "record iteration of last reference position update |yupdate|"))
+	        ((Vector3r, refPos, (Vector3r::Constant(math::NaN())), 0, "Reference position, updated at current body position each time the bound dispatcher update bounds |yupdate|"))
+	        ((Real, sweepLength, 0, 0, "The length used to increase the bounding boxe size, can be adjusted on the basis of previous displacement if :yref:`BoundDispatcher::targetInterv`>0. |yupdate|"))
 	        ((Vector3r, color, (Vector3r(1, 1, 1)), 0, "Color for rendering this object"))
-	        ((Vector3r, min, (Vector3r::Constant(math::NaN())), Attr::noSave, "Lower corner of box containing this bound (and the :yref:`Body` as well)"))
-	        ((Vector3r, max, (Vector3r::Constant(math::NaN())), Attr::noSave, "Upper corner of box containing this bound (and the :yref:`Body` as well)")));
+	        ((Vector3r, min, (Vector3r::Constant(math::NaN())), 0, "Lower corner of box containing this bound (and the :yref:`Body` as well)"))
+	        ((Vector3r, max, (Vector3r::Constant(math::NaN())), 0, "Upper corner of box containing this bound (and the :yref:`Body` as well)")));
 };
 
 class State : public Serializable {

@@ -1,5 +1,6 @@
 // Python binding of Omega (the `O` object), the scene's containers and the extra methods of the core classes.
 #include "core/Omega.hpp"
+#include "core/Serialization.hpp"
 #include "pkg/common/Shapes.hpp"
 #include "py/minieigen.hpp"
 #include "py/pySerializable.hpp"
@@ -469,6 +470,57 @@ namespace {
 			o().setScene(c);
 			updateLabels(c->engines);
 		}
+		void save(const std::string& file, bool quiet) {
+			(void)quiet;
+			if (file.empty()) throw IOError("O.save needs a file name.");
+			std::shared_ptr<Scene> s;
+			{
+				StepLock l;  // between two steps, also while running
+				scene().storePermForces();
+				s = Omega::instance().scene();
+				GilRelease g;
+				serialization::save(s, file);
+			}
+			o().sceneFile = file;
+		}
+		void load(const std::string& file, bool quiet) {
+			(void)quiet;
+			if (o().isRunning() && o().inLoopThread()) throw std::runtime_error("O.load() cannot be called from inside the simulation loop.");
+			SerPtr p;
+			{
+				GilRelease g;
+				p = serialization::load(file);  // the current scene stays untouched if this fails
+			}
+			auto s = std::dynamic_pointer_cast<Scene>(p);
+			if (!s) throw IOError(file + ": the file holds a " + p->getClassName() + ", not a Scene.");
+			pause();
+			o().setScene(s);
+			o().sceneFile = file;
+			updateLabels(s->engines);
+		}
+		void reload(bool quiet) {
+			if (o().sceneFile.empty()) throw std::runtime_error("O.reload(): the scene was never saved or loaded (O.filename is None).");
+			load(o().sceneFile, quiet);
+		}
+		std::string tmpToString(const std::string& mark) {
+			auto it = tmpScenes.find(mark);
+			if (it == tmpScenes.end()) throw std::runtime_error("No memory-saved simulation named '" + mark + "'.");
+			return serialization::toXml(it->second);
+		}
+		void tmpToFile(const std::string& file, const std::string& mark) {
+			auto it = tmpScenes.find(mark);
+			if (it == tmpScenes.end()) throw std::runtime_error("No memory-saved simulation named '" + mark + "'.");
+			serialization::save(it->second, file);
+		}
+		std::string sceneToString() { return serialization::toXml(snapshot()); }
+		void        stringToScene(const std::string& str, const std::string& mark) {
+                        (void)mark;
+                        auto s = std::dynamic_pointer_cast<Scene>(serialization::fromXml(str, "string"));
+                        if (!s) throw IOError("string: not a Scene.");
+                        pause();
+                        o().setScene(s);
+                        updateLabels(s->engines);
+		}
 		bp::list lsTmp() {
 			bp::list l;
 			for (auto& kv : tmpScenes)
@@ -785,6 +837,13 @@ void exposeOmega() {
 	        .def("resetAllScenes", &pyOmega::resetAllScenes, "Reset all scenes.")
 	        .def("saveTmp", &pyOmega::saveTmp, (arg("self"), arg("mark") = "", arg("quiet") = false), "Save simulation to memory (disappears at shutdown), can be loaded later with loadTmp. *mark* optionally distinguishes different memory-saved simulations.")
 	        .def("loadTmp", &pyOmega::loadTmp, (arg("self"), arg("mark") = "", arg("quiet") = false), "Load simulation previously stored in memory by saveTmp. *mark* optionally distinguishes multiple saved simulations")
+	        .def("save", &pyOmega::save, (arg("self"), arg("file"), arg("quiet") = false), "Save current simulation to file (should be .xml or .xml.bz2 or .yade or .yade.gz). .xml files are bigger than .yade, but can be more or less easily (due to their size) opened and edited, e.g. with text editors. .bz2 and .gz correspond both to compressed versions. All saved files should be *loaded in the same version of Yade*, otherwise bad things may happen.")
+	        .def("load", &pyOmega::load, (arg("self"), arg("file"), arg("quiet") = false), "Load simulation from file. The file should be :yref:`saved<Omega.save>` in the same version of Yade, otherwise compatibility is not guaranteed.")
+	        .def("reload", &pyOmega::reload, (arg("self"), arg("quiet") = false), "Reload current simulation")
+	        .def("tmpToString", &pyOmega::tmpToString, (arg("self"), arg("mark") = ""), "Return XML of :yref:`saveTmp<Omega.saveTmp>` 'd simulation as string.")
+	        .def("tmpToFile", &pyOmega::tmpToFile, (arg("self"), arg("fileName"), arg("mark") = ""), "Save XML of :yref:`saveTmp<Omega.saveTmp>` 'd simulation into *fileName*.")
+	        .def("sceneToString", &pyOmega::sceneToString, "Return the entire scene as a string. Equivalent to using O.save(...) except that the scene goes to a string instead of a file. (see also stringToScene())")
+	        .def("stringToScene", &pyOmega::stringToScene, (arg("self"), arg("arg2"), arg("mark") = ""), "Load simulation from a string passed as argument (see also sceneToString).")
 	        .def("lsTmp", &pyOmega::lsTmp, "Return list of all memory-saved simulations.")
 	        .def("resetTime", &pyOmega::resetTime, "Reset simulation time: step number, virtual and real time. (Doesn't touch anything else, including timings).")
 	        .def("addScene", &pyOmega::addScene, "Add new scene to Omega, returns its number")

@@ -17,7 +17,7 @@ bool Collider::mayCollide(const Body& b1, const Body& b2) const {
 }
 
 bool InsertionSortCollider::isActivated() {
-	if (doSort || lastBodyCount != scene->bodies->size()) return true;
+	if (doSort || lastBodyCount != long(scene->bodies->size())) return true;
 	for (auto& b : *scene->bodies) {
 		if (!b || !b->shape) continue;
 		if (!b->isBounded()) {
@@ -35,7 +35,7 @@ bool InsertionSortCollider::isActivated() {
 void InsertionSortCollider::action() {
 	Scene& sc = *scene;
 	doSort    = false;
-	if (lastBodyCount == size_t(-1)) numReinit++;
+	if (lastBodyCount < 0) numReinit++;
 	// the Verlet distance: negative means relative to the smallest sphere radius
 	if (verletDist < 0) {
 		Real minR = std::numeric_limits<Real>::infinity();
@@ -76,7 +76,7 @@ void InsertionSortCollider::action() {
 		if (!I->isReal() && I->iterLastSeen < iter) dead.emplace_back(I->id1, I->id2);
 	for (auto& d : dead)
 		ic.erase(d.first, d.second);
-	lastBodyCount = bs.size();
+	lastBodyCount = long(bs.size());
 	lastRunIter   = iter;
 	numAction++;
 }

@@ -33,14 +33,12 @@ public:
 	        ((bool, keepListsShort, false, 0, "if true remove bounds of non-existent or unbounded bodies from the lists |yupdate|; turned true automatically in MPI mode and if bodies are erased with :yref:`BodyContainer.enableRedirection`=True."))
 	        ((bool, smartInsertErase, false, 0, "Use an algorithm optimized for heavy insert/delete (avoid initializing everything from scratch)."))
 	        ((bool, allowBiggerThanPeriod, false, 0, "If true, tests on bodies sizes will be disabled, and the simulation will run normaly even if bodies larger than period are found. It can be useful when the periodic problem include e.g. a floor modelized with wall/box/facet.\nBe sure you know what you are doing if you touch this flag. The result is undefined if one large body moves out of the (0,0,0) period."))
+	        ((long, lastBodyCount, -1, Attr::hidden, "Number of body slots at the last run (a change triggers a run)."))
+	        ((Real, effectiveVerletDist, -1, Attr::hidden, "The Verlet distance actually used (after the automatic computation)."))
 	        ((Real, overlapTolerance, 1e-7, 0, "Tolerance on determining overlap. In rare cases different parts of the code can inconsistently lead to different results in terms of overlap, with false negative by spheres.containsPoint(...) resulting in infinite loop and/or floating point exceptions.")));
 	bool isActivated() override;
 	void action() override;
-	// the Verlet distance actually used (after the automatic computation)
-	Real effectiveVerletDist = -1;
-
 private:
-	size_t lastBodyCount = size_t(-1);
 	long   lastRunIter   = -1;
 	void   detectPairs();
 	std::vector<std::pair<int, int>> pairs;          // found overlapping pairs (scratch)

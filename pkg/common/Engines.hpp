@@ -40,7 +40,7 @@ public:
 	        ((Real, realLast, 0, 0, "Tracks real time of last run |yupdate|."))
 	        ((long, iterLast, 0, 0, "Tracks step number of last run |yupdate|."))
 	        ((long, nDone, 0, 0, "Track number of executions (cummulative) |yupdate|."))
-	        ((bool, counting, false, Attr::hidden | Attr::noSave, "Whether the first call happened (periods are counted from it).")));
+	        ((bool, counting, false, Attr::hidden, "Whether the first call happened (periods are counted from it).")));
 	bool        isActivated() override;
 	static Real getClock();  // seconds, monotonic
 };

@@ -179,15 +179,17 @@ def main(argv):
     sys.argv = ([opts.script] + opts.args) if opts.script else ['']
     status = 0
     if opts.script:
-        if opts.script.endswith(_SCENE_EXTENSIONS):
-            print('yade: loading saved simulations (%s) is not available in this version yet.' % opts.script, file=sys.stderr)
-            return 2
         if not os.path.exists(opts.script):
             print('yade: no such script: %s' % opts.script, file=sys.stderr)
             return 2
-        print('Running script ' + opts.script, file=sys.stderr)
         try:
-            runScript(opts.script, ns)
+            if opts.script.endswith(_SCENE_EXTENSIONS):
+                print('Loading ' + opts.script, file=sys.stderr)
+                import yade
+                yade.O.load(opts.script)
+            else:
+                print('Running script ' + opts.script, file=sys.stderr)
+                runScript(opts.script, ns)
         except SystemExit as e:
             return e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
         except BaseException:

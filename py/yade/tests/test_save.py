@@ -1,0 +1,208 @@
+"""O.save / O.load: the whole scene kept, sharing preserved, restarts to the bit, bad files rejected cleanly."""
+import os
+import random
+import shutil
+import tempfile
+import unittest
+
+from yade import O, utils
+from yade.minieigenHP import Vector3
+from yade.wrapper import *  # noqa: F401,F403
+from yade.tests import yadeExecutable
+
+
+def frictionScene(nSpheres=60, seed=5):
+    """Spheres thrown into a facet box with spin: friction, rotation and sliding contacts."""
+    O.reset()
+    from yade import geom
+    O.materials.append(FrictMat(young=1e6, poisson=.3, density=2000, frictionAngle=.6, label='grains'))
+    O.bodies.append(geom.facetBox((.5, .5, .5), (.5, .5, .5), wallMask=31))
+    rnd = random.Random(seed)
+    for i in range(nSpheres):
+        b = utils.sphere((.1 + .8 * rnd.random(), .1 + .8 * rnd.random(), .05 + .25 * rnd.random()), .04 + .02 * rnd.random())
+        b.state.vel = (rnd.uniform(-1, 1), rnd.uniform(-1, 1), rnd.uniform(-1, 0))
+        b.state.angVel = (rnd.uniform(-20, 20), rnd.uniform(-20, 20), rnd.uniform(-20, 20))
+        O.bodies.append(b)
+    O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Facet_Aabb()], label='collider'),
+                 InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Facet_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
+                                 [Law2_ScGeom_FrictPhys_CundallStrack()]),
+                 NewtonIntegrator(gravity=(0, 0, -9.81), damping=0.2, label='newton')]
+    O.dt = .3 * utils.PWaveTimeStep()
+    # permanent push on one sphere, resting on others
+    O.forces.setPermF(len(O.bodies) - 1, (0.1, 0, 0))
+
+
+def stateOf():
+    return [(tuple(b.state.pos), tuple(b.state.vel), tuple(b.state.angVel), tuple(b.state.ori[i] for i in range(4))) for b in O.bodies]
+
+
+class TestSaveLoad(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp()
+
+    def tearDown(self):
+        shutil.rmtree(self.dir)
+        O.reset()
+
+    def path(self, name):
+        return os.path.join(self.dir, name)
+
+    def testEverythingIsKept(self):
+        frictionScene()
+        O.run(300, True)
+        O.tags['user'] = 'tester'
+        O.trackEnergy = True
+        O.step()
+        nReal = O.interactions.countReal()
+        self.assertGreater(nReal, 5)
+        i0 = [i for i in O.interactions][0]
+        key, shear = (i0.id1, i0.id2), Vector3(i0.phys.shearForce)
+        snapshot = stateOf()
+        tags, energy = dict(O.tags.items()), dict(O.energy.items())
+        for name in ('s.yade', 's.xml', 's.yade.gz', 's.xml.bz2', 's.bin.bz2'):
+            O.save(self.path(name))
+            self.assertEqual(O.filename, self.path(name))
+            O.reset()
+            O.load(self.path(name))
+            self.assertEqual(stateOf(), snapshot, name)
+            self.assertEqual(O.interactions.countReal(), nReal)
+            self.assertEqual(O.interactions[key].phys.shearForce, shear)
+            self.assertEqual(dict(O.tags.items()), tags)
+            self.assertEqual(dict(O.energy.items()), energy)
+            self.assertEqual(O.iter, 301)
+            self.assertTrue(O.trackEnergy)
+            self.assertEqual(O.forces.permF(len(O.bodies) - 1), Vector3(.1, 0, 0))
+            # one material shared by all grains is still one object
+            grains = [b for b in O.bodies if isinstance(b.shape, Sphere)]
+            self.assertTrue(all(b.mat == O.materials['grains'] for b in grains))
+            O.materials['grains'].density = 1234
+            self.assertEqual(grains[3].mat.density, 1234)
+            O.materials['grains'].density = 2000
+            # engines with their functors and labels
+            import builtins
+            self.assertEqual(builtins.newton, O.engines[3])
+            self.assertEqual(builtins.newton.damping, .2)
+            self.assertEqual(len(O.engines[2].geomDispatcher.functors), 2)
+            # derived data is rebuilt (Facet.normal is not saved)
+            f = O.bodies[0].shape
+            self.assertAlmostEqual(f.normal.norm(), 1, delta=1e-12)
+        self.assertEqual([n for n in os.listdir(self.dir) if 'tmp' in n], [])  # no temporary files left
+
+    def testNoSaveAttributesAreNotWritten(self):
+        frictionScene(5)
+        O.timingEnabled = True
+        try:
+            O.run(10, True)
+        finally:
+            O.timingEnabled = False
+        self.assertGreater(O.engines[3].execCount, 0)
+        O.save(self.path('t.xml'))
+        with open(self.path('t.xml')) as f:
+            xml = f.read()
+        self.assertNotIn('execCount', xml)
+        self.assertIn('<damping>0.2', xml)
+        O.load(self.path('t.xml'))
+        self.assertEqual(O.engines[3].execCount, 0)
+
+    def testRestartIsBitIdentical(self):
+        N = 600
+        for name in ('r.yade', 'r.xml.gz'):
+            frictionScene()
+            O.run(N, True)
+            reference = stateOf()
+            frictionScene()
+            O.run(N // 2, True)
+            O.save(self.path(name))
+            O.reset()
+            O.load(self.path(name))
+            O.run(N // 2, True)
+            self.assertEqual(O.iter, N)
+            self.assertEqual(stateOf(), reference, name)
+        # and in a new process
+        frictionScene()
+        O.run(N // 2, True)
+        O.save(self.path('half.yade'))
+        O.run(N // 2, True)
+        reference = stateOf()
+        script = os.path.join(self.dir, 'cont.py')
+        with open(script, 'w') as f:
+            f.write("O.load(%r)\nO.run(%d,True)\nimport pickle\n"
+                    "pickle.dump([(tuple(b.state.pos),tuple(b.state.vel),tuple(b.state.angVel),tuple(b.state.ori[i] for i in range(4))) for b in O.bodies],"
+                    "open(%r,'wb'))\n" % (self.path('half.yade'), N // 2, self.path('out.pkl')))
+        import subprocess
+        r = subprocess.run([yadeExecutable(), '-n', '-x', script], stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           universal_newlines=True, timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        import pickle
+        with open(self.path('out.pkl'), 'rb') as f:
+            self.assertEqual(pickle.load(f), reference)
+
+    def testBadFilesAreRejectedAndTheSceneKept(self):
+        frictionScene(10)
+        O.run(20, True)
+        O.save(self.path('good.yade'))
+        with open(self.path('good.yade'), 'rb') as f:
+            good = f.read()
+        O.bodies.append(utils.sphere((5, 5, 5), .1))
+        n = len(O.bodies)
+
+        def check(data, name='bad.yade'):
+            with open(self.path(name), 'wb') as f:
+                f.write(data)
+            with self.assertRaises(OSError) as cm:
+                O.load(self.path(name))
+            self.assertIn(name, str(cm.exception))
+            self.assertEqual(len(O.bodies), n)  # untouched
+        rnd = random.Random(1)
+        for cut in sorted(set([0, 1, 7, 8, 12, 20, 30, len(good) - 1] + [rnd.randrange(len(good)) for _ in range(40)])):
+            check(good[:cut])
+        for _ in range(60):
+            b = bytearray(good)
+            k = rnd.randrange(len(b))
+            b[k] ^= 1 << rnd.randrange(8)
+            check(bytes(b))
+        check(b'not a yade file at all')
+        # a newer format version
+        b = bytearray(good)
+        b[8] = 99
+        with open(self.path('new.yade'), 'wb') as f:
+            f.write(bytes(b))
+        with self.assertRaisesRegex(OSError, 'newer format'):
+            O.load(self.path('new.yade'))
+        with self.assertRaisesRegex(OSError, 'missing.yade'):
+            O.load(self.path('missing.yade'))
+        # XML: broken text, unknown class or attribute
+        O.save(self.path('good.xml'))
+        with open(self.path('good.xml')) as f:
+            xml = f.read()
+        check(xml[:len(xml) // 2].encode(), 'half.xml')
+        check(xml.replace('class="FrictMat"', 'class="NoSuchMat"', 1).encode(), 'cls.xml')
+        check(xml.replace('<damping>', '<dampingg>', 1).replace('</damping>', '</dampingg>', 1).encode(), 'attr.xml')
+        check(xml.replace('<damping>0.2', '<damping>abc', 1).encode(), 'val.xml')
+        # compressed garbage
+        check(b'\x1f\x8b\x08\x00garbage', 'bad.yade.gz')
+        self.assertTrue(O.bodies[n - 1] is not None)
+
+    def testStringsAndCommandLine(self):
+        frictionScene(5)
+        O.saveTmp('a')
+        xml = O.tmpToString('a')
+        self.assertIn('<yade', xml)
+        O.tmpToFile(self.path('tmp.xml'), 'a')
+        s = O.sceneToString()
+        O.reset()
+        O.stringToScene(s)
+        self.assertEqual(len(O.bodies), 15)
+        O.save(self.path('cli.xml.bz2'))
+        import subprocess
+        r = subprocess.run([yadeExecutable(), '-n', self.path('cli.xml.bz2')], input='print("N", len(O.bodies))\n', stdout=subprocess.PIPE,
+                           stderr=subprocess.PIPE, universal_newlines=True, timeout=60)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn('N 15', r.stdout)
+        O.reset()
+        with self.assertRaises(RuntimeError):
+            O.reload()
+        O.load(self.path('tmp.xml'))
+        O.bodies.append(utils.sphere((9, 9, 9), .1))
+        O.reload()
+        self.assertEqual(len(O.bodies), 15)
