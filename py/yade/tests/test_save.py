@@ -206,3 +206,38 @@ class TestSaveLoad(unittest.TestCase):
         O.bodies.append(utils.sphere((9, 9, 9), .1))
         O.reload()
         self.assertEqual(len(O.bodies), 15)
+
+    def testSaveWhileRunningIsConsistent(self):
+        frictionScene()
+        O.run()
+        try:
+            for k in range(5):
+                O.save(self.path('run%d.yade' % k))
+        finally:
+            O.pause()
+        for k in range(5):
+            O.load(self.path('run%d.yade' % k))
+            # a state between two steps: time and iter agree, every body is there
+            self.assertAlmostEqual(O.time, O.iter * O.dt, delta=1e-12 * max(1, O.iter))
+            self.assertEqual(len(O.bodies), 70)
+            self.assertEqual(O.subStep, -1)
+
+    def testKilledSaveKeepsThePreviousFile(self):
+        import signal
+        import subprocess
+        import time
+        target = self.path('kept.yade')
+        script = self.path('saver.py')
+        with open(script, 'w') as f:
+            f.write("from yade import pack\nsp=pack.SpherePack(); sp.makeCloud((0,0,0),(1,1,1),rMean=.01,num=4000,seed=1); sp.toSimulation()\n"
+                    "O.save(%r)\nprint('SAVED', flush=True)\nwhile True: O.save(%r)\n" % (target, target))
+        p = subprocess.Popen([yadeExecutable(), '-n', '-x', script], stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                             universal_newlines=True)
+        try:
+            self.assertEqual(p.stdout.readline().strip(), 'SAVED')
+            time.sleep(.3)
+        finally:
+            p.send_signal(signal.SIGKILL)
+            p.wait()
+        O.load(target)  # complete, whatever moment the writer was killed at
+        self.assertEqual(len(O.bodies), 4000)
