@@ -16,6 +16,8 @@ public:
 	};
 	std::vector<Entry> data;
 	void               reset() { data.clear(); }
+	// adds to the entry `label` (thread-safe)
+	void add(const char* label, long long nsec, long long count = 1);
 };
 
 class Engine : public Serializable {

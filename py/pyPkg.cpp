@@ -185,6 +185,13 @@ namespace {
 		if (t < .75) return Vector3r(4 * (t - .5), 1, 0);
 		return Vector3r(1, 1 - 4 * (t - .75), 0);
 	}
+	bp::list timingDeltasData(const TimingDeltas& t) {
+		bp::list l;
+		for (auto& d : t.data)
+			l.append(bp::make_tuple(d.label, d.nsec, d.count));
+		return l;
+	}
+	void     timingDeltasReset(TimingDeltas& t) { t.reset(); }
 	bp::list timingEngines() {
 		bp::list l;
 		for (auto& e : scene().engines)
@@ -202,6 +209,9 @@ void exposePkg() {
 	SerConverters<Law2_ScGeom_FrictPhys_CundallStrack>::reg();
 	SerConverters<MatchMaker>::reg();
 	SerConverters<InsertionSortCollider>::reg();
+	SerConverters<TimingDeltas>::reg();
+	addProperty("TimingDeltas", "data", bp::make_function(timingDeltasData), bp::object(), "Get timing data as list of tuples (label, execTime[nsec], execCount) (one tuple per checkpoint)");
+	addMethod("TimingDeltas", "reset", bp::make_function(timingDeltasReset));
 	using bp::arg;
 	using bp::make_function;
 	addMethod("BoundDispatcher", "dispMatrix", make_function(boundDispMatrix, bp::default_call_policies(), (arg("self"), arg("names") = true)));

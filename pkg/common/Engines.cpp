@@ -114,6 +114,24 @@ void InteractionLoop::action() {
 		}
 	}
 
+	// O.timingEnabled: time spent in each functor, summed per thread and added to its timingDeltas after the loop
+	const bool timing = Scene::timingEnabled;
+	struct FunctorTime {
+		Functor*  f;
+		long long ns, n;
+	};
+	std::vector<std::vector<FunctorTime>> times(timing ? omp_get_max_threads() : 0);
+	auto addTime = [&](FunctorTime*, Functor* f, std::chrono::steady_clock::time_point t0) {
+		long long ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+		auto&     v  = times[omp_in_parallel() ? omp_get_thread_num() : 0];
+		for (auto& x : v)
+			if (x.f == f) {
+				x.ns += ns, x.n++;
+				return;
+			}
+		v.push_back(FunctorTime { f, ns, 1 });
+	};
+
 	auto process = [&](Interaction& I) {
 		if (!I.isActive) return;
 		if (sphereFunctor && I.geomF == sphereFunctor && I.cacheGen == gen && !I.geom && size_t(I.id1) < nb && size_t(I.id2) < nb) {
@@ -141,7 +159,13 @@ void InteractionLoop::action() {
 			I.geomF = e.f;
 		}
 		const bool wasReal = I.isReal();
-		bool       contact = static_cast<IGeomFunctor*>(I.geomF)->go(*b1->shape, *b2->shape, *b1->state, *b2->state, Vector3r::Zero(), false, I);
+		bool       contact;
+		if (timing) {
+			auto t0 = std::chrono::steady_clock::now();
+			contact = static_cast<IGeomFunctor*>(I.geomF)->go(*b1->shape, *b2->shape, *b1->state, *b2->state, Vector3r::Zero(), false, I);
+			addTime(static_cast<FunctorTime*>(nullptr), I.geomF, t0);
+		} else
+			contact = static_cast<IGeomFunctor*>(I.geomF)->go(*b1->shape, *b2->shape, *b1->state, *b2->state, Vector3r::Zero(), false, I);
 		if (!contact) {
 			if (wasReal) I.reset();  // the law's contact is gone; the pair stays potential for the collider to judge
 			return;
@@ -183,7 +207,14 @@ void InteractionLoop::action() {
 			I.lawF = e.f;
 		}
 		if (!wasReal) I.iterMadeReal = sc.iter;
-		if (!static_cast<LawFunctor*>(I.lawF)->go(*I.geom, *I.phys, I)) I.reset();
+		bool keep;
+		if (timing) {
+			auto t0 = std::chrono::steady_clock::now();
+			keep    = static_cast<LawFunctor*>(I.lawF)->go(*I.geom, *I.phys, I);
+			addTime(static_cast<FunctorTime*>(nullptr), I.lawF, t0);
+		} else
+			keep = static_cast<LawFunctor*>(I.lawF)->go(*I.geom, *I.phys, I);
+		if (!keep) I.reset();
 	};
 
 	int nThreads = ompThreads > 0 ? ompThreads : omp_get_max_threads();
@@ -195,6 +226,9 @@ void InteractionLoop::action() {
 		for (long i = 0; i < n; i++)
 			process(*intrs[i]);
 	}
+	for (auto& v : times)
+		for (auto& x : v)
+			x.f->timingDeltas->add("go", x.ns, x.n);
 	if (missingBodies) {
 		std::vector<std::pair<Body::id_t, Body::id_t>> dead;
 		for (auto& I : intrs)

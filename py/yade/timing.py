@@ -9,6 +9,14 @@ def _name(e):
     return '"%s"' % e.label if e.label else e.__class__.__name__
 
 
+def _functorsOf(e):
+    out = []
+    for d in ('geomDispatcher', 'physDispatcher', 'lawDispatcher', 'boundDispatcher'):
+        if hasattr(e, d):
+            out += list(getattr(e, d).functors)
+    return out
+
+
 def stats():
     """Print summary table of timing information from engines and functors. Absolute times as well as percentages are
     given. Sum of times of all engines is summarized."""
@@ -19,8 +27,10 @@ def stats():
     for e, t, c in rows:
         pct = (100. * t / total) if total else 0.
         print('%-48s%9d%19dus%15.2f%%' % (_name(e), c, t // 1000, pct))
-        for d in getattr(e.timingDeltas, 'data', []) or []:
-            pass
+        for f in _functorsOf(e):
+            for label, ns, n in f.timingDeltas.data:
+                fp = (100. * ns / t) if t else 0.
+                print('  %-46s%9d%19dus%15.2f%%' % (_name(f) + ('' if label == 'go' else ' ' + label), n, ns // 1000, fp))
     print('%-48s%9s%19dus%15.2f%%' % ('TOTAL', '', total // 1000, 100.))
     if not O.timingEnabled:
         print('(timing is off: set O.timingEnabled=True to collect it)')
@@ -30,3 +40,5 @@ def reset():
     """Zero all timing data."""
     for e in O.engines:
         e.execTime, e.execCount = 0, 0
+        for f in _functorsOf(e):
+            f.timingDeltas.reset()

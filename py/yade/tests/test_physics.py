@@ -336,6 +336,18 @@ class TestLoop(unittest.TestCase):
             timing.stats()
             timing.reset()
             self.assertEqual(O.engines[1].execCount, 0)
+            # per functor
+            O.bodies.append([utils.sphere((0, 0, 0), .5), utils.sphere((0, 0, .99), .5)])
+            O.engines = standardEngines()
+            O.run(5, True)
+            law = O.engines[2].lawDispatcher.functors[0]
+            ig2 = O.engines[2].geomDispatcher.functors[0]
+            self.assertEqual(law.timingDeltas.data[0][0], 'go')
+            self.assertEqual(law.timingDeltas.data[0][2], 5)
+            self.assertEqual(ig2.timingDeltas.data[0][2], 5)
+            timing.stats()
+            timing.reset()
+            self.assertEqual(law.timingDeltas.data, [])
         finally:
             O.timingEnabled = False
 
