@@ -14,6 +14,9 @@ ap.add_argument('--spheres', type=int, default=10000)
 ap.add_argument('--steps', type=int, default=1000, help='steps timed after settling')
 ap.add_argument('--settle', type=int, default=20000, help='at most this many steps to settle')
 ap.add_argument('--cache', default=None, help='sphere packing file: loaded if it exists (skips settling), else written after settling')
+ap.add_argument('--extra-functors', action='store_true', help='add functors for shapes the scene does not have (facets, boxes)')
+ap.add_argument('--energy', action='store_true', help='track energies (O.trackEnergy) during the timed steps')
+ap.add_argument('--no-timing', action='store_true', help='time only the whole run, with O.timingEnabled off')
 args = ap.parse_args(sys.argv[1:])
 
 r = .01
@@ -29,11 +32,14 @@ if settled:
 else:
     sp.makeCloud((r, r, r), (.4 - r, .4 - r, height), rMean=r, num=args.spheres, seed=1)
 sp.toSimulation()
+bo1s, ig2s = [Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()], [Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()]
+if args.extra_functors:
+    bo1s += [Bo1_Facet_Aabb(), Bo1_Box_Aabb()]
+    ig2s += [Ig2_Facet_Sphere_ScGeom(), Ig2_Box_Sphere_ScGeom()]
 O.engines = [
     ForceResetter(),
-    InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]),
-    InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
-                    [Law2_ScGeom_FrictPhys_CundallStrack()]),
+    InsertionSortCollider(bo1s),
+    InteractionLoop(ig2s, [Ip2_FrictMat_FrictMat_FrictPhys()], [Law2_ScGeom_FrictPhys_CundallStrack()]),
     NewtonIntegrator(gravity=(0, 0, -9.81), damping=0.4),
 ]
 O.dt = .5 * PWaveTimeStep()
@@ -54,7 +60,8 @@ else:
     O.run(200, True)  # contacts form again from the saved positions
 print('contacts before timing: %d' % O.interactions.countReal())
 
-O.timingEnabled = True
+O.timingEnabled = not args.no_timing
+O.trackEnergy = args.energy
 t1 = time.time()
 O.run(args.steps, True)
 elapsed = time.time() - t1
@@ -62,5 +69,6 @@ c = O.interactions.countReal()
 print('steps/s: %.1f' % (args.steps / elapsed))
 print('contacts: %d' % c)
 print('ns per contact-step: %.1f' % (elapsed / args.steps / max(c, 1) * 1e9))
-from yade import timing
-timing.stats()
+if O.timingEnabled:
+    from yade import timing
+    timing.stats()
