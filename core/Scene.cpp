@@ -162,6 +162,7 @@ void Scene::fillDefaultTags() {
 	gethostname(host, sizeof(host) - 1);
 	std::string u = user ? user : "unknown";
 	setTag("author", u + "~(" + u + "@" + host + ")");
+	setTag("user", u);
 	setTag("isoTime", isoTime);
 	std::string id = isoTime + "p" + std::to_string(getpid());
 	setTag("id", id);

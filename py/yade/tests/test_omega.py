@@ -70,6 +70,9 @@ class TestOmega(unittest.TestCase):
         self.assertEqual(t['d.id'], t['id'])
         self.assertEqual(t['id.d'], t['id'])
         self.assertIn('author', t.keys())
+        self.assertIn('user', t.keys())
+        # ids sort chronologically: date and time, then the process id
+        self.assertTrue(t['id'].startswith(t['isoTime']))
         t['user'] = 'someone'
         self.assertEqual(O.tags['user'], 'someone')
         self.assertIn('user', O.tags)
