@@ -26,6 +26,12 @@ public:
 	// a functor for two spheres that rejects a potential contact exactly when |x2-x1| > factor*(r1+r2) returns the
 	// factor, which lets the InteractionLoop reject such pairs from contiguous position arrays (no body access)
 	virtual Real sphereDetectionFactor() const { return -1; }
+	// the same as go() for two spheres given by position, velocity, angular velocity and radius (from the
+	// InteractionLoop's contiguous arrays); only called when sphereDetectionFactor() > 0
+	virtual bool goSpheres(const Vector3r& x1, const Vector3r& v1, const Vector3r& w1, Real r1, const Vector3r& x2, const Vector3r& v2,
+	                       const Vector3r& w2, Real r2, Interaction& I) {
+		return false;
+	}
 };
 
 class IPhysFunctor : public Functor {

@@ -88,7 +88,7 @@ namespace {
 		return *b->state;
 	}
 	Vector3r incidentVel(const ScGeom& g, const std::shared_ptr<Interaction>& I, bool avoidGranularRatcheting) {
-		return g.getIncidentVel(stateOf(I->id1), stateOf(I->id2), Vector3r::Zero(), avoidGranularRatcheting);
+		return g.getIncidentVel(KinRef(stateOf(I->id1)), KinRef(stateOf(I->id2)), Vector3r::Zero(), avoidGranularRatcheting);
 	}
 	Vector3r relAngVel(const ScGeom& g, const std::shared_ptr<Interaction>& I) { return g.getRelAngVel(stateOf(I->id1), stateOf(I->id2)); }
 	double   csElasticEnergy(Law2_ScGeom_FrictPhys_CundallStrack& l) {

@@ -103,12 +103,16 @@ void InteractionLoop::action() {
 	if (sphereFunctor) {
 		quickPos.resize(nb);
 		quickRad.resize(nb);
+		quickVel.resize(nb);
+		quickAngVel.resize(nb);
 		const ClassInfo& sphereClass = Sphere::staticClassInfo();
 		for (size_t i = 0; i < nb; i++) {
 			const Body* b = bodies[i].get();
 			if (b && b->shape && &b->shape->classInfo() == &sphereClass) {
-				quickPos[i] = b->state->pos;
-				quickRad[i] = static_cast<const Sphere&>(*b->shape).radius;
+				quickPos[i]    = b->state->pos;
+				quickVel[i]    = b->state->vel;
+				quickAngVel[i] = b->state->angVel;
+				quickRad[i]    = static_cast<const Sphere&>(*b->shape).radius;
 			} else
 				quickRad[i] = -1;
 		}
@@ -132,11 +136,27 @@ void InteractionLoop::action() {
 		v.push_back(FunctorTime { f, ns, 1 });
 	};
 
+	const bool fastPath = sphereFastPath && !timing;
 	auto process = [&](Interaction& I) {
 		if (!I.isActive) return;
-		if (sphereFunctor && I.geomF == sphereFunctor && I.cacheGen == gen && !I.geom && size_t(I.id1) < nb && size_t(I.id2) < nb) {
-			const Real r1 = quickRad[I.id1], r2 = quickRad[I.id2];
-			if (r1 >= 0 && r2 >= 0 && (quickPos[I.id2] - quickPos[I.id1]).squaredNorm() > math::pow2(sphereFactor * (r1 + r2))) return;  // as the Ig2 does
+		if (sphereFunctor && I.geomF == sphereFunctor && I.cacheGen == gen && size_t(I.id1) < nb && size_t(I.id2) < nb) {
+			const Body::id_t id1 = I.id1, id2 = I.id2;
+			const Real       r1 = quickRad[id1], r2 = quickRad[id2];
+			if (r1 >= 0 && r2 >= 0) {
+				// potential pair still apart: the same test as the Ig2 makes
+				if (!I.geom && (quickPos[id2] - quickPos[id1]).squaredNorm() > math::pow2(sphereFactor * (r1 + r2))) return;
+				// established contact: geometry from the arrays, then the law; no Body, State or Shape access
+				if (fastPath && I.phys && I.lawF && I.geom) {
+					bool contact = static_cast<IGeomFunctor*>(I.geomF)->goSpheres(quickPos[id1], quickVel[id1], quickAngVel[id1], r1, quickPos[id2],
+					                                                                quickVel[id2], quickAngVel[id2], r2, I);
+					if (!contact) {
+						I.reset();
+						return;
+					}
+					if (!static_cast<LawFunctor*>(I.lawF)->go(*I.geom, *I.phys, I)) I.reset();
+					return;
+				}
+			}
 		}
 		if (size_t(I.id1) >= nb || size_t(I.id2) >= nb || !bodies[I.id1] || !bodies[I.id2]) {
 			missingBodies = true;

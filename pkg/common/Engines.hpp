@@ -52,11 +52,12 @@ public:
 	        ((std::shared_ptr<IPhysDispatcher>, physDispatcher, (std::make_shared<IPhysDispatcher>()), Attr::readonly, ":yref:`IPhysDispatcher` object used for dispatch."))
 	        ((std::shared_ptr<LawDispatcher>, lawDispatcher, (std::make_shared<LawDispatcher>()), Attr::readonly, ":yref:`LawDispatcher` object used for dispatch."))
 	        ((std::vector<std::shared_ptr<Serializable>>, callbacks, , 0, ":yref:`Callbacks<IntrCallback>` which will be called for every :yref:`Interaction`, if activated."))
+	        ((bool, sphereFastPath, true, 0, "Process established sphere-sphere contacts from contiguous arrays of positions and velocities, without touching the bodies (the results are identical; switching it off is for testing)."))
 	        ((bool, loopOnSortedInteractions, false, 0, "If true, the main interaction loop will occur on a sorted list of interactions. This is SLOW but useful to workaround floating point force addition non-reproducibility when debugging parallel programs.")));
 	void action() override;
 	// the functor generation the interactions' caches were resolved with
 	// scratch arrays of the quick rejection of potential sphere pairs
-	std::vector<Vector3r> quickPos;
+	std::vector<Vector3r> quickPos, quickVel, quickAngVel;
 	std::vector<Real>     quickRad;
 	long cacheGeneration() const { return (geomDispatcher->generation << 40) ^ (physDispatcher->generation << 20) ^ lawDispatcher->generation; }
 };

@@ -11,7 +11,7 @@ YADE_PLUGIN(Ig2_Facet_Sphere_ScGeom)
 YADE_PLUGIN(Ig2_Wall_Sphere_ScGeom)
 YADE_PLUGIN(Ig2_Box_Sphere_ScGeom)
 
-Vector3r ScGeom::getIncidentVel(const State& st1, const State& st2, const Vector3r& shift2, bool avoidGranularRatcheting) const {
+Vector3r ScGeom::getIncidentVel(const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool avoidGranularRatcheting) const {
 	(void)shift2;  // (periodic cells will add the shift velocity here)
 	if (avoidGranularRatcheting) {
 		// McNamara: v12 = (r1+r2)/l (v2-v1) - (r2 ω2 + r1 ω1) × n, with l the branch length (ScGeom reference)
@@ -23,11 +23,11 @@ Vector3r ScGeom::getIncidentVel(const State& st1, const State& st2, const Vector
 	return (st2.vel + st2.angVel.cross(c2x)) - (st1.vel + st1.angVel.cross(c1x));
 }
 
-void ScGeom::precompute(const State& st1, const State& st2, const Scene& scene, const Vector3r& currentNormal, bool isNew, const Vector3r& shift2,
+void ScGeom::precompute(const KinRef& st1, const KinRef& st2, Real dt, const Vector3r& currentNormal, bool isNew, const Vector3r& shift2,
                         bool avoidGranularRatcheting) {
 	if (!isNew) {
 		orthonormal_axis = normal.cross(currentNormal);
-		Real angle       = scene.dt * Real(0.5) * currentNormal.dot(st1.angVel + st2.angVel);
+		Real angle       = dt * Real(0.5) * currentNormal.dot(st1.angVel + st2.angVel);
 		twist_axis       = angle * currentNormal;
 	} else {
 		twist_axis = orthonormal_axis = Vector3r::Zero();
@@ -35,7 +35,7 @@ void ScGeom::precompute(const State& st1, const State& st2, const Scene& scene, 
 	normal            = currentNormal;
 	Vector3r relVel   = getIncidentVel(st1, st2, shift2, avoidGranularRatcheting);
 	relVel            = relVel - normal.dot(relVel) * normal;
-	shearInc          = relVel * scene.dt;
+	shearInc          = relVel * dt;
 }
 
 static ScGeom& scGeomOf(Interaction& I, bool& isNew) {
@@ -45,7 +45,13 @@ static ScGeom& scGeomOf(Interaction& I, bool& isNew) {
 }
 
 bool Ig2_Sphere_Sphere_ScGeom::go(const Shape& sh1, const Shape& sh2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) {
-	const Real r1 = static_cast<const Sphere&>(sh1).radius, r2 = static_cast<const Sphere&>(sh2).radius;
+	return goImpl(static_cast<const Sphere&>(sh1).radius, static_cast<const Sphere&>(sh2).radius, st1, st2, shift2, force, I);
+}
+bool Ig2_Sphere_Sphere_ScGeom::goSpheres(const Vector3r& x1, const Vector3r& v1, const Vector3r& w1, Real r1, const Vector3r& x2, const Vector3r& v2,
+                                         const Vector3r& w2, Real r2, Interaction& I) {
+	return goImpl(r1, r2, KinRef(x1, v1, w1), KinRef(x2, v2, w2), Vector3r::Zero(), false, I);
+}
+bool Ig2_Sphere_Sphere_ScGeom::goImpl(Real r1, Real r2, const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool force, Interaction& I) {
 	Vector3r   n  = (st2.pos + shift2) - st1.pos;
 	Real       d2 = n.squaredNorm();
 	if (!force && !I.isReal() && d2 > math::pow2(interactionDetectionFactor * (r1 + r2))) return false;
@@ -57,7 +63,7 @@ bool Ig2_Sphere_Sphere_ScGeom::go(const Shape& sh1, const Shape& sh2, const Stat
 	g.contactPoint     = st1.pos + (r1 - Real(0.5) * g.penetrationDepth) * n;
 	g.refR1            = r1;
 	g.refR2            = r2;
-	g.precompute(st1, st2, *scene, n, isNew, shift2, avoidGranularRatcheting);
+	g.precompute(st1, st2, scene->dt, n, isNew, shift2, avoidGranularRatcheting);
 	return true;
 }
 
@@ -111,7 +117,7 @@ bool Ig2_Facet_Sphere_ScGeom::go(const Shape& sh1, const Shape& sh2, const State
 	g.contactPoint     = st2.pos + shift2 - (r - Real(0.5) * g.penetrationDepth) * n;
 	g.refR1            = hertzian ? Real(1e8) * r : 2 * r;
 	g.refR2            = r;
-	g.precompute(st1, st2, *scene, n, isNew, shift2, false);
+	g.precompute(st1, st2, scene->dt, n, isNew, shift2, false);
 	return true;
 }
 
@@ -134,7 +140,7 @@ bool Ig2_Wall_Sphere_ScGeom::go(const Shape& sh1, const Shape& sh2, const State&
 	g.contactPoint     = st2.pos + shift2 - (r - Real(0.5) * g.penetrationDepth) * n;
 	g.refR1            = hertzian ? Real(1e8) * r : r;
 	g.refR2            = r;
-	g.precompute(st1, st2, *scene, n, isNew, shift2, noRatch);
+	g.precompute(st1, st2, scene->dt, n, isNew, shift2, noRatch);
 	return true;
 }
 
@@ -167,7 +173,7 @@ bool Ig2_Box_Sphere_ScGeom::go(const Shape& sh1, const Shape& sh2, const State& 
 	g.contactPoint     = st2.pos + shift2 - (rs - Real(0.5) * g.penetrationDepth) * n;
 	g.refR1            = rs;
 	g.refR2            = rs;
-	g.precompute(st1, st2, *scene, n, isNew, shift2, false);
+	g.precompute(st1, st2, scene->dt, n, isNew, shift2, false);
 	return true;
 }
 

@@ -7,6 +7,15 @@ namespace yade {
 
 class Scene;
 
+// what the contact kinematics need of a body
+struct KinRef {
+	const Vector3r& pos;
+	const Vector3r& vel;
+	const Vector3r& angVel;
+	KinRef(const Vector3r& p, const Vector3r& v, const Vector3r& w) : pos(p), vel(v), angVel(w) { }
+	KinRef(const State& s) : pos(s.pos), vel(s.vel), angVel(s.angVel) { }
+};
+
 class GenericSpheresContact : public IGeom {
 public:
 	YADE_CLASS_BASE_DOC_ATTRS(GenericSpheresContact, IGeom, "Class uniting :yref:`ScGeom` and :yref:`L3Geom`, for the purposes of :yref:`GlobalStiffnessTimeStepper`. (It might be removed in the future). Do not use this class directly.",
@@ -24,12 +33,12 @@ public:
 	        ((Vector3r, twist_axis, (Vector3r::Zero()), Attr::hidden, "Rotation of the contact plane about the normal during the last step (for rotate)."))
 	        ((Vector3r, orthonormal_axis, (Vector3r::Zero()), Attr::hidden, "Rotation of the normal during the last step (for rotate).")));
 	// updates normal, and the quantities of the shear-increment algorithm (documentation §2.1.3)
-	void precompute(const State& st1, const State& st2, const Scene& scene, const Vector3r& currentNormal, bool isNew, const Vector3r& shift2,
+	void precompute(const KinRef& st1, const KinRef& st2, Real dt, const Vector3r& currentNormal, bool isNew, const Vector3r& shift2,
 	                bool avoidGranularRatcheting);
 	// brings a vector of the contact plane of the previous step into the current one: (Δu)1 and (Δu)2 of §2.1.3
 	Vector3r rotate(const Vector3r& u) const { return u - u.cross(orthonormal_axis) - u.cross(twist_axis); }
 	// relative velocity at the contact (of #2 with respect to #1)
-	Vector3r getIncidentVel(const State& st1, const State& st2, const Vector3r& shift2, bool avoidGranularRatcheting) const;
+	Vector3r getIncidentVel(const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool avoidGranularRatcheting) const;
 	Vector3r getRelAngVel(const State& st1, const State& st2) const { return st2.angVel - st1.angVel; }
 };
 
@@ -40,6 +49,9 @@ public:
 	        ((bool, avoidGranularRatcheting, true, 0, "Define relative velocity so that ratcheting is avoided. It applies for sphere-sphere contacts. It eventualy also apply for sphere-emulating interactions (i.e. convertible into the ScGeom type), if the virtual sphere's motion is defined correctly (see e.g. :yref:`Ig2_Sphere_ChainedCylinder_CylScGeom`).")));
 	std::vector<std::string> argTypes() const override { return { "Sphere", "Sphere" }; }
 	Real                     sphereDetectionFactor() const override { return interactionDetectionFactor; }
+	bool goSpheres(const Vector3r& x1, const Vector3r& v1, const Vector3r& w1, Real r1, const Vector3r& x2, const Vector3r& v2, const Vector3r& w2, Real r2,
+	               Interaction& I) override;
+	bool goImpl(Real r1, Real r2, const KinRef& k1, const KinRef& k2, const Vector3r& shift2, bool force, Interaction& I);
 	bool go(const Shape& s1, const Shape& s2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) override;
 };
 

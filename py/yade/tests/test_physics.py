@@ -398,3 +398,24 @@ class TestTimeStepper(unittest.TestCase):
         O.engines = standardEngines(gravity=(0, 0, 0)) + [GlobalStiffnessTimeStepper()]
         O.step()
         self.assertAlmostEqual(O.dt / (.8 * utils.PWaveTimeStep()), 1, delta=1e-12)
+
+
+class TestFastPath(unittest.TestCase):
+    def testSphereFastPathGivesIdenticalResults(self):
+        # established sphere-sphere contacts are processed from contiguous arrays; the numbers must not change
+        def run(fast):
+            O.reset()
+            from yade import pack, geom
+            O.bodies.append(geom.facetBox((.5, .5, .5), (.5, .5, .5), wallMask=31))
+            sp = pack.SpherePack()
+            sp.makeCloud((0, 0, 0), (1, 1, .5), rMean=.05, rRelFuzz=.3, seed=11)
+            sp.toSimulation()
+            O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Facet_Aabb()]),
+                         InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Facet_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
+                                         [Law2_ScGeom_FrictPhys_CundallStrack()], sphereFastPath=fast),
+                         NewtonIntegrator(gravity=(0, 0, -9.81), damping=0.3)]
+            O.dt = .5 * utils.PWaveTimeStep()
+            O.run(1500, True)
+            self.assertGreater(O.interactions.countReal(), 20)
+            return [(tuple(b.state.pos), tuple(b.state.vel), tuple(b.state.angVel)) for b in O.bodies]
+        self.assertEqual(run(True), run(False))
