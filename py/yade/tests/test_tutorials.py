@@ -1,0 +1,46 @@
+"""The tutorial scripts of the documentation run unmodified, headless (yade -n -x)."""
+import os
+import unittest
+
+from yade import config
+from yade.tests.test_cli import runYade
+
+tutorials = os.path.join(getattr(config, 'sourceDir', ''), 'examples', 'tutorial')
+
+
+@unittest.skipUnless(os.path.isdir(tutorials), 'the examples are not next to this build')
+class TestTutorials(unittest.TestCase):
+    def script(self, name):
+        with open(os.path.join(tutorials, name)) as f:
+            return f.read()
+
+    def testBouncingSphere(self):
+        rc, out, err = runYade(['-n', '-x', os.path.join(tutorials, '01-bouncing-sphere.py')])
+        self.assertEqual(rc, 0, err)
+        # and it bounces: run it for a while after the script
+        rc, out, err = runYade(['-n', '-x', '@script'], script=self.script('01-bouncing-sphere.py') + '''
+O.dt = 50 * O.dt
+zmin, t = 9, 0
+while O.time < 1.0:
+    O.run(200, True)
+    zmin = min(zmin, O.bodies[1].state.pos[2])
+print('ZMIN %.4f VZ %.4f LOADED %s' % (zmin, O.bodies[1].state.vel[2], O.lsTmp()))
+''')
+        self.assertEqual(rc, 0, err)
+        zmin = float(out.split('ZMIN ')[1].split()[0])
+        self.assertLess(zmin, 1.0)  # it reached the support (centres 1 apart when touching)
+        self.assertGreater(zmin, .9)  # and did not pass through it
+
+    def testGravityDeposition(self):
+        rc, out, err = runYade(['-n', '-x', os.path.join(tutorials, '02-gravity-deposition.py')])
+        self.assertEqual(rc, 0, err)
+        rc, out, err = runYade(['-n', '-x', '@script'], script=self.script('02-gravity-deposition.py') + '''
+O.run(); O.wait()
+import os
+print('UNB %.4f FILE %s ROWS %d KEYS %s' % (unbalancedForce(), os.path.exists('bbb.txt.bz2'), len(plot.data['i']), sorted(O.energy.keys())))
+''', timeout=300)
+        self.assertEqual(rc, 0, err)
+        self.assertLess(float(out.split('UNB ')[1].split()[0]), .05)
+        self.assertIn('FILE True', out)
+        for k in ('gravWork', 'kinetic', 'nonviscDamp', 'elastPotential'):
+            self.assertIn(k, out)
