@@ -180,6 +180,32 @@ class TestContact(unittest.TestCase):
         self.assertAlmostEqual(w[1] * .1, v[0], delta=2 * .01)
 
 
+class TestBoxAndWallSupport(unittest.TestCase):
+    def setUp(self):
+        O.reset()
+
+    def _restingOverlap(self, makeSupport, knPerEr):
+        mat = FrictMat(young=1e6, poisson=.3, density=1000, frictionAngle=.5)
+        O.materials.append(mat)
+        O.bodies.append(makeSupport())
+        O.bodies.append(utils.sphere((0, 0, .1 + .001), .1))
+        O.engines = standardEngines(damping=.5, gravity=(0, 0, -9.81))
+        O.dt = .2 * utils.PWaveTimeStep()
+        O.run(20000, True)
+        b = O.bodies[-1]
+        expected = b.state.mass * 9.81 / (knPerEr * 1e6 * .1)  # static equilibrium: kn·overlap = m g
+        return .1 - b.state.pos[2], expected, b.state.vel.norm()
+
+    def testSphereRestsOnBox(self):
+        got, expected, v = self._restingOverlap(lambda: utils.box((0, 0, -.5), (1, 1, .5), fixed=True), 1.)
+        self.assertAlmostEqual(got / expected, 1, delta=1e-3)
+        self.assertLess(v, 1e-4)
+
+    def testSphereRestsOnWall(self):
+        got, expected, v = self._restingOverlap(lambda: utils.wall(0, axis=2), 1.)
+        self.assertAlmostEqual(got / expected, 1, delta=1e-3)
+
+
 class TestEnergies(unittest.TestCase):
     def setUp(self):
         O.reset()
