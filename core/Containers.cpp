@@ -131,12 +131,14 @@ ForceContainer::ForceContainer() {
 	force.resize(n);
 	torque.resize(n);
 }
-void ForceContainer::resize(size_t n) {
-	if (n <= size_) return;
-	if (int(force.size()) < omp_get_max_threads()) {
-		force.resize(omp_get_max_threads(), std::vector<Vector3r>(size_, Vector3r::Zero()));
-		torque.resize(omp_get_max_threads(), std::vector<Vector3r>(size_, Vector3r::Zero()));
+void ForceContainer::resize(size_t n, int threads) {
+	if (threads < omp_get_max_threads()) threads = omp_get_max_threads();
+	if (int(force.size()) < threads) {
+		sync();
+		force.resize(threads, std::vector<Vector3r>(size_, Vector3r::Zero()));
+		torque.resize(threads, std::vector<Vector3r>(size_, Vector3r::Zero()));
 	}
+	if (n <= size_) return;
 	for (auto& f : force)
 		f.resize(n, Vector3r::Zero());
 	for (auto& t : torque)
@@ -152,13 +154,13 @@ void ForceContainer::grow(Body::id_t id) {
 }
 void ForceContainer::addForce(Body::id_t id, const Vector3r& f) {
 	grow(id);
-	int t = omp_in_parallel() ? omp_get_thread_num() : 0;
+	int t = omp_get_thread_num();  // 0 outside parallel regions
 	force[t][id] += f;
 	if (t) synced = false;
 }
 void ForceContainer::addTorque(Body::id_t id, const Vector3r& tq) {
 	grow(id);
-	int t = omp_in_parallel() ? omp_get_thread_num() : 0;
+	int t = omp_get_thread_num();  // 0 outside parallel regions
 	torque[t][id] += tq;
 	if (t) synced = false;
 }

@@ -68,12 +68,22 @@ public:
 	// thread-safe inside parallel regions when resize() was called before for the ids used
 	void            addForce(Body::id_t id, const Vector3r& f);
 	void            addTorque(Body::id_t id, const Vector3r& t);
+	// the same for the hot loops: id known to be within size(), thread index given
+	void            addForceUnchecked(Body::id_t id, const Vector3r& f, int thread) {
+                force[thread][id] += f;
+                if (thread) synced = false;
+	}
+	void addTorqueUnchecked(Body::id_t id, const Vector3r& t, int thread) {
+		torque[thread][id] += t;
+		if (thread) synced = false;
+	}
 	void            setPermForce(Body::id_t id, const Vector3r& f);
 	void            setPermTorque(Body::id_t id, const Vector3r& t);
 	bool            permForceUsed() const { return permUsed; }
 	// zero the forces of this step; resetAll also the permanent ones
 	void            reset(bool resetAll = false);
-	void            resize(size_t n);
+	// room for n bodies and (at least) `threads` threads' buffers
+	void            resize(size_t n, int threads = 0);
 	void            sync();
 	size_t          size() const { return size_; }
 	long            syncCount = 0;

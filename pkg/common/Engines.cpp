@@ -238,6 +238,7 @@ void InteractionLoop::action() {
 	};
 
 	int nThreads = ompThreads > 0 ? ompThreads : omp_get_max_threads();
+	sc.forces.resize(nb, nThreads);
 	if (nThreads > 1 && n > 1000) {
 #pragma omp parallel for schedule(guided, 64) num_threads(nThreads)
 		for (long i = 0; i < n; i++)

@@ -2,6 +2,8 @@
 #include "core/Scene.hpp"
 #include "pkg/dem/Materials.hpp"
 
+#include <omp.h>
+
 namespace yade {
 
 YADE_PLUGIN(MatchMaker)
@@ -95,6 +97,16 @@ bool Law2_ScGeom_FrictPhys_CundallStrack::go(IGeom& ig, IPhys& ip, Interaction& 
 	// force on #1; #2 gets the opposite
 	Vector3r force = -phys.normalForce - shearForce;
 	auto&    F     = scene->forces;
+	if (sphericalBodies && size_t(std::max(I.id1, I.id2)) < F.size()) {
+		// the InteractionLoop sized the container for all bodies
+		const int      t = omp_get_thread_num();
+		const Vector3r c = geom.normal.cross(force);
+		F.addForceUnchecked(I.id1, force, t);
+		F.addForceUnchecked(I.id2, -force, t);
+		F.addTorqueUnchecked(I.id1, (geom.refR1 - Real(0.5) * un) * c, t);
+		F.addTorqueUnchecked(I.id2, (geom.refR2 - Real(0.5) * un) * c, t);
+		return true;
+	}
 	F.addForce(I.id1, force);
 	F.addForce(I.id2, -force);
 	if (sphericalBodies) {
