@@ -106,6 +106,16 @@ void Omega::pause() {
 	if (thread.joinable()) thread.join();
 }
 
+bool Omega::waitFor(double seconds) {
+	if (inLoopThread()) throw std::runtime_error("O.wait() called from inside the simulation loop would never return.");
+	{
+		std::unique_lock<std::mutex> l(runMutex);
+		if (!stoppedCv.wait_for(l, std::chrono::duration<double>(seconds), [this] { return !running; })) return false;
+	}
+	wait();
+	return true;
+}
+
 void Omega::wait() {
 	if (inLoopThread()) throw std::runtime_error("O.wait() called from inside the simulation loop would never return.");
 	{

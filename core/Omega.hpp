@@ -26,6 +26,7 @@ public:
 	void run(long nSteps = -1);  // starts the loop thread and returns
 	void pause();                // stops after the current step; from the loop thread, just requests it
 	void wait();                 // blocks until the loop has stopped; rethrows an error raised in the loop
+	bool waitFor(double seconds);  // like wait(), but gives up after `seconds`; true if stopped
 	void step();                 // one step in the calling thread
 	bool isRunning() const { return running; }
 	bool inLoopThread() const { return loopThreadId == std::this_thread::get_id(); }

@@ -427,9 +427,23 @@ namespace {
 			GilRelease g;
 			o().step();
 		}
+		// waits in slices so that Ctrl-C (KeyboardInterrupt) pauses the simulation and returns to the prompt
 		void wait() {
-			GilRelease g;
-			o().wait();
+			for (;;) {
+				bool stopped;
+				{
+					GilRelease g;
+					stopped = o().waitFor(0.1);
+				}
+				if (stopped) return;
+				if (PyErr_CheckSignals() != 0) {
+					{
+						GilRelease g;
+						o().pause();
+					}
+					bp::throw_error_already_set();
+				}
+			}
 		}
 		void reset() {
 			pause();

@@ -139,3 +139,18 @@ class TestThreads(unittest.TestCase):
         self.assertEqual(res['1'].keys(), res['2'].keys())
         worst = max(max(abs(a - b) for a, b in zip(res['1'][k], res['2'][k])) for k in res['1'])
         self.assertLess(worst, 1e-9)  # metres; the spheres fell ~0.1 m by then
+
+
+class TestInterrupt(unittest.TestCase):
+    def testCtrlCPausesAWaitingRun(self):
+        rc, out, err = runYade(['-x', '@script'], script='''
+            import os, signal, threading
+            O.engines = [PyRunner(command='import time; time.sleep(0.001)', iterPeriod=1)]
+            threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+            try:
+                O.run(10**9, True)
+            except KeyboardInterrupt:
+                print('INTERRUPTED', O.running)
+        ''', timeout=60)
+        self.assertEqual(rc, 0, err)
+        self.assertIn('INTERRUPTED False', out)
