@@ -96,6 +96,8 @@ namespace {
                         out += s;
 		}
 		void real(const Real& r) { raw(r); }
+		// classes are described once (name, attribute names and types); objects of a known class are just values
+		std::map<const ClassInfo*, std::pair<unsigned, std::vector<const AttrInfo*>>> classes;
 		void obj(const SerPtr& p) {
 			if (!p) {
 				raw(uint32_t(0));
@@ -109,16 +111,24 @@ namespace {
 			unsigned id = unsigned(ids.size()) + 1;
 			ids[p.get()] = id;
 			raw(uint32_t(id));
-			str(p->getClassName());
-			std::vector<const AttrInfo*> attrs;
-			for (const AttrInfo* a : p->classInfo().allAttrs())
-				if (!a->has(Attr::noSave)) attrs.push_back(a);
-			raw(uint32_t(attrs.size()));
-			for (const AttrInfo* a : attrs) {
-				str(a->name);
-				raw(uint8_t(a->type));
+			const ClassInfo* ci = &p->classInfo();
+			auto             c  = classes.find(ci);
+			if (c == classes.end()) {
+				std::vector<const AttrInfo*> attrs;
+				for (const AttrInfo* a : ci->allAttrs())
+					if (!a->has(Attr::noSave)) attrs.push_back(a);
+				c = classes.emplace(ci, std::make_pair(unsigned(classes.size()) + 1, attrs)).first;
+				raw(uint32_t(c->second.first));
+				str(ci->name);
+				raw(uint32_t(attrs.size()));
+				for (const AttrInfo* a : attrs) {
+					str(a->name);
+					raw(uint8_t(a->type));
+				}
+			} else
+				raw(uint32_t(c->second.first));
+			for (const AttrInfo* a : c->second.second)
 				value(a->get(*p), a->type);
-			}
 		}
 		void value(const AttrValue& v, size_t tag) {
 			std::visit(
@@ -194,30 +204,45 @@ namespace {
 			return n;
 		}
 		Real   real() { return raw<Real>(); }
+		struct ClassDef {
+			const ClassInfo*             ci;
+			std::vector<const AttrInfo*> attrs;
+		};
+		std::vector<ClassDef> classes;
 		SerPtr obj(int depth = 0) {
 			if (depth > 200) fail("objects are nested too deeply");
 			uint32_t id = raw<uint32_t>();
 			if (id == 0) return SerPtr();
 			if (id <= objs.size()) return objs[id - 1];
 			if (id != objs.size() + 1) fail("an object reference points nowhere");
-			std::string      cls = str();
-			const ClassInfo* ci  = ClassRegistry::find(cls);
-			if (!ci) fail("unknown class '" + cls + "'");
-			if (!ci->factory) fail("class '" + cls + "' is abstract");
-			SerPtr p = ci->factory();
+			uint32_t cix = raw<uint32_t>();
+			if (cix == classes.size() + 1) {
+				std::string      cls = str();
+				const ClassInfo* ci  = ClassRegistry::find(cls);
+				if (!ci) fail("unknown class '" + cls + "'");
+				if (!ci->factory) fail("class '" + cls + "' is abstract");
+				ClassDef def { ci, {} };
+				uint32_t n = count(5);
+				for (uint32_t k = 0; k < n; k++) {
+					std::string     name = str();
+					uint8_t         tag  = raw<uint8_t>();
+					const AttrInfo* a    = ci->findAttr(name);
+					if (!a) fail("class " + cls + " has no attribute '" + name + "'");
+					if (a->type != tag) fail("attribute " + cls + "." + name + " has another type in the file");
+					def.attrs.push_back(a);
+				}
+				classes.push_back(def);
+			} else if (cix == 0 || cix > classes.size())
+				fail("a class reference points nowhere");
+			const ClassDef& def = classes[cix - 1];
+			SerPtr          p   = def.ci->factory();
 			objs.push_back(p);
-			uint32_t n = count(5);
-			for (uint32_t k = 0; k < n; k++) {
-				std::string     name = str();
-				uint8_t         tag  = raw<uint8_t>();
-				const AttrInfo* a    = ci->findAttr(name);
-				if (!a) fail("class " + cls + " has no attribute '" + name + "'");
-				if (a->type != tag) fail("attribute " + cls + "." + name + " has another type in the file");
-				AttrValue v = value(tag, a->ptrBase, depth);
+			for (const AttrInfo* a : def.attrs) {
+				AttrValue v = value(a->type, a->ptrBase, depth);
 				try {
 					a->set(*p, std::move(v));
 				} catch (std::exception& e) {
-					fail(std::string("bad value of ") + cls + "." + name + ": " + e.what());
+					fail(std::string("bad value of ") + def.ci->name + "." + a->name + ": " + e.what());
 				}
 			}
 			loaded.push_back(p);
