@@ -138,40 +138,36 @@ template <class C, class T> void ClassInfo::addAttr(T C::*member, const char* n,
 	attrs.push_back(std::move(a));
 }
 
-template <class T> const ClassInfo& staticInfoOf();
-
-template <class C, class T> void ClassInfo::addPtrAttr(std::shared_ptr<T> C::*member, const char* n, unsigned f, const char* d) {
+// the common part of a pointer attribute's description
+template <class T> AttrInfo pointerAttr(const char* n, unsigned f, const char* d, const char* def, size_t type, const char* cppPrefix, const char* cppSuffix) {
 	AttrInfo a;
 	a.name        = n;
 	a.doc         = d;
-	a.defaultText = "";
+	a.defaultText = def;
 	a.flags       = f;
-	a.type        = VariantIndex<SerPtr, AttrValue>::value;
+	a.type        = type;
 	a.ptrBase     = &T::staticClassInfo();
-	a.cppType     = std::string("shared_ptr<") + a.ptrBase->name + ">";
-	a.get         = [member](const Serializable& s) { return AttrValue(SerPtr(static_cast<const C&>(s).*member)); };
+	a.cppType     = std::string(cppPrefix) + a.ptrBase->name + cppSuffix;
+	return a;
+}
+// a Serializable pointer cast to T, or TypeError naming the attribute (`what`) when it is of another class
+template <class T> std::shared_ptr<T> castAttrPtr(const SerPtr& p, const std::string& what) {
+	auto t = std::dynamic_pointer_cast<T>(p);
+	if (p && !t) throw TypeError(what + " must be a " + T::staticClassInfo().name + " (or a class derived from it), not " + p->getClassName() + ".");
+	return t;
+}
+
+template <class C, class T> void ClassInfo::addPtrAttr(std::shared_ptr<T> C::*member, const char* n, unsigned f, const char* d) {
+	AttrInfo a = pointerAttr<T>(n, f, d, "", VariantIndex<SerPtr, AttrValue>::value, "shared_ptr<", ">");
+	a.get      = [member](const Serializable& s) { return AttrValue(SerPtr(static_cast<const C&>(s).*member)); };
 	std::string nm(n);
-	a.set = [member, nm](Serializable& s, AttrValue&& v) {
-		SerPtr p = std::get<SerPtr>(v);
-		auto   t = std::dynamic_pointer_cast<T>(p);
-		if (p && !t)
-			throw TypeError(
-			        nm + " must be a " + T::staticClassInfo().name + " (or a class derived from it), not " + p->getClassName() + ".");
-		static_cast<C&>(s).*member = t;
-	};
+	a.set = [member, nm](Serializable& s, AttrValue&& v) { static_cast<C&>(s).*member = castAttrPtr<T>(std::get<SerPtr>(v), nm); };
 	attrs.push_back(std::move(a));
 }
 
 template <class C, class T> void ClassInfo::addPtrVecAttr(std::vector<std::shared_ptr<T>> C::*member, const char* n, unsigned f, const char* d) {
-	AttrInfo a;
-	a.name        = n;
-	a.doc         = d;
-	a.defaultText = "[]";
-	a.flags       = f;
-	a.type        = VariantIndex<SerPtrVec, AttrValue>::value;
-	a.ptrBase     = &T::staticClassInfo();
-	a.cppType     = std::string("vector<shared_ptr<") + a.ptrBase->name + ">>";
-	a.get         = [member](const Serializable& s) {
+	AttrInfo a = pointerAttr<T>(n, f, d, "[]", VariantIndex<SerPtrVec, AttrValue>::value, "vector<shared_ptr<", ">>");
+	a.get      = [member](const Serializable& s) {
                 auto&     src = static_cast<const C&>(s).*member;
                 SerPtrVec out(src.begin(), src.end());
                 return AttrValue(std::move(out));
@@ -181,12 +177,8 @@ template <class C, class T> void ClassInfo::addPtrVecAttr(std::vector<std::share
 		auto&                           src = std::get<SerPtrVec>(v);
 		std::vector<std::shared_ptr<T>> out;
 		out.reserve(src.size());
-		for (auto& p : src) {
-			auto t = std::dynamic_pointer_cast<T>(p);
-			if (p && !t)
-				throw TypeError(nm + " items must be " + T::staticClassInfo().name + " (or derived), not " + p->getClassName() + ".");
-			out.push_back(t);
-		}
+		for (size_t i = 0; i < src.size(); i++)
+			out.push_back(castAttrPtr<T>(src[i], nm + "[" + std::to_string(i) + "]"));
 		static_cast<C&>(s).*member = std::move(out);
 	};
 	attrs.push_back(std::move(a));
