@@ -6,25 +6,37 @@ classes and ``Omega``) and :mod:`yade.minieigenHP` (the math types, also importa
 import builtins
 import sys
 
-import _yade  # noqa: F401  (creates yade.wrapper and yade.minieigenHP)
+try:
+    import _yade  # noqa: F401  (creates yade.wrapper and yade.minieigenHP)
+except ImportError:
+    if '_yade' in sys.builtin_module_names:  # inside the executable: a real failure of the core
+        raise
+    # a plain Python interpreter (e.g. yade-batch): only the pure-Python modules (yade.tables, yade.config, the
+    # batch tools) can be used; the core exists only inside the yade executable
+    _yade = None
 
-from . import minieigenHP, wrapper  # noqa: E402
 from . import config  # noqa: E402
 
-sys.modules.setdefault('minieigen', minieigenHP)
+if _yade is None:
+    __version__ = config.version
+    __all__ = ['config']
+else:
+    from . import minieigenHP, wrapper  # noqa: E402
 
-from . import _extras  # noqa: E402,F401  (Python-level additions to the wrapped classes)
+    sys.modules.setdefault('minieigen', minieigenHP)
 
-O = wrapper.Omega()
-"""The Omega singleton: the current simulation."""
+    from . import _extras  # noqa: E402,F401  (Python-level additions to the wrapped classes)
 
-# The documentation's scripts use every class and math type without a prefix, as the original did.
-for _mod in (wrapper, minieigenHP):
-    for _name in dir(_mod):
-        if not _name.startswith('_'):
-            setattr(builtins, _name, getattr(_mod, _name))
-builtins.O = O
-del _mod, _name
+    O = wrapper.Omega()
+    """The Omega singleton: the current simulation."""
 
-__version__ = config.version
-__all__ = ['O', 'wrapper', 'minieigenHP', 'config']
+    # The documentation's scripts use every class and math type without a prefix, as the original did.
+    for _mod in (wrapper, minieigenHP):
+        for _name in dir(_mod):
+            if not _name.startswith('_'):
+                setattr(builtins, _name, getattr(_mod, _name))
+    builtins.O = O
+    del _mod, _name
+
+    __version__ = config.version
+    __all__ = ['O', 'wrapper', 'minieigenHP', 'config']

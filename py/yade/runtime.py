@@ -173,6 +173,8 @@ def main(argv):
     _setThreads(opts)
     import yade
     yade.logLevel = opts.logLevel
+    if os.environ.get('YADE_BATCH_REPORT') and not opts.test:
+        _startBatchReporter()
     if opts.test:
         return _runTests()
     ns = startupNamespace()
@@ -204,6 +206,15 @@ def main(argv):
     return status
 
 
+def _startBatchReporter():
+    """A job of yade-batch reports its progress and final data to the batch (see yade.batch); never fatal."""
+    try:
+        from yade import batch
+        batch._startReporter()
+    except Exception:
+        pass
+
+
 def _finish():
     """Called by the executable before the interpreter goes away: stop a simulation still running."""
     try:
@@ -212,6 +223,11 @@ def _finish():
             yade.O.pause()
     except Exception:
         pass
+    if 'yade.batch' in sys.modules:
+        try:
+            sys.modules['yade.batch']._finalReport()
+        except Exception:
+            pass
     for f in (sys.stdout, sys.stderr):
         try:
             f.flush()

@@ -8,13 +8,16 @@ from yade.wrapper import Aabb, Body, Box, ElastMat, Facet, FrictMat, Material, S
 
 from yade import O as _O
 
+from yade.tables import TableParamReader
+
 from yade._utils import (PWaveTimeStep, calm, createInteraction, getSpheresMass, getSpheresVolume, kineticEnergy, momentum,
                          scalarOnColorScale, unbalancedForce)
 
 __all__ = ['sphere', 'facet', 'wall', 'box', 'defaultMaterial', 'randomColor', 'PWaveTimeStep', 'SpherePWaveTimeStep',
            'NormalRestitution2DampingRate', 'typedEngine', 'aabbExtrema', 'aabbDim', 'aabbWalls', 'inscribedCircleCenter',
            'unbalancedForce', 'kineticEnergy', 'avgNumInteractions', 'createInteraction', 'getSpheresVolume', 'getSpheresMass',
-           'momentum', 'calm', 'scalarOnColorScale', 'facetBox', 'runningInBatch', 'waitIfBatch']
+           'momentum', 'calm', 'scalarOnColorScale', 'facetBox', 'runningInBatch', 'waitIfBatch', 'readParamsFromTable',
+           'TableParamReader', 'saveVars', 'loadVars']
 
 
 def defaultMaterial():
@@ -293,7 +296,7 @@ def facetBox(*args, **kw):
 def runningInBatch():
     """Tell whether we are running inside the batch or separately."""
     import os
-    return 'PARAM_TABLE' in os.environ
+    return 'PARAM_TABLE' in os.environ or 'YADE_BATCH' in os.environ
 
 
 def waitIfBatch():
@@ -301,3 +304,163 @@ def waitIfBatch():
     prematurely in batch mode (the execution would be ended in such a case)."""
     if runningInBatch():
         _O.wait()
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# saved variables (yade.params.<mark>) and parameter tables
+# ----------------------------------------------------------------------------------------------------------------
+_VARS_TAG = 'pyVars:'
+
+
+def _decodeVars(text):
+    import base64
+    import pickle
+    return pickle.loads(base64.b64decode(text.encode('ascii')))
+
+
+def saveVars(mark='', loadNow=True, **kw):
+    """Save passed variables into the simulation so that it can be recovered when the simulation is loaded again.
+
+    For example, variables *a*, *b* and *c* are defined. To save them, use::
+
+        >>> saveVars('something',a=1,b=2,c=3)
+        >>> from yade.params.something import *
+        >>> a,b,c
+        (1, 2, 3)
+
+    those variables will be save in the .xml file, when the simulation itself is saved. To recover those variables
+    once the .xml is loaded again, use ``loadVars('something')`` and they will be defined in the yade.params.*mark*
+    module. The *loadNow* parameter calls *utils.loadVars* after saving automatically. If 'something' already exists,
+    given variables will be inserted.
+
+    The variables are pickled into ``O.tags['pyVars:'+mark]`` (base64), so only picklable values can be saved.
+    """
+    import base64
+    import pickle
+    key = _VARS_TAG + mark
+    old = {}
+    if key in _O.tags:
+        try:
+            old = _decodeVars(_O.tags[key])
+        except Exception:
+            old = {}
+    old.update(kw)
+    try:
+        data = pickle.dumps(old, protocol=2)
+    except Exception as e:
+        raise TypeError('saveVars: only values that can be pickled can be saved (%s)' % e) from None
+    _O.tags[key] = base64.b64encode(data).decode('ascii')
+    if loadNow:
+        loadVars(mark)
+
+
+def loadVars(mark=None):
+    """Load variables from *utils.saveVars*, which are saved inside the simulation. If ``mark==None``, all save
+    variables are loaded. Otherwise only those with the mark passed."""
+    import sys
+    import types
+    import yade.params
+    marks = [k[len(_VARS_TAG):] for k in _O.tags.keys() if k.startswith(_VARS_TAG)] if mark is None else [mark]
+    for m in marks:
+        key = _VARS_TAG + m
+        if key not in _O.tags:
+            raise KeyError('loadVars: no variables saved with the mark %r' % m)
+        d = _decodeVars(_O.tags[key])
+        if m == '':
+            for k, v in d.items():
+                setattr(yade.params, k, v)
+            continue
+        modName = 'yade.params.' + m
+        mod = sys.modules.get(modName)
+        if mod is None:
+            mod = types.ModuleType(modName, 'Variables saved with saveVars(%r, ...).' % m)
+            sys.modules[modName] = mod
+            setattr(yade.params, m, mod)
+        for k, v in d.items():
+            setattr(mod, k, v)
+
+
+def readParamsFromTable(tableFileLine=None, noTableOk=True, unknownOk=False, **kw):
+    """Read parameters from a file and assign them to the caller's namespace and to ``yade.params.table``.
+
+    The format of the file is as follows (commens starting with # and empty lines allowed)::
+
+        # commented lines allowed anywhere
+        name1 name2 … # first non-blank line are column headings
+                              # empty line is OK, with or without comment
+        val1    val2    … # 1st parameter set
+        val2    val2    … # 2nd
+        …
+
+    Assigned tags (the ``description`` column is synthesized if absent, see *utils.TableParamReader*)::
+
+        O.tags['description']=…      # assigns the description column; might be synthesized
+        O.tags['params']="name1=val1,name2=val2,…"       # all explicitly assigned parameters
+        O.tags['defaultParams']="unassignedName1=defaultValue1,…"  # parameters that were left at their defaults
+        O.tags['d.id']=O.tags['description']+'.'+O.tags['id']
+        O.tags['id.d']=O.tags['id']+'.'+O.tags['description']
+
+    All parameters (default as well as settable) are saved using *utils.saveVars*(``'table'``).
+
+    :param tableFileLine: which line number (as seen in a text editor) from which text file to get the values from,
+        e.g. ``'file.table:4'``; by default the ``PARAM_TABLE`` environment variable (set by yade-batch) says it
+        (``YADE_BATCH`` is accepted as well)
+    :param bool noTableOk: if False, raise exception if there is no table to read; use default values otherwise
+    :param bool unknownOk: do not raise exception if unknown column name is found in the file, and assign it as well
+    :param kw: the parameters and their default values
+    :returns: number of assigned parameters (those taken from the table)
+
+    A malformed table, a value that cannot be evaluated or a column without a default raise
+    :class:`yade.tables.TableError` (a ``ValueError``; the unknown column a :class:`yade.tables.TableNameError`, also a
+    ``NameError``), whose message starts with ``file:line:`` and names the column.
+    """
+    import inspect
+    import os
+    from yade import tables
+    if tableFileLine is None:
+        tableFileLine = tables.tableFromEnvironment()
+    values = dict(kw)
+    assigned = []
+    description = None
+    if not tableFileLine:
+        if not noTableOk:
+            raise EnvironmentError('readParamsFromTable: no parameter table (PARAM_TABLE is not set and no tableFileLine '
+                                   'given), and noTableOk is False')
+    else:
+        fileName, line = tables.parseTableFileLine(tableFileLine)
+        reader = tables.TableParamReader(fileName)
+        if line not in reader.values:
+            raise tables.TableError(fileName, line, 'no parameter set on this line (parameter sets are on lines %s)'
+                                    % ', '.join(str(l) for l in reader.lines()))
+        for name, raw, col in reader.parameters(line):
+            if name not in kw and not unknownOk:
+                raise reader.error(line, col, "parameter `%s' has no default value assigned in readParamsFromTable() "
+                                   "(give one, or pass unknownOk=True)" % name, tables.TableNameError)
+            if raw == '*':
+                continue
+            c, ch = reader.where(line, col)
+            values[name] = tables.evalValue(raw, fileName, line, c, col)
+            assigned.append((name, raw))
+        for k, v in reader.environment(line).items():
+            os.environ.setdefault(k, v)
+        description = reader.descriptions[line]
+    assignedNames = set(n for n, _ in assigned)
+    tags = _O.tags
+    tags['params'] = ','.join('%s=%s' % (n, r) for n, r in assigned)
+    tags['defaultParams'] = ','.join('%s=%r' % (k, kw[k]) for k in sorted(kw) if k not in assignedNames)
+    if description is not None:
+        tags['description'] = description
+        tags['d.id'] = description + '.' + tags['id']
+        tags['id.d'] = tags['id'] + '.' + description
+    else:
+        tags['description'] = ''
+        tags['d.id'] = tags['id.d'] = tags['id']
+    saveVars('table', loadNow=True, **values)
+    # the caller's namespace (a script's __main__) gets the variables directly as well
+    frame = inspect.currentframe().f_back
+    try:
+        if frame is not None:
+            frame.f_globals.update(values)
+    finally:
+        del frame
+    return len(assigned)

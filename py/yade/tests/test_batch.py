@@ -1,0 +1,536 @@
+"""yade-batch end to end: jobs from a table, a failing and a killed job among good ones, the SQLite results database
+queried with SQL, the status page (urllib, and headless Chromium when installed), --dry-run, --gnuplot, --timing,
+Ctrl-C, and the tutorial's oedometric test as a batch."""
+import json
+import os
+import re
+import shutil
+import signal
+import sqlite3
+import subprocess
+import tempfile
+import textwrap
+import time
+import unittest
+import urllib.request
+
+from yade.tests import yadeExecutable
+
+BATCH = os.path.join(os.path.dirname(yadeExecutable()), 'yade-batch')
+
+
+def _examplesDir():
+    """examples/tutorial of the source tree (the build tree's package is a copy: find the source from CMake's cache)."""
+    exe = yadeExecutable()
+    build = os.path.dirname(os.path.dirname(exe))
+    cache = os.path.join(build, 'CMakeCache.txt')
+    try:
+        with open(cache) as f:
+            for l in f:
+                if l.startswith('CMAKE_HOME_DIRECTORY:') or l.startswith('yade_SOURCE_DIR:'):
+                    d = os.path.join(l.split('=', 1)[1].strip(), 'examples', 'tutorial')
+                    if os.path.isdir(d):
+                        return d
+    except OSError:
+        pass
+    return None
+
+
+def _env():
+    e = dict(os.environ)
+    for k in ('PYTHONPATH', 'PARAM_TABLE', 'YADE_BATCH', 'YADE_BATCH_REPORT', 'OMP_NUM_THREADS'):
+        e.pop(k, None)
+    return e
+
+
+def _write(d, name, text):
+    p = os.path.join(d, name)
+    with open(p, 'w') as f:
+        f.write(textwrap.dedent(text))
+    return p
+
+
+def _run(args, cwd, timeout=60):
+    p = subprocess.Popen([BATCH] + list(args), cwd=cwd, env=_env(), stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, universal_newlines=True)
+    try:
+        out, err = p.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        p.send_signal(signal.SIGINT)  # as Ctrl-C: the batch stops its jobs (a SIGKILL would leave them running)
+        p.communicate(timeout=30)
+        raise
+    return p.returncode, out, err
+
+
+def _fetch(url, timeout=10):
+    with urllib.request.urlopen(url, timeout=timeout) as r:
+        return r.status, r.headers.get('Content-Type'), r.read().decode('utf-8')
+
+
+def _chromium():
+    for c in ('chromium', 'chromium-browser'):
+        p = shutil.which(c)
+        if p:
+            return p
+    return None
+
+
+def _chromiumRun(args, timeout=90):
+    profile = tempfile.mkdtemp(prefix='yade-test-chromium-')
+    try:
+        cmd = [_chromium(), '--headless', '--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--disable-quic', '--no-first-run',
+               '--disable-background-networking', '--disable-component-update', '--disable-sync',
+               '--user-data-dir=' + profile] + args
+        return subprocess.run(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              universal_newlines=True, timeout=timeout)
+    finally:
+        shutil.rmtree(profile, ignore_errors=True)
+
+
+class _Started(object):
+    """A yade-batch running in the background, its output going to a file."""
+
+    def __init__(self, args, cwd):
+        self.cwd = cwd
+        self.outPath = os.path.join(cwd, 'batch-output.txt')
+        self.outFile = open(self.outPath, 'w')
+        self.p = subprocess.Popen([BATCH] + list(args), cwd=cwd, env=_env(), stdin=subprocess.DEVNULL, stdout=self.outFile,
+                                  stderr=subprocess.STDOUT)
+
+    def output(self):
+        with open(self.outPath) as f:
+            return f.read()
+
+    def waitFor(self, pattern, timeout=30):
+        t0 = time.time()
+        while time.time() - t0 < timeout:
+            m = re.search(pattern, self.output())
+            if m:
+                return m
+            if self.p.poll() is not None:
+                break
+            time.sleep(.1)
+        raise AssertionError('yade-batch did not print %r:\n%s' % (pattern, self.output()))
+
+    def wait(self, timeout):
+        try:
+            rc = self.p.wait(timeout)
+        except subprocess.TimeoutExpired:
+            self.p.send_signal(signal.SIGINT)
+            self.p.wait(30)
+            raise
+        finally:
+            self.outFile.close()
+        return rc
+
+
+# the main batch: good jobs, one that fails, one killed by a signal (kill -9) in the middle of its run
+TABLE = '''\
+# a test table: description, parameters, an environment variable
+description   mode      n    !YADE_TEST_ENV
+good1         'ok'      1    "e1"
+bad           'fail'    2    =
+good2         'ok'      3    "e3"
+
+killed        'kill'    4    =
+'''
+
+SCRIPT = '''\
+import os, signal, time
+readParamsFromTable(mode='ok', n=0)
+from yade.params import table
+from yade import plot, batch
+print('JOB', table.mode, table.n, 'ENV', os.environ.get('YADE_TEST_ENV'), 'THREADS', O.numThreads,
+      'DESC', O.tags['description'], 'PARAMS', O.tags['params'], 'DID', O.tags['d.id'])
+O.bodies.append(sphere((0, 0, 0), .1))
+O.engines = [ForceResetter(), NewtonIntegrator(gravity=(0, 0, -10)),
+             PyRunner(iterPeriod=100, command='plot.addData(i=O.iter, z=O.bodies[0].state.pos[2], v=O.bodies[0].state.vel[2])')]
+O.dt = 1e-4
+plot.plots = {'i': ('z', None, 'v')}
+O.run(3000, True)
+if table.mode == 'fail':
+    raise RuntimeError('this job fails on purpose')
+if table.mode == 'kill':
+    time.sleep(1.5)  # the reporter sends a plot snapshot meanwhile (--plot-update .5)
+    os.kill(os.getpid(), signal.SIGKILL)
+t0 = time.time()
+while not os.path.exists('release') and time.time() - t0 < 40:  # the test looks at the status page meanwhile
+    time.sleep(.1)
+batch.report(finalZ=O.bodies[0].state.pos[2], n=table.n, label='x%d' % table.n)
+print('gnuplot', plot.saveGnuplot(O.tags['id']))
+'''
+
+
+class TestBatchRun(unittest.TestCase):
+    """One batch, looked at while it runs and after it has finished."""
+
+    @classmethod
+    def setUpClass(cls):
+        if not os.path.exists(BATCH):
+            raise unittest.SkipTest('no yade-batch next to %s' % yadeExecutable())
+        cls.dir = tempfile.mkdtemp(prefix='yade-test-batch-')
+        _write(cls.dir, 't.table', TABLE)
+        _write(cls.dir, 't.py', SCRIPT)
+        b = _Started(['-j', '2', '--plot-update', '0.5', '--gnuplot', 'merged.gnuplot', 't.table', 't.py'], cls.dir)
+        cls.pages, cls.chromium = {}, {}
+        try:
+            cls.port = int(b.waitFor(r'http://localhost:(\d+) shows batch summary').group(1))
+            base = 'http://127.0.0.1:%d' % cls.port
+            # wait for the steady state: good1 and good2 running (with progress and a plot), bad failed, killed pending
+            t0, st = time.time(), None
+            while time.time() - t0 < 30:
+                st = json.loads(_fetch(base + '/status.json')[2])
+                s = [j['status'] for j in st['jobs']]
+                if s == ['running', 'failed', 'running', 'pending'] and all(
+                        st['jobs'][i]['hasPlot'] and (st['jobs'][i]['progress'] or {}).get('iter') == 3000 for i in (0, 2)):
+                    break
+                time.sleep(.2)
+            cls.status = st
+            for path in ('/', '/status.json', '/jobs/0/', '/jobs/0/plot.svg', '/jobs/1/log', '/table', '/jobs/9/'):
+                try:
+                    cls.pages[path] = _fetch(base + path)
+                except urllib.error.HTTPError as e:
+                    cls.pages[path] = (e.code, None, '')
+            if _chromium():
+                shot = os.path.join(cls.dir, 'page.png')
+                r = _chromiumRun(['--dump-dom', base + '/'])
+                cls.chromium['dom'] = r.stdout
+                r = _chromiumRun(['--window-size=1400,900', '--screenshot=' + shot, base + '/'])
+                cls.chromium['shot'] = shot
+        finally:
+            open(os.path.join(cls.dir, 'release'), 'w').close()
+            cls.rc = b.wait(60)
+            cls.out = b.output()
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    def db(self):
+        return sqlite3.connect(os.path.join(self.dir, 't.batch.sqlite'))
+
+    def testConsoleOutputAndExitStatus(self):
+        out = self.out
+        self.assertEqual(self.rc, 1, out)  # a job failed
+        self.assertIn("Will use table `t.table', with available lines 3, 4, 5, 7.", out)
+        self.assertIn('Will use lines  3 (good1), 4 (bad), 5 (good2), 7 (killed).', out)
+        self.assertRegex(out, r'Master process pid \d+')
+        self.assertIn('Job summary:', out)
+        self.assertIn('    #0 (good1): PARAM_TABLE=t.table:3 DISPLAY= YADE_TEST_ENV=e1 ', out)
+        self.assertIn(' --threads=1 --nice=10 -x t.py > t.good1.log 2>&1', out)
+        self.assertRegex(out, r'#0 \(good1\) started on \w{3} \w{3} [ \d]\d \d\d:\d\d:\d\d \d{4}')
+        self.assertRegex(out, r'#0 \(good1\) done    \(exit status 0\), duration \d\d:\d\d:\d\d, log t.good1.log')
+        self.assertRegex(out, r'#2 \(good2\) done    \(exit status 0\), duration \d\d:\d\d:\d\d, log t.good2.log')
+        self.assertRegex(out, r'#1 \(bad\) FAILED  \(exit status 1\), duration \d\d:\d\d:\d\d, log t.bad.log')
+        self.assertRegex(out, r'#3 \(killed\) FAILED  \(exit status -9 = killed by SIGKILL\)')
+        self.assertRegex(out, r'All jobs finished, total time  \d\d:\d\d:\d\d')
+        self.assertIn('2 done, 2 failed.', out)
+        self.assertIn('Log files:\nt.good1.log t.bad.log t.good2.log t.killed.log\n', out)
+        self.assertTrue(out.rstrip().endswith('Bye.'), out)
+        # the failure did not stop the others: good2 started after bad had failed
+        self.assertLess(out.index('#1 (bad) FAILED'), out.index('#2 (good2) started'))
+
+    def testLogs(self):
+        def log(name):
+            with open(os.path.join(self.dir, 't.%s.log' % name)) as f:
+                return f.read()
+        l = log('good1')
+        self.assertIn("JOB ok 1 ENV e1 THREADS 1 DESC good1 PARAMS mode='ok',n=1 DID good1.", l)
+        self.assertIn('=================== JOB SUMMARY ================\nid      : good1\nstatus  : 0 (OK)', l)
+        self.assertIn('JOB ok 3 ENV e3', log('good2'))
+        self.assertIn("ENV e3", log('killed'))  # '=' repeats the environment value too
+        bad = log('bad')
+        self.assertIn('RuntimeError: this job fails on purpose', bad)
+        self.assertIn('status  : 1 (FAILED)', bad)
+        self.assertIn('status  : -9 (FAILED)', log('killed'))
+
+    def testDatabase(self):
+        c = self.db()
+        b = c.execute('SELECT id, status, table_file, script, slots, jobs_total, jobs_done, jobs_failed, started <= finished '
+                      'FROM batches').fetchall()
+        self.assertEqual(b, [(1, 'finished', 't.table', 't.py', 2, 4, 2, 2, 1)])
+        rows = c.execute('SELECT job_no, table_line, description, status, exit_status, threads, log_file, '
+                         "json_extract(params, '$.mode'), json_extract(environment, '$.YADE_TEST_ENV'), interrupted "
+                         'FROM jobs ORDER BY job_no').fetchall()
+        self.assertEqual(rows, [(0, 3, 'good1', 'done', 0, 1, 't.good1.log', "'ok'", 'e1', 0),
+                                (1, 4, 'bad', 'failed', 1, 1, 't.bad.log', "'fail'", 'e1', 0),
+                                (2, 5, 'good2', 'done', 0, 1, 't.good2.log', "'ok'", 'e3', 0),
+                                (3, 7, 'killed', 'failed', -9, 1, 't.killed.log', "'kill'", 'e3', 0)])
+        for cmd, st, fi, d in c.execute('SELECT command, started_unix, finished_unix, duration FROM jobs'):
+            self.assertIn('PARAM_TABLE=t.table:', cmd)
+            self.assertLessEqual(st, fi)
+            self.assertAlmostEqual(fi - st, d, places=6)
+        # the final plot.data: complete at exit for the good jobs, the last snapshot for the killed one
+        q = ("SELECT description, plot_data_source, json_array_length(plot_data, '$.z'), iter, bodies, interactions, "
+             "json_extract(plots, '$.i.right[0]') FROM jobs ORDER BY job_no")
+        res = c.execute(q).fetchall()
+        rows = res[0][2]
+        self.assertGreater(rows, 25)  # PyRunner every 100 of 3000 steps
+        self.assertEqual(res[0], ('good1', 'exit', rows, 3000, 1, 0, 'v'))
+        self.assertEqual(res[1], ('bad', 'exit', rows, 3000, 1, 0, 'v'))  # a Python exception still exits normally
+        self.assertEqual(res[3][:3], ('killed', 'snapshot', rows))  # the last report before the kill
+        # plain SQL over the long tables: the lowest z of each job, and the reported results
+        low = dict(c.execute("SELECT j.description, min(d.value) FROM job_data d JOIN jobs j ON j.id = d.job_id "
+                             "WHERE d.name = 'z' GROUP BY j.id").fetchall())
+        self.assertEqual(set(low), {'good1', 'bad', 'good2', 'killed'})
+        lastZ = c.execute("SELECT d.value FROM job_data d JOIN jobs j ON j.id = d.job_id WHERE d.name = 'z' AND "
+                          "j.description = 'good1' ORDER BY d.row DESC LIMIT 1").fetchone()[0]
+        self.assertEqual(low['good1'], lastZ)  # the sphere falls all the time
+        self.assertLess(lastZ, -.2)
+        rep = c.execute("SELECT j.description, r.name, r.value FROM job_results r JOIN jobs j ON j.id = r.job_id "
+                        "ORDER BY j.job_no, r.name").fetchall()
+        self.assertEqual([r for r in rep if r[1] != 'finalZ'], [('good1', 'label', 'x1'), ('good1', 'n', 1),
+                                                               ('good2', 'label', 'x3'), ('good2', 'n', 3)])
+        self.assertEqual(c.execute("SELECT json_extract(results, '$.n') FROM jobs WHERE description = 'good2'").fetchone(), (3,))
+        nums = c.execute("SELECT p.num FROM job_params p JOIN jobs j ON j.id = p.job_id WHERE p.name = 'n' "
+                         "ORDER BY j.job_no").fetchall()
+        self.assertEqual(nums, [(1.,), (2.,), (3.,), (4.,)])
+        # the job's own id, and the gnuplot file it named
+        for sid, gp, tags in c.execute("SELECT sim_id, gnuplot, tags FROM jobs WHERE status = 'done'"):
+            self.assertEqual(gp, sid + '.gnuplot')
+            self.assertEqual(json.loads(tags)['description'], json.loads(tags)['d.id'].split('.')[0])
+        self.assertEqual(c.execute('PRAGMA integrity_check').fetchone(), ('ok',))
+
+    def testStatusPage(self):
+        code, ctype, page = self.pages['/']
+        self.assertEqual(code, 200)
+        self.assertTrue(ctype.startswith('text/html'))
+        self.assertIn('<meta http-equiv="refresh" content="5">', page)
+        self.assertRegex(page, r'Running for \d\d:\d\d:\d\d, since ')
+        self.assertRegex(page, r'Pid \d+')
+        self.assertIn('2 slots available, 2 used, 0 free.', page)
+        self.assertIn('<b>4</b> total, <b>2</b> running, <b>0</b> done, <b class="failedbatch">1 failed</b>, <b>1</b> pending', page)
+        for n, desc, st in ((0, 'good1', 'running'), (1, 'bad', 'failed'), (2, 'good2', 'running'), (3, 'killed', 'pending')):
+            row = re.search(r'<tr id="job%d">(.*?)</tr>' % n, page).group(1)
+            self.assertIn('#%d %s' % (n, desc), row)
+            self.assertIn('data-status="%s"' % st, row)
+            self.assertIn('PARAM_TABLE=t.table:', row)
+            if st == 'running':
+                self.assertIn('100.00% done step 3000/3000 avg ', row)
+                self.assertRegex(row, r'/sec 1 bodies 0 intrs')
+                self.assertIn('<img src="/jobs/%d/plot.svg"' % n, row)
+            if st == 'pending':
+                self.assertIn('(pending)', row)
+                self.assertIn('(no info)', row)
+        st = json.loads(self.pages['/status.json'][2])
+        self.assertEqual([j['status'] for j in st['jobs']], ['running', 'failed', 'running', 'pending'])
+        self.assertEqual((st['slots'], st['used'], st['free']), (2, 2, 0))
+        code, ctype, svg = self.pages['/jobs/0/plot.svg']
+        self.assertEqual((code, ctype), (200, 'image/svg+xml'))
+        self.assertTrue(svg.startswith('<svg'))
+        self.assertEqual(svg.count('<polyline'), 2)  # z on the left axis, v on the right
+        job = self.pages['/jobs/0/'][2]
+        self.assertIn('#0 good1', job)
+        self.assertIn('Stop this job', job)
+        self.assertIn("JOB ok 1", job)  # the end of the log
+        self.assertIn('this job fails on purpose', self.pages['/jobs/1/log'][2])
+        self.assertIn('description   mode', self.pages['/table'][2])
+        self.assertEqual(self.pages['/jobs/9/'][0], 404)
+
+    def testStatusPageInChromium(self):
+        if not _chromium():
+            self.skipTest('chromium is not installed')
+        dom = self.chromium.get('dom', '')
+        self.assertIn('slots available', dom)
+        self.assertIn('#0 good1', dom)
+        self.assertIn('#3 killed', dom)
+        self.assertIn('(pending)', dom)
+        self.assertIn('step 3000/3000', dom)
+        with open(self.chromium['shot'], 'rb') as f:
+            png = f.read()
+        self.assertTrue(png.startswith(b'\x89PNG'))
+        self.assertGreater(len(png), 20000)
+
+    def testGnuplotMerge(self):
+        self.assertIn('Assembling gnuplot files', self.out)
+        self.assertIn('gnuplot merged.gnuplot', self.out)
+        with open(os.path.join(self.dir, 'merged.gnuplot')) as f:
+            g = f.read()
+        self.assertEqual(len(re.findall(r'^plot ', g, re.M)), 1)
+        self.assertIn("title 'good1: \u2190 z(i)'", g)
+        self.assertIn("title 'good2: \u2190 z(i)'", g)
+        self.assertIn("title 'good1: \u2192 v(i)' with lines axes x1y2", g)
+        self.assertNotIn('bad:', g)  # failed jobs printed no gnuplot line
+        self.assertIn("set xlabel 'i'", g)
+        for sid in re.findall(r'"< bzcat (\S+)\.data\.bz2"', g):
+            self.assertTrue(os.path.exists(os.path.join(self.dir, sid + '.data.bz2')))
+
+    def testDryRunMergesFromExistingLogs(self):
+        rc, out, err = _run(['--dry-run', '--gnuplot', 'again.gnuplot', 't.table', 't.py'], self.dir)
+        self.assertEqual(rc, 0, err)
+        self.assertIn('Job summary:', out)
+        self.assertIn('Dry run, nothing was started.', out)
+        with open(os.path.join(self.dir, 'again.gnuplot')) as f:
+            self.assertIn("title 'good2: ", f.read())
+
+
+class TestBatchOptions(unittest.TestCase):
+    def setUp(self):
+        if not os.path.exists(BATCH):
+            self.skipTest('no yade-batch')
+        self.dir = tempfile.mkdtemp(prefix='yade-test-batch-')
+
+    def tearDown(self):
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+    def testDryRun(self):
+        _write(self.dir, 'p.table', '''\
+            a     b!    !OMP_NUM_THREADS
+            1     'x'   1
+            2     'y'   4
+            3     'z'   =
+        ''')
+        _write(self.dir, 's.py', 'readParamsFromTable(a=0, b="")\n')
+        rc, out, err = _run(['--dry-run', '-j', '3', '--job-threads', '2', '--nice', '5', '--lines', '2,4-5,9',
+                             '--log', 'logs/%-@.log', '--executable', '/opt/yade/bin/yade-x', 'p.table', 's.py'], self.dir)
+        self.assertEqual(rc, 0, err)
+        self.assertIn("Will run `/opt/yade/bin/yade-x' on `s.py' with nice value 5, output redirected to `logs/%-@.log'", out)
+        self.assertIn('Will use table `p.table\', with available lines 2, 3, 4.', out)
+        self.assertIn('WARN: Skipping line 5', out)
+        self.assertIn('WARN: Skipping line 9', out)
+        self.assertIn('Will use lines  2 (b=x), 4 (b=z).', out)
+        self.assertIn('WARN: job on line 4 asks for 4 cores, but only 3 are available; it gets 3.', out)
+        self.assertIn('    #0 (b=x): PARAM_TABLE=p.table:2 DISPLAY=  /opt/yade/bin/yade-x --threads=1 --nice=5 -x s.py > logs/2-b=x.log 2>&1', out)
+        self.assertIn('    #1 (b=z/3): PARAM_TABLE=p.table:4 DISPLAY=  /opt/yade/bin/yade-x --threads=3 --nice=5 -x s.py > logs/4-b=z.log 2>&1', out)
+        self.assertTrue(out.rstrip().endswith('Bye.'))
+        self.assertEqual(sorted(os.listdir(self.dir)), ['p.table', 's.py'])  # nothing run, no log, no database
+        # the default executable is the yade next to yade-batch, default nice 10, one thread per job
+        rc, out, err = _run(['--dry-run', '-j', '8', 'p.table', 's.py'], self.dir)
+        self.assertIn("Will run `%s' on `s.py' with nice value 10" % os.path.join(os.path.dirname(BATCH), 'yade'), out)
+        self.assertIn('#1 (b=y/4)', out)
+
+    def testBadInvocations(self):
+        _write(self.dir, 'bad.table', 'a b\n1 2\n3 "x\n')
+        _write(self.dir, 's.py', 'readParamsFromTable(a=0, b=0)\n')
+        rc, out, err = _run(['bad.table', 's.py'], self.dir)
+        self.assertEqual(rc, 2)
+        self.assertIn('bad.table:3:3: column 2: unterminated quote', err)
+        rc, out, err = _run(['--disable-http', 'bad.table', 'missing.py'], self.dir)
+        self.assertEqual(rc, 2)
+        _write(self.dir, 'ok.table', 'a b\n1 2\n')
+        rc, out, err = _run(['--disable-http', 'ok.table', 'missing.py'], self.dir)
+        self.assertEqual(rc, 2)
+        self.assertIn('no such script: missing.py', err)
+        rc, out, err = _run([], self.dir)
+        self.assertEqual(rc, 2)
+        rc, out, err = _run(['-h'], self.dir)
+        self.assertEqual(rc, 0)
+        for opt in ('--jobs', '--job-threads', '--nice', '--log', '--lines', '--executable', '--gnuplot', '--dry-run',
+                    '--http-wait', '--disable-http', '--timing', '--db'):
+            self.assertIn(opt, out)
+
+    def testTimingAndScriptsWithoutTable(self):
+        _write(self.dir, 'q.table', 'x\n1\n2\n')
+        _write(self.dir, 'q.py', 'readParamsFromTable(x=0)\nO.bodies.append(sphere((0,0,0),1))\nO.run(10, True)\n')
+        rc, out, err = _run(['-j', '2', '--disable-http', '--timing', '2', '--db', 'study.sqlite', 'q.table', 'q.py'], self.dir)
+        self.assertEqual(rc, 0, out + err)
+        self.assertIn('## line count avg dev relDev min max | params', out)
+        self.assertRegex(out, r'\n2 2 [\d.]+ [\d.]+ [\d.]+% [\d.]+ [\d.]+ \| x=1\n')
+        self.assertIn('q.x=1.0.log', out)
+        c = sqlite3.connect(os.path.join(self.dir, 'study.sqlite'))
+        self.assertEqual(c.execute("SELECT table_line, repetition, status FROM jobs ORDER BY job_no").fetchall(),
+                         [(2, 0, 'done'), (2, 1, 'done'), (3, 0, 'done'), (3, 1, 'done')])
+        # stand-alone scripts (no table; /N gives the threads); a second batch appends to the same database
+        rc, out, err = _run(['-j', '2', '--disable-http', '--db', 'study.sqlite', 'q.py/2'], self.dir)
+        self.assertEqual(rc, 0, out + err)
+        self.assertIn('#0 (default/2): PARAM_TABLE= DISPLAY=', out)
+        self.assertEqual(c.execute('SELECT count(*), max(id) FROM batches').fetchone(), (2, 2))
+        self.assertEqual(c.execute('SELECT description, threads, status FROM jobs WHERE batch_id = 2').fetchall(),
+                         [('default', 2, 'done')])
+
+    def testInterruptStopsTheJobsCleanly(self):
+        _write(self.dir, 'i.table', 'n\n1\n2\n3\n')
+        _write(self.dir, 'i.py', '''\
+            readParamsFromTable(n=0)
+            from yade import plot
+            O.bodies.append(sphere((0, 0, 0), .1))
+            O.engines = [ForceResetter(), NewtonIntegrator(gravity=(0, 0, -10)),
+                         PyRunner(iterPeriod=1000, command='plot.addData(i=O.iter, z=O.bodies[0].state.pos[2])')]
+            O.dt = 1e-8
+            O.run()
+            waitIfBatch()
+        ''')
+        b = _Started(['-j', '2', 'i.table', 'i.py'], self.dir)
+        port = int(b.waitFor(r'http://localhost:(\d+) shows batch summary').group(1))
+        b.waitFor(r'#1 \(n=2\) started')
+        time.sleep(1)
+        # the status page stops one job (a POST from the button on its page); the next job takes its slot
+        req = urllib.request.Request('http://127.0.0.1:%d/jobs/0/stop' % port, data=b'', method='POST')
+        with urllib.request.urlopen(req, timeout=10) as r:
+            self.assertIn('#0 n=1', r.read().decode())  # redirected back to the job's page
+        b.waitFor(r'#0 \(n=1\) INTERRUPTED \(exit status 130\)')
+        b.waitFor(r'#2 \(n=3\) started')
+        time.sleep(1)
+        b.p.send_signal(signal.SIGINT)  # what Ctrl-C does
+        rc = b.wait(30)
+        out = b.output()
+        self.assertEqual(rc, 130, out)
+        self.assertIn('Interrupted (SIGINT): stopping 2 running jobs, 0 not started.', out)
+        self.assertRegex(out, r'#1 \(n=2\) INTERRUPTED \(exit status 130\)')
+        self.assertRegex(out, r'#2 \(n=3\) INTERRUPTED \(exit status 130\)')
+        self.assertIn('0 done, 3 failed, 0 cancelled.', out)
+        self.assertTrue(out.rstrip().endswith('Bye.'))
+        c = sqlite3.connect(os.path.join(self.dir, 'i.batch.sqlite'))
+        self.assertEqual(c.execute('SELECT status, jobs_done, jobs_failed FROM batches').fetchone(), ('interrupted', 0, 3))
+        rows = c.execute('SELECT status, interrupted, exit_status, plot_data_source, pid FROM jobs ORDER BY job_no').fetchall()
+        self.assertEqual([r[:4] for r in rows], [('failed', 1, 130, 'exit')] * 3)
+        for r in rows:  # the jobs are gone
+            with self.assertRaises(ProcessLookupError):
+                os.kill(r[4], 0)
+        self.assertGreater(c.execute("SELECT count(*) FROM job_data WHERE name = 'z'").fetchone()[0], 0)
+
+    def testCancelledJobs(self):
+        _write(self.dir, 'i.table', 'n\n1\n2\n')
+        _write(self.dir, 'i.py', 'readParamsFromTable(n=0)\nO.bodies.append(sphere((0,0,0),.1))\nO.dt=1e-8\nO.run()\nwaitIfBatch()\n')
+        b = _Started(['-j', '1', '--disable-http', 'i.table', 'i.py'], self.dir)
+        b.waitFor(r'#0 \(n=1\) started')
+        time.sleep(1.5)
+        b.p.send_signal(signal.SIGTERM)
+        rc = b.wait(30)
+        out = b.output()
+        self.assertEqual(rc, 143, out)
+        self.assertIn('Interrupted (SIGTERM): stopping 1 running job, 1 not started.', out)
+        c = sqlite3.connect(os.path.join(self.dir, 'i.batch.sqlite'))
+        self.assertEqual(c.execute('SELECT status, exit_status FROM jobs ORDER BY job_no').fetchall(),
+                         [('failed', 130), ('cancelled', None)])
+
+
+class TestOedometricBatch(unittest.TestCase):
+    """The tutorial's oedometric test as a batch: examples/tutorial/03-oedometric-test.py (the documentation's script)
+    with the documentation's 4-line table (examples/tutorial/03-oedometric-test.table: 3 parameter sets, rMean .05,
+    300 to 450 spheres, each job 7-17 s here).
+
+    Fewer particles do not work with this script: its checker runs every 2 s of *real* time (realPeriod=2), and with
+    100-200 spheres the simulation is so fast that the loading plate (0.1 m/s) goes through the whole packing between
+    two checks, so the load is never seen and the job never ends (measured with rMean .065: the plate at z=-56 m)."""
+
+    def testBatch(self):
+        ex = _examplesDir()
+        if not os.path.exists(BATCH) or not ex:
+            self.skipTest('needs yade-batch and the examples of the source tree')
+        d = tempfile.mkdtemp(prefix='yade-test-oedometric-')
+        try:
+            for f in ('03-oedometric-test.py', '03-oedometric-test.table'):
+                shutil.copy(os.path.join(ex, f), d)
+            b = _Started(['-j', '2', '--job-threads=1', '--disable-http', '03-oedometric-test.table',
+                          '03-oedometric-test.py'], d)
+            rc = b.wait(100)  # a batch still running then is interrupted (its jobs stopped) and the test fails
+            out = b.output()
+            self.assertEqual(rc, 0, out)
+            self.assertIn('3 done, 0 failed.', out)
+            c = sqlite3.connect(os.path.join(d, '03-oedometric-test.batch.sqlite'))
+            rows = c.execute("SELECT description, status, json_array_length(plot_data, '$.Fz'), bodies, "
+                             "(SELECT max(abs(value)) FROM job_data WHERE job_id = jobs.id AND name = 'Fz'), "
+                             "json_extract(plots, '$.w.left[0]') FROM jobs ORDER BY job_no").fetchall()
+            self.assertEqual([r[0] for r in rows], ['rMean=.05,rRelFuzz=.1,maxLoad=1e6', 'rMean=.05,rRelFuzz=.2,maxLoad=1e6',
+                                                    'rMean=.05,rRelFuzz=.3,maxLoad=1e6'])
+            for desc, st, n, bodies, fmax, y in rows:
+                self.assertEqual(st, 'done')
+                self.assertGreater(n, 10)
+                self.assertTrue(250 < bodies < 600, bodies)
+                self.assertGreater(fmax, 5e5)  # the plate was loaded up to about maxLoad before unloading
+                self.assertEqual(y, 'Fz')
+                # the script saved its data under O.tags['d.id'] (description and id)
+                self.assertEqual(len([f for f in os.listdir(d) if f.startswith(desc + '.') and f.endswith('.txt')]), 1)
+        finally:
+            shutil.rmtree(d, ignore_errors=True)
