@@ -113,11 +113,7 @@ size_t InteractionContainer::countReal() const {
 }
 
 void InteractionContainer::eraseNonReal() {
-	std::vector<std::pair<Body::id_t, Body::id_t>> dead;
-	for (const auto& i : interaction)
-		if (!i->isReal()) dead.emplace_back(i->id1, i->id2);
-	for (auto& p : dead)
-		erase(p.first, p.second);
+	eraseIf([](const Interaction& I) { return !I.isReal(); });
 }
 
 void InteractionContainer::postLoad(const std::string&) {

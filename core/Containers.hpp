@@ -42,6 +42,9 @@ public:
 	void   clear();
 	size_t countReal() const;
 	void   eraseNonReal();
+	// removes every interaction for which pred(I) is true, keeping the order of the others (the hot loop walks the
+	// vector in the order the interactions were created, which is also their order in memory)
+	template <class Pred> size_t eraseIf(Pred pred);
 	void   postLoad(const std::string&) override;  // rebuilds the index
 	std::vector<std::shared_ptr<Interaction>>::iterator begin() { return interaction.begin(); }
 	std::vector<std::shared_ptr<Interaction>>::iterator end() { return interaction.end(); }
@@ -97,5 +100,25 @@ private:
 	bool                               synced = true;
 	Vector3r                           zero   = Vector3r::Zero();
 };
+
+template <class Pred> size_t InteractionContainer::eraseIf(Pred pred) {
+	size_t w = 0, n = interaction.size();
+	for (size_t r = 0; r < n; r++) {
+		auto& I = interaction[r];
+		if (pred(*I)) {
+			adj[I->id1].erase(I->id2);
+			adj[I->id2].erase(I->id1);
+			I->linIx = -1;
+			continue;
+		}
+		if (w != r) {
+			interaction[w] = std::move(interaction[r]);
+			link(w);
+		}
+		w++;
+	}
+	interaction.resize(w);
+	return n - w;
+}
 
 }  // namespace yade

@@ -70,12 +70,8 @@ void InsertionSortCollider::action() {
 		n->iterBorn     = iter;
 		ic.insert(n);
 	}
-	// potential interactions whose bounds do not overlap any more are gone
-	std::vector<std::pair<Body::id_t, Body::id_t>> dead;
-	for (auto& I : ic)
-		if (!I->isReal() && I->iterLastSeen < iter) dead.emplace_back(I->id1, I->id2);
-	for (auto& d : dead)
-		ic.erase(d.first, d.second);
+	// potential interactions whose bounds do not overlap any more are gone (the others keep their order)
+	ic.eraseIf([iter](const Interaction& I) { return !I.isReal() && I.iterLastSeen < iter; });
 	lastBodyCount = long(bs.size());
 	lastRunIter   = iter;
 	numAction++;
