@@ -1238,17 +1238,22 @@ def _finiteAabb(predicate, what):
     return mn, mx
 
 
+def _regularSetup(predicate, radius, gap, what):
+    """Checks of the regular packings' arguments; returns the predicate's box, the lattice spacing and the padding."""
+    if not radius > 0:
+        raise ValueError('%s: radius must be positive.' % what)
+    mn, mx = _finiteAabb(predicate, what)
+    a = 2 * radius + gap
+    if not a > 0:
+        raise ValueError('%s: 2*radius+gap must be positive.' % what)
+    return mn, mx, a, radius - 1e-9 * a
+
+
 def regularOrtho(predicate, radius, gap, **kw):
     """Return set of spheres in regular orthogonal grid, clipped inside solid given by predicate. Created spheres will
     have given radius and will be separated by gap space."""
     from yade import utils
-    if not radius > 0:
-        raise ValueError('regularOrtho: radius must be positive.')
-    mn, mx = _finiteAabb(predicate, 'regularOrtho')
-    a = 2 * radius + gap
-    if not a > 0:
-        raise ValueError('regularOrtho: 2*radius+gap must be positive.')
-    pad = radius - 1e-9 * a
+    mn, mx, a, pad = _regularSetup(predicate, radius, gap, 'regularOrtho')
     n = [max(0, int(math.floor((mx[k] - mn[k] - 2 * radius) / a + 1e-9)) + 1) for k in range(3)]
     ret = []
     for i in range(n[0]):
@@ -1282,13 +1287,7 @@ def regularHexa(predicate, radius, gap, **kw):
     """Return set of spheres in regular hexagonal grid, clipped inside solid given by predicate. Created spheres will
     have given radius and will be separated by gap space."""
     from yade import utils
-    if not radius > 0:
-        raise ValueError('regularHexa: radius must be positive.')
-    mn, mx = _finiteAabb(predicate, 'regularHexa')
-    a = 2 * radius + gap
-    if not a > 0:
-        raise ValueError('regularHexa: 2*radius+gap must be positive.')
-    pad = radius - 1e-9 * a
+    mn, mx, a, pad = _regularSetup(predicate, radius, gap, 'regularHexa')
     ret = []
     for p in _hexaPoints(mn, mx, radius, gap):
         if predicate(p, pad):
