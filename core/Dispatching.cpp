@@ -47,7 +47,6 @@ const DispatchEntry& DispatcherBase::resolve1(const ClassInfo& c) {
 	if (matrix.empty()) {
 		ClassRegistry::finalize();
 		nClasses = familySize(c);
-		arity    = 1;
 		matrix.assign(nClasses, DispatchEntry());
 	}
 	if (c.classIndex < 0 || size_t(c.classIndex) >= nClasses) throw std::runtime_error("Class " + c.name + " is not dispatchable.");
@@ -70,7 +69,6 @@ const DispatchEntry& DispatcherBase::resolve2(const ClassInfo& c1, const ClassIn
 	if (matrix.empty()) {
 		ClassRegistry::finalize();
 		nClasses = std::max(familySize(c1), familySize(c2));
-		arity    = 2;
 		matrix.assign(nClasses * nClasses, DispatchEntry());
 	}
 	if (c1.classIndex < 0 || c2.classIndex < 0) throw std::runtime_error("Classes " + c1.name + ", " + c2.name + " are not dispatchable.");

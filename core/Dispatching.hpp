@@ -75,7 +75,6 @@ protected:
 	virtual bool                                                       symmetric() const { return true; }
 	std::vector<DispatchEntry>                                         matrix;
 	size_t                                                             nClasses = 0;
-	size_t                                                             arity    = 1;
 };
 
 class Dispatcher : public GlobalEngine {

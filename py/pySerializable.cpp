@@ -61,10 +61,6 @@ namespace {
 		reinterpret_cast<PySer*>(o)->ptr.~SerPtr();
 		Py_TYPE(o)->tp_free(o);
 	}
-	int setOneAttr(PyObject* o, PyObject* key, PyObject* val) {
-		// through the type's descriptors, so that Python-level properties (aliases such as Body.mask) work too
-		return PyObject_SetAttr(o, key, val);
-	}
 	int ser_init(PyObject* o, PyObject* args, PyObject* kw) {
 		if (args && PyTuple_Size(args) > 0) {
 			PyErr_Format(PyExc_TypeError, "%s takes only keyword arguments (attribute=value), %zd positional given.",
@@ -75,7 +71,8 @@ namespace {
 		PyObject * key, *val;
 		Py_ssize_t pos = 0;
 		while (PyDict_Next(kw, &pos, &key, &val))
-			if (setOneAttr(o, key, val) < 0) return -1;
+			// through the type's descriptors, so that Python-level properties (aliases such as Body.mask) work too
+			if (PyObject_SetAttr(o, key, val) < 0) return -1;
 		return 0;
 	}
 	PyObject* ser_repr(PyObject* o) {

@@ -47,10 +47,7 @@ void InsertionSortCollider::action() {
 		effectiveVerletDist = verletDist;
 	boundDispatcher->scene     = scene;
 	boundDispatcher->sweepDist = effectiveVerletDist;
-	for (auto& f : boundDispatcher->functors)
-		f->scene = scene;
-	for (auto& b : *sc.bodies)
-		if (b) boundDispatcher->processBody(*b, effectiveVerletDist);
+	boundDispatcher->action();  // all bounds, enlarged by the Verlet distance
 
 	detectPairs();
 	auto&      ic   = *sc.interactions;

@@ -124,8 +124,9 @@ void InteractionLoop::action() {
 		Functor*  f;
 		long long ns, n;
 	};
-	std::vector<std::vector<FunctorTime>> times(timing ? omp_get_max_threads() : 0);
-	auto addTime = [&](FunctorTime*, Functor* f, std::chrono::steady_clock::time_point t0) {
+	// one list per thread the loop may use (an engine's ompThreads can exceed the default)
+	std::vector<std::vector<FunctorTime>> times(timing ? std::max(omp_get_max_threads(), ompThreads) : 0);
+	auto addTime = [&](Functor* f, std::chrono::steady_clock::time_point t0) {
 		long long ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
 		auto&     v  = times[omp_in_parallel() ? omp_get_thread_num() : 0];
 		for (auto& x : v)
@@ -183,7 +184,7 @@ void InteractionLoop::action() {
 		if (timing) {
 			auto t0 = std::chrono::steady_clock::now();
 			contact = static_cast<IGeomFunctor*>(I.geomF)->go(*b1->shape, *b2->shape, *b1->state, *b2->state, Vector3r::Zero(), false, I);
-			addTime(static_cast<FunctorTime*>(nullptr), I.geomF, t0);
+			addTime(I.geomF, t0);
 		} else
 			contact = static_cast<IGeomFunctor*>(I.geomF)->go(*b1->shape, *b2->shape, *b1->state, *b2->state, Vector3r::Zero(), false, I);
 		if (!contact) {
@@ -231,7 +232,7 @@ void InteractionLoop::action() {
 		if (timing) {
 			auto t0 = std::chrono::steady_clock::now();
 			keep    = static_cast<LawFunctor*>(I.lawF)->go(*I.geom, *I.phys, I);
-			addTime(static_cast<FunctorTime*>(nullptr), I.lawF, t0);
+			addTime(I.lawF, t0);
 		} else
 			keep = static_cast<LawFunctor*>(I.lawF)->go(*I.geom, *I.phys, I);
 		if (!keep) I.reset();
