@@ -62,6 +62,7 @@ bool InteractionContainer::insert(const std::shared_ptr<Interaction>& i) {
 	if (i->id1 == i->id2) throw ValueError("An interaction needs two different bodies.");
 	if (find(i->id1, i->id2)) return false;
 	interaction.push_back(i);
+	hot.push_back(Hot { i->id1, i->id2 });
 	link(interaction.size() - 1);
 	return true;
 }
@@ -84,8 +85,10 @@ bool InteractionContainer::erase(Body::id_t id1, Body::id_t id2) {
 	if (ix + 1 != interaction.size()) {
 		interaction[ix] = std::move(interaction.back());
 		interaction.pop_back();
+		hot[ix] = hot.back();
+		hot.pop_back();
 		link(ix);
-	} else interaction.pop_back();
+	} else interaction.pop_back(), hot.pop_back();
 	return true;
 }
 
@@ -102,6 +105,7 @@ std::vector<std::shared_ptr<Interaction>> InteractionContainer::withBody(Body::i
 
 void InteractionContainer::clear() {
 	interaction.clear();
+	hot.clear();
 	adj.clear();
 }
 
@@ -118,6 +122,9 @@ void InteractionContainer::eraseNonReal() {
 
 void InteractionContainer::postLoad(const std::string&) {
 	adj.clear();
+	hot.assign(interaction.size(), Hot {});
+	for (size_t i = 0; i < interaction.size(); i++)
+		hot[i].id1 = interaction[i]->id1, hot[i].id2 = interaction[i]->id2;
 	for (size_t i = 0; i < interaction.size(); i++)
 		link(i);
 }

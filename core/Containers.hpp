@@ -47,6 +47,23 @@ public:
 	template <class Pred> size_t eraseIf(Pred pred);
 	void   postLoad(const std::string&) override;  // rebuilds the index
 	std::vector<std::shared_ptr<Interaction>>::iterator begin() { return interaction.begin(); }
+
+	// What the InteractionLoop keeps of each interaction, in a vector parallel to `interaction` (same index, same
+	// order), so that it can walk the pairs without touching the Interaction objects: the ids, and for pairs it
+	// recognised (kind != 0), whether they are a potential pair of spheres or a real contact it has a fused kernel
+	// for (with raw pointers to the contact's geometry and physics). The container keeps the vector parallel
+	// (insert, erase, load); new entries have kind 0, which means "look at the object".
+	struct Hot {
+		Body::id_t id1, id2;
+		int        kind = 0, law = 0;
+		IGeom*     geom = nullptr;
+		IPhys*     phys = nullptr;
+	};
+	std::vector<Hot> hot;
+	// who filled the entries' kinds, with which functors (dispatch generation) and after which Interaction::edits
+	const void*      hotOwner = nullptr;
+	long             hotGen   = -1;
+	unsigned long    hotEdits = 0;
 	std::vector<std::shared_ptr<Interaction>>::iterator end() { return interaction.end(); }
 
 private:
@@ -113,11 +130,13 @@ template <class Pred> size_t InteractionContainer::eraseIf(Pred pred) {
 		}
 		if (w != r) {
 			interaction[w] = std::move(interaction[r]);
+			hot[w]         = hot[r];
 			link(w);
 		}
 		w++;
 	}
 	interaction.resize(w);
+	hot.resize(w);
 	return n - w;
 }
 

@@ -26,12 +26,6 @@ public:
 	// a functor for two spheres that rejects a potential contact exactly when |x2-x1| > factor*(r1+r2) returns the
 	// factor, which lets the InteractionLoop reject such pairs from contiguous position arrays (no body access)
 	virtual Real sphereDetectionFactor() const { return -1; }
-	// the same as go() for two spheres given by position, velocity, angular velocity and radius (from the
-	// InteractionLoop's contiguous arrays); only called when sphereDetectionFactor() > 0
-	virtual bool goSpheres(const Vector3r& x1, const Vector3r& v1, const Vector3r& w1, Real r1, const Vector3r& x2, const Vector3r& v2,
-	                       const Vector3r& w2, Real r2, Interaction& I) {
-		return false;
-	}
 };
 
 class IPhysFunctor : public Functor {
@@ -47,6 +41,19 @@ public:
 	virtual std::vector<std::string> argTypes() const { return {}; }
 	// returns false if the interaction should be erased (made potential)
 	virtual bool go(IGeom& g, IPhys& p, Interaction& I) { return true; }
+
+	// The InteractionLoop's contiguous per-body arrays (indexed by id) and the current thread, for fused kernels.
+	struct SphereArrays {
+		const Vector3r *pos, *vel, *angVel;
+		const Real*     rad;
+		int             thread;
+	};
+	// A fused kernel updates the geometry of a real contact of two spheres (what `ig2` would do) and applies this law
+	// to it, reading the bodies from the arrays only; it returns false when the contact is gone (the loop then resets
+	// the interaction). The results are those of ig2.go followed by go, to the bit.
+	using SphereContactKernel = bool (*)(IGeomFunctor& ig2, LawFunctor& law, const SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& g, IPhys& p);
+	// the kernel for contacts made by this Ig2 with this geometry and physics (exact classes), or nullptr
+	virtual SphereContactKernel sphereContactKernel(const IGeomFunctor& ig2, const IGeom& g, const IPhys& p) const { return nullptr; }
 };
 
 // The functor chosen for one cell of a dispatch matrix.

@@ -4,4 +4,5 @@ namespace yade {
 YADE_PLUGIN(IGeom)
 YADE_PLUGIN(IPhys)
 YADE_PLUGIN(Interaction)
+std::atomic<unsigned long> Interaction::edits { 0 };
 }  // namespace yade

@@ -91,15 +91,18 @@ void InteractionLoop::action() {
 	std::string error;
 	bool        missingBodies = false;
 
-	// potential sphere-sphere pairs are rejected from contiguous arrays, without touching the bodies
-	Functor* sphereFunctor = nullptr;
-	Real     sphereFactor  = -1;
-	for (auto& f : geomDispatcher->functors)
-		if (f && f->sphereDetectionFactor() > 0) {
-			sphereFunctor = f.get();
-			sphereFactor  = f->sphereDetectionFactor();
-			break;
+	// Pairs of spheres are handled from contiguous arrays of the bodies' positions, velocities and radii: potential
+	// pairs still apart are rejected, and real contacts whose law has a fused kernel are processed, without touching
+	// the Interaction, Body, State or Shape objects (see InteractionContainer::Hot)
+	IGeomFunctor* sphereFunctor = nullptr;
+	Real          sphereFactor  = -1;
+	{
+		const DispatchEntry& e = geomDispatcher->resolve2(Sphere::staticClassInfo(), Sphere::staticClassInfo());
+		if (e.f && static_cast<IGeomFunctor*>(e.f)->sphereDetectionFactor() > 0) {
+			sphereFunctor = static_cast<IGeomFunctor*>(e.f);
+			sphereFactor  = sphereFunctor->sphereDetectionFactor();
 		}
+	}
 	if (sphereFunctor) {
 		quickPos.resize(nb);
 		quickRad.resize(nb);
@@ -117,7 +120,18 @@ void InteractionLoop::action() {
 				quickRad[i] = -1;
 		}
 	}
-
+	InteractionContainer& ic  = *sc.interactions;
+	auto&                 hot = ic.hot;
+	// what was cached of the interactions is stale when another loop cached it, the functors changed, or Python
+	// edited an interaction
+	const unsigned long edits = Interaction::edits.load();
+	if (hot.size() != intrs.size()) ic.postLoad("");  // (never expected: the container keeps them parallel)
+	if (ic.hotOwner != this || ic.hotGen != gen || ic.hotEdits != edits) {
+		for (auto& h : hot)
+			h.kind = HOT_UNKNOWN;
+		ic.hotOwner = this, ic.hotGen = gen, ic.hotEdits = edits;
+		nKernels = 0;
+	}
 	// O.timingEnabled: time spent in each functor, summed per thread and added to its timingDeltas after the loop
 	const bool timing = Scene::timingEnabled;
 	struct FunctorTime {
@@ -137,28 +151,9 @@ void InteractionLoop::action() {
 		v.push_back(FunctorTime { f, ns, 1 });
 	};
 
-	const bool fastPath = sphereFastPath && !timing;
-	auto process = [&](Interaction& I) {
+	const bool fused = sphereFastPath && !timing && sphereFunctor;
+	auto processGeneric = [&](Interaction& I) {
 		if (!I.isActive) return;
-		if (sphereFunctor && I.geomF == sphereFunctor && I.cacheGen == gen && size_t(I.id1) < nb && size_t(I.id2) < nb) {
-			const Body::id_t id1 = I.id1, id2 = I.id2;
-			const Real       r1 = quickRad[id1], r2 = quickRad[id2];
-			if (r1 >= 0 && r2 >= 0) {
-				// potential pair still apart: the same test as the Ig2 makes
-				if (!I.geom && (quickPos[id2] - quickPos[id1]).squaredNorm() > math::pow2(sphereFactor * (r1 + r2))) return;
-				// established contact: geometry from the arrays, then the law; no Body, State or Shape access
-				if (fastPath && I.phys && I.lawF && I.geom) {
-					bool contact = static_cast<IGeomFunctor*>(I.geomF)->goSpheres(quickPos[id1], quickVel[id1], quickAngVel[id1], r1, quickPos[id2],
-					                                                                quickVel[id2], quickAngVel[id2], r2, I);
-					if (!contact) {
-						I.reset();
-						return;
-					}
-					if (!static_cast<LawFunctor*>(I.lawF)->go(*I.geom, *I.phys, I)) I.reset();
-					return;
-				}
-			}
-		}
 		if (size_t(I.id1) >= nb || size_t(I.id2) >= nb || !bodies[I.id1] || !bodies[I.id2]) {
 			missingBodies = true;
 			return;
@@ -238,15 +233,89 @@ void InteractionLoop::action() {
 		if (!keep) I.reset();
 	};
 
+	// the generic path: dispatch, Ig2, Ip2, Law2 on the objects; then what is known of the pair goes to `h`
+	auto process = [&](Interaction& I, InteractionContainer::Hot& h) {
+		processGeneric(I);
+		h.id1 = I.id1, h.id2 = I.id2;
+		h.kind = HOT_UNKNOWN;
+		if (!fused || !I.isActive || I.geomF != sphereFunctor || I.cacheGen != gen || size_t(I.id1) >= nb || size_t(I.id2) >= nb ||
+		    quickRad[I.id1] < 0 || quickRad[I.id2] < 0)
+			return;
+		if (!I.geom) {
+			h.kind = HOT_POTENTIAL;
+			return;
+		}
+		if (!I.phys || !I.lawF) return;
+		auto* law = static_cast<LawFunctor*>(I.lawF);
+		auto  k   = law->sphereContactKernel(*sphereFunctor, *I.geom, *I.phys);
+		if (!k) return;
+		int ix = -1;
+#pragma omp critical(yadeInteractionLoopKernels)
+		{
+			for (int j = 0; j < nKernels; j++)
+				if (kernels[j].law == law && kernels[j].kernel == k) ix = j;
+			if (ix < 0 && nKernels < int(kernels.size())) {
+				kernels[nKernels] = { law, k };
+				ix                = nKernels++;
+			}
+		}
+		if (ix < 0) return;  // (more laws with kernels than slots: the others take the generic path)
+		h.kind = HOT_REAL, h.law = ix, h.geom = I.geom.get(), h.phys = I.phys.get();
+	};
 	int nThreads = ompThreads > 0 ? ompThreads : omp_get_max_threads();
 	sc.forces.resize(nb, nThreads);
+	const Real factor2 = math::pow2(sphereFactor);
+	// one interaction: from the arrays when its entry says how, else on the objects
+	auto step = [&](long i, int thread) {
+		InteractionContainer::Hot& h = hot[i];
+		if (h.kind != HOT_UNKNOWN && size_t(h.id1) < nb && size_t(h.id2) < nb) {
+			const Body::id_t id1 = h.id1, id2 = h.id2;
+			const Real       r1 = quickRad[id1], r2 = quickRad[id2];
+			if (r1 >= 0 && r2 >= 0) {
+				if (h.kind == HOT_POTENTIAL) {
+					// still apart: the same test as the Ig2 makes
+					if ((quickPos[id2] - quickPos[id1]).squaredNorm() > factor2 * math::pow2(r1 + r2)) return;
+				} else {
+					const KernelSlot&             ks = kernels[h.law];
+					const LawFunctor::SphereArrays a { quickPos.data(), quickVel.data(), quickAngVel.data(), quickRad.data(), thread };
+					if (!ks.kernel(*sphereFunctor, *ks.law, a, id1, id2, *h.geom, *h.phys)) {
+						intrs[i]->reset();
+						h.kind = HOT_POTENTIAL, h.geom = nullptr, h.phys = nullptr;
+					}
+					return;
+				}
+			}
+		}
+		process(*intrs[i], h);
+	};
+	// the geometry and physics of real contacts a few entries ahead are fetched while this one is computed
+	constexpr long ahead = 8;
+	auto prefetch = [&](long i) {
+		if (i >= n) return;
+		const InteractionContainer::Hot& h = hot[i];
+		if (h.kind == HOT_REAL) {
+			const char* g = reinterpret_cast<const char*>(h.geom);
+			const char* p = reinterpret_cast<const char*>(h.phys);
+			__builtin_prefetch(g, 1), __builtin_prefetch(g + 64, 1), __builtin_prefetch(g + 128, 1);
+			__builtin_prefetch(p, 1), __builtin_prefetch(p + 64, 1);
+		} else if (h.kind == HOT_UNKNOWN)
+			__builtin_prefetch(intrs[i].get());
+	};
 	if (nThreads > 1 && n > 1000) {
-#pragma omp parallel for schedule(guided, 64) num_threads(nThreads)
-		for (long i = 0; i < n; i++)
-			process(*intrs[i]);
+#pragma omp parallel num_threads(nThreads)
+		{
+			const int t = omp_get_thread_num();
+#pragma omp for schedule(guided, 256)
+			for (long i = 0; i < n; i++) {
+				prefetch(i + ahead);
+				step(i, t);
+			}
+		}
 	} else {
-		for (long i = 0; i < n; i++)
-			process(*intrs[i]);
+		for (long i = 0; i < n; i++) {
+			prefetch(i + ahead);
+			step(i, 0);
+		}
 	}
 	for (auto& v : times)
 		for (auto& x : v)

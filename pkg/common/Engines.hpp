@@ -4,6 +4,8 @@
 #include "core/Dispatching.hpp"
 #include "core/Scene.hpp"
 
+#include <array>
+
 namespace yade {
 
 class ForceResetter : public GlobalEngine {
@@ -59,6 +61,15 @@ public:
 	// scratch arrays of the quick rejection of potential sphere pairs
 	std::vector<Vector3r> quickPos, quickVel, quickAngVel;
 	std::vector<Real>     quickRad;
+	// what InteractionContainer::hot entries mean (kind)
+	enum { HOT_UNKNOWN = 0, HOT_POTENTIAL = 1, HOT_REAL = 2 };
+	// the laws with fused sphere kernels of the real contacts (InteractionContainer::Hot::law indexes this)
+	struct KernelSlot {
+		LawFunctor*                     law    = nullptr;
+		LawFunctor::SphereContactKernel kernel = nullptr;
+	};
+	std::array<KernelSlot, 8> kernels;
+	int                       nKernels = 0;
 	long cacheGeneration() const { return (geomDispatcher->generation << 40) ^ (physDispatcher->generation << 20) ^ lawDispatcher->generation; }
 };
 

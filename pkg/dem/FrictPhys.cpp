@@ -1,6 +1,7 @@
 #include "pkg/dem/FrictPhys.hpp"
 #include "core/Scene.hpp"
 #include "pkg/dem/Materials.hpp"
+#include "pkg/dem/ScGeom.hpp"
 
 #include <omp.h>
 
@@ -57,9 +58,9 @@ void Ip2_FrictMat_FrictMat_FrictPhys::go(const std::shared_ptr<Material>& b1, co
 	I.phys                    = p;
 }
 
-bool Law2_ScGeom_FrictPhys_CundallStrack::go(IGeom& ig, IPhys& ip, Interaction& I) {
-	ScGeom&    geom = static_cast<ScGeom&>(ig);
-	FrictPhys& phys = static_cast<FrictPhys&>(ip);
+// The law on one contact; pos1/pos2 are the bodies' positions (used for the torques only without sphericalBodies).
+inline bool Law2_ScGeom_FrictPhys_CundallStrack::apply(ScGeom& geom, FrictPhys& phys, Body::id_t id1, Body::id_t id2, const Vector3r* pos1,
+                                                       const Vector3r* pos2, int thread) {
 	if (geom.penetrationDepth < 0) {
 		if (neverErase) {
 			phys.shearForce  = Vector3r::Zero();
@@ -97,28 +98,53 @@ bool Law2_ScGeom_FrictPhys_CundallStrack::go(IGeom& ig, IPhys& ip, Interaction& 
 	// force on #1; #2 gets the opposite
 	Vector3r force = -phys.normalForce - shearForce;
 	auto&    F     = scene->forces;
-	if (sphericalBodies && size_t(std::max(I.id1, I.id2)) < F.size()) {
+	if (size_t(std::max(id1, id2)) < F.size()) {
 		// the InteractionLoop sized the container for all bodies
-		const int      t = omp_get_thread_num();
-		const Vector3r c = geom.normal.cross(force);
-		F.addForceUnchecked(I.id1, force, t);
-		F.addForceUnchecked(I.id2, -force, t);
-		F.addTorqueUnchecked(I.id1, (geom.refR1 - Real(0.5) * un) * c, t);
-		F.addTorqueUnchecked(I.id2, (geom.refR2 - Real(0.5) * un) * c, t);
+		F.addForceUnchecked(id1, force, thread);
+		F.addForceUnchecked(id2, -force, thread);
+		if (sphericalBodies) {
+			const Vector3r c = geom.normal.cross(force);
+			F.addTorqueUnchecked(id1, (geom.refR1 - Real(0.5) * un) * c, thread);
+			F.addTorqueUnchecked(id2, (geom.refR2 - Real(0.5) * un) * c, thread);
+		} else {
+			F.addTorqueUnchecked(id1, (geom.contactPoint - *pos1).cross(force), thread);
+			F.addTorqueUnchecked(id2, -(geom.contactPoint - *pos2).cross(force), thread);
+		}
 		return true;
 	}
-	F.addForce(I.id1, force);
-	F.addForce(I.id2, -force);
+	F.addForce(id1, force);
+	F.addForce(id2, -force);
 	if (sphericalBodies) {
-		F.addTorque(I.id1, (geom.refR1 - Real(0.5) * un) * geom.normal.cross(force));
-		F.addTorque(I.id2, (geom.refR2 - Real(0.5) * un) * geom.normal.cross(force));
+		F.addTorque(id1, (geom.refR1 - Real(0.5) * un) * geom.normal.cross(force));
+		F.addTorque(id2, (geom.refR2 - Real(0.5) * un) * geom.normal.cross(force));
 	} else {
-		const Body& b1 = *(*scene->bodies)[I.id1];
-		const Body& b2 = *(*scene->bodies)[I.id2];
-		F.addTorque(I.id1, (geom.contactPoint - b1.state->pos).cross(force));
-		F.addTorque(I.id2, -(geom.contactPoint - b2.state->pos).cross(force));
+		F.addTorque(id1, (geom.contactPoint - *pos1).cross(force));
+		F.addTorque(id2, -(geom.contactPoint - *pos2).cross(force));
 	}
 	return true;
+}
+
+bool Law2_ScGeom_FrictPhys_CundallStrack::go(IGeom& ig, IPhys& ip, Interaction& I) {
+	const Vector3r *pos1 = nullptr, *pos2 = nullptr;
+	if (!sphericalBodies) pos1 = &(*scene->bodies)[I.id1]->state->pos, pos2 = &(*scene->bodies)[I.id2]->state->pos;
+	return apply(static_cast<ScGeom&>(ig), static_cast<FrictPhys&>(ip), I.id1, I.id2, pos1, pos2, omp_get_thread_num());
+}
+
+namespace {
+	// Ig2_Sphere_Sphere_ScGeom on a real contact, then the law: the same operations as the two go() calls
+	bool sphereKernel(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip) {
+		ScGeom& g = static_cast<ScGeom&>(ig);
+		static_cast<Ig2_Sphere_Sphere_ScGeom&>(ig2).update(g, a.rad[id1], a.rad[id2], KinRef(a.pos[id1], a.vel[id1], a.angVel[id1]),
+		                                                   KinRef(a.pos[id2], a.vel[id2], a.angVel[id2]), Vector3r::Zero(), false);
+		return static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law).apply(g, static_cast<FrictPhys&>(ip), id1, id2, &a.pos[id1], &a.pos[id2], a.thread);
+	}
+}
+
+LawFunctor::SphereContactKernel Law2_ScGeom_FrictPhys_CundallStrack::sphereContactKernel(const IGeomFunctor& ig2, const IGeom& g, const IPhys& p) const {
+	if (&ig2.classInfo() == &Ig2_Sphere_Sphere_ScGeom::staticClassInfo() && &g.classInfo() == &ScGeom::staticClassInfo() &&
+	    &p.classInfo() == &FrictPhys::staticClassInfo())
+		return &sphereKernel;
+	return nullptr;
 }
 
 Real Law2_ScGeom_FrictPhys_CundallStrack::elasticEnergy() const {

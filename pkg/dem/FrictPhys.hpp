@@ -56,7 +56,10 @@ public:
 	        ((Real, plasticDissipationValue, 0, Attr::hidden, "Total plastic dissipation (with traceEnergy).")));
 	std::vector<std::string> argTypes() const override { return { "ScGeom", "FrictPhys" }; }
 	bool                     go(IGeom& g, IPhys& p, Interaction& I) override;
+	SphereContactKernel      sphereContactKernel(const IGeomFunctor& ig2, const IGeom& g, const IPhys& p) const override;
 	Real                     elasticEnergy() const;
+	// the law on one contact (go() and the fused sphere kernel); pos1/pos2 are only read without sphericalBodies
+	inline bool apply(class ScGeom& g, FrictPhys& p, Body::id_t id1, Body::id_t id2, const Vector3r* pos1, const Vector3r* pos2, int thread);
 };
 
 }  // namespace yade

@@ -11,33 +11,6 @@ YADE_PLUGIN(Ig2_Facet_Sphere_ScGeom)
 YADE_PLUGIN(Ig2_Wall_Sphere_ScGeom)
 YADE_PLUGIN(Ig2_Box_Sphere_ScGeom)
 
-Vector3r ScGeom::getIncidentVel(const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool avoidGranularRatcheting) const {
-	(void)shift2;  // (periodic cells will add the shift velocity here)
-	if (avoidGranularRatcheting) {
-		// McNamara: v12 = (r1+r2)/l (v2-v1) - (r2 ω2 + r1 ω1) × n, with l the branch length (ScGeom reference)
-		Real alpha = (refR1 + refR2) / (refR1 + refR2 - penetrationDepth);
-		return alpha * (st2.vel - st1.vel) - (refR2 * st2.angVel + refR1 * st1.angVel).cross(normal);
-	}
-	// velocities of both bodies at the contact point (§2.1.3)
-	Vector3r c1x = contactPoint - st1.pos, c2x = contactPoint - (st2.pos + shift2);
-	return (st2.vel + st2.angVel.cross(c2x)) - (st1.vel + st1.angVel.cross(c1x));
-}
-
-void ScGeom::precompute(const KinRef& st1, const KinRef& st2, Real dt, const Vector3r& currentNormal, bool isNew, const Vector3r& shift2,
-                        bool avoidGranularRatcheting) {
-	if (!isNew) {
-		orthonormal_axis = normal.cross(currentNormal);
-		Real angle       = dt * Real(0.5) * currentNormal.dot(st1.angVel + st2.angVel);
-		twist_axis       = angle * currentNormal;
-	} else {
-		twist_axis = orthonormal_axis = Vector3r::Zero();
-	}
-	normal            = currentNormal;
-	Vector3r relVel   = getIncidentVel(st1, st2, shift2, avoidGranularRatcheting);
-	relVel            = relVel - normal.dot(relVel) * normal;
-	shearInc          = relVel * dt;
-}
-
 static ScGeom& scGeomOf(Interaction& I, bool& isNew) {
 	isNew = !I.geom;
 	if (isNew) I.geom = std::make_shared<ScGeom>();
@@ -47,23 +20,12 @@ static ScGeom& scGeomOf(Interaction& I, bool& isNew) {
 bool Ig2_Sphere_Sphere_ScGeom::go(const Shape& sh1, const Shape& sh2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) {
 	return goImpl(static_cast<const Sphere&>(sh1).radius, static_cast<const Sphere&>(sh2).radius, st1, st2, shift2, force, I);
 }
-bool Ig2_Sphere_Sphere_ScGeom::goSpheres(const Vector3r& x1, const Vector3r& v1, const Vector3r& w1, Real r1, const Vector3r& x2, const Vector3r& v2,
-                                         const Vector3r& w2, Real r2, Interaction& I) {
-	return goImpl(r1, r2, KinRef(x1, v1, w1), KinRef(x2, v2, w2), Vector3r::Zero(), false, I);
-}
 bool Ig2_Sphere_Sphere_ScGeom::goImpl(Real r1, Real r2, const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool force, Interaction& I) {
-	Vector3r   n  = (st2.pos + shift2) - st1.pos;
-	Real       d2 = n.squaredNorm();
+	Real d2 = ((st2.pos + shift2) - st1.pos).squaredNorm();
 	if (!force && !I.isReal() && d2 > math::pow2(interactionDetectionFactor * (r1 + r2))) return false;
-	Real dist = std::sqrt(d2);
-	n /= dist;
 	bool    isNew;
-	ScGeom& g          = scGeomOf(I, isNew);
-	g.penetrationDepth = r1 + r2 - dist;
-	g.contactPoint     = st1.pos + (r1 - Real(0.5) * g.penetrationDepth) * n;
-	g.refR1            = r1;
-	g.refR2            = r2;
-	g.precompute(st1, st2, scene->dt, n, isNew, shift2, avoidGranularRatcheting);
+	ScGeom& g = scGeomOf(I, isNew);
+	update(g, r1, r2, st1, st2, shift2, isNew);
 	return true;
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/Dispatching.hpp"
+#include "core/Scene.hpp"
 
 namespace yade {
 
@@ -33,12 +34,12 @@ public:
 	        ((Vector3r, twist_axis, (Vector3r::Zero()), Attr::hidden, "Rotation of the contact plane about the normal during the last step (for rotate)."))
 	        ((Vector3r, orthonormal_axis, (Vector3r::Zero()), Attr::hidden, "Rotation of the normal during the last step (for rotate).")));
 	// updates normal, and the quantities of the shear-increment algorithm (documentation §2.1.3)
-	void precompute(const KinRef& st1, const KinRef& st2, Real dt, const Vector3r& currentNormal, bool isNew, const Vector3r& shift2,
-	                bool avoidGranularRatcheting);
+	inline void precompute(const KinRef& st1, const KinRef& st2, Real dt, const Vector3r& currentNormal, bool isNew, const Vector3r& shift2,
+	                       bool avoidGranularRatcheting);
 	// brings a vector of the contact plane of the previous step into the current one: (Δu)1 and (Δu)2 of §2.1.3
 	Vector3r rotate(const Vector3r& u) const { return u - u.cross(orthonormal_axis) - u.cross(twist_axis); }
 	// relative velocity at the contact (of #2 with respect to #1)
-	Vector3r getIncidentVel(const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool avoidGranularRatcheting) const;
+	inline Vector3r getIncidentVel(const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool avoidGranularRatcheting) const;
 	Vector3r getRelAngVel(const State& st1, const State& st2) const { return st2.angVel - st1.angVel; }
 };
 
@@ -49,9 +50,9 @@ public:
 	        ((bool, avoidGranularRatcheting, true, 0, "Define relative velocity so that ratcheting is avoided. It applies for sphere-sphere contacts. It eventualy also apply for sphere-emulating interactions (i.e. convertible into the ScGeom type), if the virtual sphere's motion is defined correctly (see e.g. :yref:`Ig2_Sphere_ChainedCylinder_CylScGeom`).")));
 	std::vector<std::string> argTypes() const override { return { "Sphere", "Sphere" }; }
 	Real                     sphereDetectionFactor() const override { return interactionDetectionFactor; }
-	bool goSpheres(const Vector3r& x1, const Vector3r& v1, const Vector3r& w1, Real r1, const Vector3r& x2, const Vector3r& v2, const Vector3r& w2, Real r2,
-	               Interaction& I) override;
 	bool goImpl(Real r1, Real r2, const KinRef& k1, const KinRef& k2, const Vector3r& shift2, bool force, Interaction& I);
+	// the geometry of two spheres in contact (or of a real contact that may have just ended), in g
+	inline void update(ScGeom& g, Real r1, Real r2, const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool isNew) const;
 	bool go(const Shape& s1, const Shape& s2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) override;
 };
 
@@ -80,5 +81,44 @@ public:
 	std::vector<std::string> argTypes() const override { return { "Box", "Sphere" }; }
 	bool go(const Shape& s1, const Shape& s2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) override;
 };
+
+// ---------- inline: also used by the fused sphere contact kernels (pkg/dem/FrictPhys.cpp) ----------
+inline Vector3r ScGeom::getIncidentVel(const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool avoidGranularRatcheting) const {
+	(void)shift2;  // (periodic cells will add the shift velocity here)
+	if (avoidGranularRatcheting) {
+		// McNamara: v12 = (r1+r2)/l (v2-v1) - (r2 ω2 + r1 ω1) × n, with l the branch length (ScGeom reference)
+		Real alpha = (refR1 + refR2) / (refR1 + refR2 - penetrationDepth);
+		return alpha * (st2.vel - st1.vel) - (refR2 * st2.angVel + refR1 * st1.angVel).cross(normal);
+	}
+	// velocities of both bodies at the contact point (§2.1.3)
+	Vector3r c1x = contactPoint - st1.pos, c2x = contactPoint - (st2.pos + shift2);
+	return (st2.vel + st2.angVel.cross(c2x)) - (st1.vel + st1.angVel.cross(c1x));
+}
+
+inline void ScGeom::precompute(const KinRef& st1, const KinRef& st2, Real dt, const Vector3r& currentNormal, bool isNew, const Vector3r& shift2,
+                               bool avoidGranularRatcheting) {
+	if (!isNew) {
+		orthonormal_axis = normal.cross(currentNormal);
+		Real angle       = dt * Real(0.5) * currentNormal.dot(st1.angVel + st2.angVel);
+		twist_axis       = angle * currentNormal;
+	} else {
+		twist_axis = orthonormal_axis = Vector3r::Zero();
+	}
+	normal          = currentNormal;
+	Vector3r relVel = getIncidentVel(st1, st2, shift2, avoidGranularRatcheting);
+	relVel          = relVel - normal.dot(relVel) * normal;
+	shearInc        = relVel * dt;
+}
+
+inline void Ig2_Sphere_Sphere_ScGeom::update(ScGeom& g, Real r1, Real r2, const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool isNew) const {
+	Vector3r n    = (st2.pos + shift2) - st1.pos;
+	Real     dist = n.norm();
+	n /= dist;
+	g.penetrationDepth = r1 + r2 - dist;
+	g.contactPoint     = st1.pos + (r1 - Real(0.5) * g.penetrationDepth) * n;
+	g.refR1            = r1;
+	g.refR2            = r2;
+	g.precompute(st1, st2, scene->dt, n, isNew, shift2, avoidGranularRatcheting);
+}
 
 }  // namespace yade
