@@ -97,6 +97,11 @@ public:
 		torque[thread][id] += t;
 		if (thread) synced = false;
 	}
+	// the buffers of one thread, for kernels adding to many bodies (ids within size()); call markUnsynced() when a
+	// thread other than 0 wrote to them
+	Vector3r* forceData(int thread) { return force[thread].data(); }
+	Vector3r* torqueData(int thread) { return torque[thread].data(); }
+	void      markUnsynced() { synced = false; }
 	void            setPermForce(Body::id_t id, const Vector3r& f);
 	void            setPermTorque(Body::id_t id, const Vector3r& t);
 	bool            permForceUsed() const { return permUsed; }

@@ -46,7 +46,8 @@ public:
 	struct SphereArrays {
 		const Vector3r *pos, *vel, *angVel;
 		const Real*     rad;
-		int             thread;
+		Vector3r *      force, *torque;  // this thread's buffers of the ForceContainer, sized for all bodies
+		Real            dt;
 	};
 	// A fused kernel updates the geometry of a real contact of two spheres (what `ig2` would do) and applies this law
 	// to it, reading the bodies from the arrays only; it returns false when the contact is gone (the loop then resets

@@ -12,6 +12,9 @@
 #include <boost/multiprecision/float128.hpp>
 #endif
 
+// for the few small functions of the per-contact kernels, which the compiler would not always inline at -O2
+#define YADE_ALWAYS_INLINE inline __attribute__((always_inline))
+
 namespace yade {
 
 #if defined(YADE_REAL_LONG_DOUBLE)

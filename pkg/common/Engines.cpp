@@ -110,6 +110,12 @@ void InteractionLoop::action() {
 		quickAngVel.resize(nb);
 		const ClassInfo& sphereClass = Sphere::staticClassInfo();
 		for (size_t i = 0; i < nb; i++) {
+			if (i + 8 < nb && bodies[i + 8]) __builtin_prefetch(bodies[i + 8].get());
+			if (i + 4 < nb && bodies[i + 4]) {
+				const Body& a = *bodies[i + 4];
+				if (a.shape) __builtin_prefetch(a.shape.get());
+				if (a.state) __builtin_prefetch(a.state.get()), __builtin_prefetch(reinterpret_cast<const char*>(a.state.get()) + 64);
+			}
 			const Body* b = bodies[i].get();
 			if (b && b->shape && &b->shape->classInfo() == &sphereClass) {
 				quickPos[i]    = b->state->pos;
@@ -266,7 +272,11 @@ void InteractionLoop::action() {
 	sc.forces.resize(nb, nThreads);
 	const Real factor2 = math::pow2(sphereFactor);
 	// one interaction: from the arrays when its entry says how, else on the objects
-	auto step = [&](long i, int thread) {
+	auto arrays = [&](int thread) {
+		return LawFunctor::SphereArrays { quickPos.data(), quickVel.data(), quickAngVel.data(), quickRad.data(), sc.forces.forceData(thread),
+			                          sc.forces.torqueData(thread), sc.dt };
+	};
+	auto step = [&](long i, const LawFunctor::SphereArrays& a) {
 		InteractionContainer::Hot& h = hot[i];
 		if (h.kind != HOT_UNKNOWN && size_t(h.id1) < nb && size_t(h.id2) < nb) {
 			const Body::id_t id1 = h.id1, id2 = h.id2;
@@ -277,7 +287,6 @@ void InteractionLoop::action() {
 					if ((quickPos[id2] - quickPos[id1]).squaredNorm() > factor2 * math::pow2(r1 + r2)) return;
 				} else {
 					const KernelSlot&             ks = kernels[h.law];
-					const LawFunctor::SphereArrays a { quickPos.data(), quickVel.data(), quickAngVel.data(), quickRad.data(), thread };
 					if (!ks.kernel(*sphereFunctor, *ks.law, a, id1, id2, *h.geom, *h.phys)) {
 						intrs[i]->reset();
 						h.kind = HOT_POTENTIAL, h.geom = nullptr, h.phys = nullptr;
@@ -288,33 +297,48 @@ void InteractionLoop::action() {
 		}
 		process(*intrs[i], h);
 	};
-	// the geometry and physics of real contacts a few entries ahead are fetched while this one is computed
-	constexpr long ahead = 8;
-	auto prefetch = [&](long i) {
-		if (i >= n) return;
-		const InteractionContainer::Hot& h = hot[i];
-		if (h.kind == HOT_REAL) {
-			const char* g = reinterpret_cast<const char*>(h.geom);
-			const char* p = reinterpret_cast<const char*>(h.phys);
-			__builtin_prefetch(g, 1), __builtin_prefetch(g + 64, 1), __builtin_prefetch(g + 128, 1);
-			__builtin_prefetch(p, 1), __builtin_prefetch(p + 64, 1);
-		} else if (h.kind == HOT_UNKNOWN)
-			__builtin_prefetch(intrs[i].get());
+	// The geometry and physics of the next few real contacts are fetched while this one is computed: each thread
+	// scans ahead of its position (j) and keeps `realAhead` real contacts requested from memory.
+	constexpr int realAhead = 8;
+	constexpr long maxScan   = 256;
+	struct Ahead {
+		long j = 0, last = -2;
+		int  real = 0;
+	};
+	auto prefetchAhead = [&](long i, Ahead& a) {
+		if (i != a.last + 1 || a.j <= i) a.j = i + 1, a.real = 0;  // a new chunk of the loop
+		else if (hot[i].kind == HOT_REAL) a.real--;
+		a.last = i;
+		for (const long end = std::min(n, i + maxScan); a.real < realAhead && a.j < end; a.j++) {
+			const InteractionContainer::Hot& h = hot[a.j];
+			if (h.kind == HOT_REAL) {
+				const char* g = reinterpret_cast<const char*>(h.geom);
+				const char* p = reinterpret_cast<const char*>(h.phys);
+				__builtin_prefetch(g, 1), __builtin_prefetch(g + 64, 1), __builtin_prefetch(g + 128, 1);
+				__builtin_prefetch(p, 1), __builtin_prefetch(p + 64, 1);
+				a.real++;
+			} else if (h.kind == HOT_UNKNOWN)
+				__builtin_prefetch(intrs[a.j].get());
+		}
 	};
 	if (nThreads > 1 && n > 1000) {
 #pragma omp parallel num_threads(nThreads)
 		{
-			const int t = omp_get_thread_num();
+			const LawFunctor::SphereArrays arr = arrays(omp_get_thread_num());
+			Ahead                          a;
 #pragma omp for schedule(guided, 256)
 			for (long i = 0; i < n; i++) {
-				prefetch(i + ahead);
-				step(i, t);
+				prefetchAhead(i, a);
+				step(i, arr);
 			}
 		}
+		sc.forces.markUnsynced();
 	} else {
+		const LawFunctor::SphereArrays arr = arrays(0);
+		Ahead                          a;
 		for (long i = 0; i < n; i++) {
-			prefetch(i + ahead);
-			step(i, 0);
+			prefetchAhead(i, a);
+			step(i, arr);
 		}
 	}
 	for (auto& v : times)

@@ -58,10 +58,12 @@ void Ip2_FrictMat_FrictMat_FrictPhys::go(const std::shared_ptr<Material>& b1, co
 	I.phys                    = p;
 }
 
-// The law on one contact; pos1/pos2 are the bodies' positions (used for the torques only without sphericalBodies).
-inline bool Law2_ScGeom_FrictPhys_CundallStrack::apply(ScGeom& geom, FrictPhys& phys, Body::id_t id1, Body::id_t id2, const Vector3r* pos1,
-                                                       const Vector3r* pos2, int thread) {
-	if (geom.penetrationDepth < 0) {
+// The law on one contact, on local values stored at the end; pos1/pos2 are the bodies' positions (read for the torques
+// only without sphericalBodies); force/torque are the buffers to add to (ids within their size).
+YADE_ALWAYS_INLINE bool Law2_ScGeom_FrictPhys_CundallStrack::apply(ScGeom& geom, FrictPhys& phys, Body::id_t id1, Body::id_t id2, const Vector3r* pos1,
+                                                                   const Vector3r* pos2, Vector3r* force, Vector3r* torque) {
+	const Real un = geom.penetrationDepth;
+	if (un < 0) {
 		if (neverErase) {
 			phys.shearForce  = Vector3r::Zero();
 			phys.normalForce = Vector3r::Zero();
@@ -69,74 +71,77 @@ inline bool Law2_ScGeom_FrictPhys_CundallStrack::apply(ScGeom& geom, FrictPhys& 
 		}
 		return false;
 	}
-	const Real un    = geom.penetrationDepth;
-	phys.normalForce = phys.kn * std::max(un, Real(0)) * geom.normal;
+	const Vector3r n  = geom.normal;
+	const Vector3r fn = phys.kn * std::max(un, Real(0)) * n;
 	// shear: bring the previous force into the current contact plane, then add the increment (§2.1.3, §2.1.4)
-	Vector3r& shearForce = phys.shearForce;
-	shearForce           = geom.rotate(shearForce);
-	shearForce -= phys.ks * geom.shearInc;
-	Real maxFs = phys.normalForce.squaredNorm() * math::pow2(phys.tangensOfFrictionAngle);
-	if (shearForce.squaredNorm() > maxFs) {
-		Real     ratio = std::sqrt(maxFs) / shearForce.norm();
-		Vector3r trial = shearForce;
-		shearForce *= ratio;
-		if (scene->trackEnergy || traceEnergy) {
-			Real dissip = (phys.ks > 0 ? (1 / phys.ks) * (trial - shearForce).dot(shearForce) : Real(0));
+	Vector3r fs = phys.shearForce;
+	fs          = fs - fs.cross(geom.orthonormal_axis) - fs.cross(geom.twist_axis);
+	fs -= phys.ks * geom.shearInc;
+	const Real maxFs = fn.squaredNorm() * math::pow2(phys.tangensOfFrictionAngle);
+	const Real fs2   = fs.squaredNorm();
+	const bool trackEnergy = scene->trackEnergy;
+	if (fs2 > maxFs) {
+		Real     ratio = std::sqrt(maxFs) / std::sqrt(fs2);
+		Vector3r trial = fs;
+		fs *= ratio;
+		if (trackEnergy || traceEnergy) {
+			Real dissip = (phys.ks > 0 ? (1 / phys.ks) * (trial - fs).dot(fs) : Real(0));
 			if (traceEnergy) {
 #pragma omp atomic
 				plasticDissipationValue += dissip;
 			}
 			static thread_local int plastIx = -1;
-			if (scene->trackEnergy) scene->energy->addThreadSafe("plastDissip", dissip, false, plastIx);
+			if (trackEnergy) scene->energy->addThreadSafe("plastDissip", dissip, false, plastIx);
 		}
 	}
-	if (scene->trackEnergy) {
-		Real e = Real(0.5) * (phys.kn > 0 ? phys.normalForce.squaredNorm() / phys.kn : 0) + Real(0.5) * (phys.ks > 0 ? shearForce.squaredNorm() / phys.ks : 0);
+	phys.normalForce = fn;
+	phys.shearForce  = fs;
+	if (trackEnergy) {
+		Real e = Real(0.5) * (phys.kn > 0 ? fn.squaredNorm() / phys.kn : 0) + Real(0.5) * (phys.ks > 0 ? fs.squaredNorm() / phys.ks : 0);
 		static thread_local int elastIx = -1;
 		scene->energy->addThreadSafe("elastPotential", e, true, elastIx);
 	}
 	// force on #1; #2 gets the opposite
-	Vector3r force = -phys.normalForce - shearForce;
-	auto&    F     = scene->forces;
-	if (size_t(std::max(id1, id2)) < F.size()) {
-		// the InteractionLoop sized the container for all bodies
-		F.addForceUnchecked(id1, force, thread);
-		F.addForceUnchecked(id2, -force, thread);
-		if (sphericalBodies) {
-			const Vector3r c = geom.normal.cross(force);
-			F.addTorqueUnchecked(id1, (geom.refR1 - Real(0.5) * un) * c, thread);
-			F.addTorqueUnchecked(id2, (geom.refR2 - Real(0.5) * un) * c, thread);
-		} else {
-			F.addTorqueUnchecked(id1, (geom.contactPoint - *pos1).cross(force), thread);
-			F.addTorqueUnchecked(id2, -(geom.contactPoint - *pos2).cross(force), thread);
-		}
-		return true;
-	}
-	F.addForce(id1, force);
-	F.addForce(id2, -force);
+	const Vector3r f = -fn - fs;
+	Vector3r       t1, t2;
 	if (sphericalBodies) {
-		F.addTorque(id1, (geom.refR1 - Real(0.5) * un) * geom.normal.cross(force));
-		F.addTorque(id2, (geom.refR2 - Real(0.5) * un) * geom.normal.cross(force));
+		const Vector3r c = n.cross(f);
+		t1               = (geom.refR1 - Real(0.5) * un) * c;
+		t2               = (geom.refR2 - Real(0.5) * un) * c;
 	} else {
-		F.addTorque(id1, (geom.contactPoint - *pos1).cross(force));
-		F.addTorque(id2, -(geom.contactPoint - *pos2).cross(force));
+		t1 = (geom.contactPoint - *pos1).cross(f);
+		t2 = -(geom.contactPoint - *pos2).cross(f);
 	}
+	force[id1] += f;
+	force[id2] -= f;
+	torque[id1] += t1;
+	torque[id2] += t2;
 	return true;
 }
 
 bool Law2_ScGeom_FrictPhys_CundallStrack::go(IGeom& ig, IPhys& ip, Interaction& I) {
 	const Vector3r *pos1 = nullptr, *pos2 = nullptr;
 	if (!sphericalBodies) pos1 = &(*scene->bodies)[I.id1]->state->pos, pos2 = &(*scene->bodies)[I.id2]->state->pos;
-	return apply(static_cast<ScGeom&>(ig), static_cast<FrictPhys&>(ip), I.id1, I.id2, pos1, pos2, omp_get_thread_num());
+	auto& F = scene->forces;
+	if (I.id1 < 0 || I.id2 < 0) throw IndexError("Body id out of range.");
+	if (size_t(std::max(I.id1, I.id2)) >= F.size()) {
+		if (omp_in_parallel()) throw std::logic_error("ForceContainer must be resized before a parallel region.");
+		F.resize(size_t(std::max(I.id1, I.id2)) + 1);
+	}
+	const int t = omp_get_thread_num();
+	if (t) F.markUnsynced();
+	return apply(static_cast<ScGeom&>(ig), static_cast<FrictPhys&>(ip), I.id1, I.id2, pos1, pos2, F.forceData(t), F.torqueData(t));
 }
 
 namespace {
 	// Ig2_Sphere_Sphere_ScGeom on a real contact, then the law: the same operations as the two go() calls
 	bool sphereKernel(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip) {
 		ScGeom& g = static_cast<ScGeom&>(ig);
-		static_cast<Ig2_Sphere_Sphere_ScGeom&>(ig2).update(g, a.rad[id1], a.rad[id2], KinRef(a.pos[id1], a.vel[id1], a.angVel[id1]),
-		                                                   KinRef(a.pos[id2], a.vel[id2], a.angVel[id2]), Vector3r::Zero(), false);
-		return static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law).apply(g, static_cast<FrictPhys&>(ip), id1, id2, &a.pos[id1], &a.pos[id2], a.thread);
+		Ig2_Sphere_Sphere_ScGeom::updateSpheres(g, a.rad[id1], a.rad[id2], KinRef(a.pos[id1], a.vel[id1], a.angVel[id1]),
+		                                        KinRef(a.pos[id2], a.vel[id2], a.angVel[id2]), Vector3r::Zero(), false, a.dt,
+		                                        static_cast<Ig2_Sphere_Sphere_ScGeom&>(ig2).avoidGranularRatcheting);
+		return static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law).apply(g, static_cast<FrictPhys&>(ip), id1, id2, &a.pos[id1], &a.pos[id2], a.force,
+		                                                                    a.torque);
 	}
 }
 

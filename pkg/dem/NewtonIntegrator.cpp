@@ -8,14 +8,36 @@ YADE_PLUGIN(NewtonIntegrator)
 
 namespace {
 	// Cundall's damping (2.9) applied to an acceleration: a_w *= 1 - λ sgn(a_w (v_w + a_w Δt/2))
+	// (the sign without branches: it is random from body to body, and mispredicted branches cost more than the rest)
 	inline void cundallDamp(Real dt, Real damping, const Vector3r& vel, Vector3r& accel) {
-		for (int i = 0; i < 3; i++)
-			accel[i] *= 1 - damping * math::sign(accel[i] * (vel[i] + Real(0.5) * dt * accel[i]));
+		for (int i = 0; i < 3; i++) {
+			const Real x = accel[i] * (vel[i] + Real(0.5) * dt * accel[i]);
+			accel[i] *= 1 - damping * Real(int(x > 0) - int(x < 0));
+		}
 	}
 	inline Vector3r blockedZero(Vector3r v, unsigned blocked, int shift) {
+		if (!blocked) return v;
 		for (int i = 0; i < 3; i++)
 			if (blocked & (1u << (i + shift))) v[i] = 0;
 		return v;
+	}
+	// ori := rotation by |w| dt about w, then ori (the quaternion of AngleAxis(|w| dt, w/|w|)). For the small
+	// half-angles of DEM steps the sine and cosine come from their Taylor series, exact to rounding there (the first
+	// omitted terms are below 1e-21 relative for x < 0.01), which costs a tenth of sincos.
+	inline void rotateByAngVel(Quaternionr& ori, const Vector3r& w, Real dt) {
+		const Real w2 = w.squaredNorm();
+		if (w2 == 0) return;
+		const Real wn = std::sqrt(w2), x = Real(0.5) * wn * dt;
+		Real       c, sx;
+		if (x < Real(0.01)) {
+			const Real x2 = x * x;
+			sx            = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42)));
+			c             = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30 * (1 - x2 / 56)));
+		} else
+			sx = std::sin(x), c = std::cos(x);
+		const Vector3r v = (sx / wn) * w;
+		ori              = Quaternionr(c, v[0], v[1], v[2]) * ori;
+		ori.normalize();
 	}
 	// one Fincham/Allen step for aspherical rotation (§2.1.5); updates angMom, angVel and ori
 	void asphericalRotate(State& s, const Vector3r& M, Real dt) {
@@ -88,8 +110,9 @@ void NewtonIntegrator::action() {
 			// rotation
 			if (!b.isAspherical() || !exactAsphericalRot) {
 				Vector3r angAccel = m.cwiseQuotient(s.inertia);
-				for (int k = 0; k < 3; k++)
-					if (!(s.inertia[k] > 0)) angAccel[k] = 0;
+				if (!(s.inertia.minCoeff() > 0))
+					for (int k = 0; k < 3; k++)
+						if (!(s.inertia[k] > 0)) angAccel[k] = 0;
 				if (damping != 0 && s.isDamped) {
 					Vector3r undamped = angAccel;
 					cundallDamp(dt, damping, s.angVel, angAccel);
@@ -108,25 +131,29 @@ void NewtonIntegrator::action() {
 				for (int k = 0; k < 3; k++)
 					M[k] *= 1 - damping * math::sign(M[k] * s.angVel[k]);
 			asphericalRotate(s, blockedZero(M, s.blockedDOFs, 3), dt);
-		} else {
-			Real w2 = s.angVel.squaredNorm();
-			if (w2 != 0) {
-				Real w = std::sqrt(w2);
-				s.ori  = Quaternionr(AngleAxisr(w * dt, s.angVel / w)) * s.ori;
-				s.ori.normalize();
-			}
-		}
+		} else
+			rotateByAngVel(s.ori, s.angVel, dt);
 		mv2 = std::max(mv2, s.vel.squaredNorm());
 	};
 
+	// bodies and their states a few ids ahead are fetched while this one is integrated
+	auto prefetch = [&](long i) {
+		if (i + 8 < nb && bodies[i + 8]) __builtin_prefetch(bodies[i + 8].get());
+		if (i + 4 < nb && bodies[i + 4]) {
+			const char* s = reinterpret_cast<const char*>(bodies[i + 4]->state.get());
+			__builtin_prefetch(s, 1), __builtin_prefetch(s + 64, 1), __builtin_prefetch(s + 128, 1), __builtin_prefetch(s + 192, 1);
+		}
+	};
 	const int nThreads = ompThreads > 0 ? ompThreads : omp_get_max_threads();
 	if (nThreads > 1 && nb > 2000) {
 #pragma omp parallel num_threads(nThreads)
 		{
 			Real mv2 = 0, kin = 0, kinT = 0, kinR = 0, damp = 0, grav = 0;
 #pragma omp for schedule(static)
-			for (long i = 0; i < nb; i++)
+			for (long i = 0; i < nb; i++) {
+				prefetch(i);
 				integrate(i, mv2, kin, kinT, kinR, damp, grav);
+			}
 #pragma omp critical(yadeNewtonReduce)
 			{
 				maxV2 = std::max(maxV2, mv2);
@@ -134,8 +161,10 @@ void NewtonIntegrator::action() {
 			}
 		}
 	} else
-		for (long i = 0; i < nb; i++)
+		for (long i = 0; i < nb; i++) {
+			prefetch(i);
 			integrate(i, maxV2, eKin, eKinT, eKinR, eDamp, eGrav);
+		}
 	maxVelocitySq = maxV2;
 	if (energy) {
 		if (kinSplit) {

@@ -53,6 +53,8 @@ public:
 	bool goImpl(Real r1, Real r2, const KinRef& k1, const KinRef& k2, const Vector3r& shift2, bool force, Interaction& I);
 	// the geometry of two spheres in contact (or of a real contact that may have just ended), in g
 	inline void update(ScGeom& g, Real r1, Real r2, const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool isNew) const;
+	static inline void updateSpheres(ScGeom& g, Real r1, Real r2, const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool isNew, Real dt,
+	                                 bool avoidGranularRatcheting);
 	bool go(const Shape& s1, const Shape& s2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) override;
 };
 
@@ -83,7 +85,7 @@ public:
 };
 
 // ---------- inline: also used by the fused sphere contact kernels (pkg/dem/FrictPhys.cpp) ----------
-inline Vector3r ScGeom::getIncidentVel(const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool avoidGranularRatcheting) const {
+YADE_ALWAYS_INLINE Vector3r ScGeom::getIncidentVel(const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool avoidGranularRatcheting) const {
 	(void)shift2;  // (periodic cells will add the shift velocity here)
 	if (avoidGranularRatcheting) {
 		// McNamara: v12 = (r1+r2)/l (v2-v1) - (r2 ω2 + r1 ω1) × n, with l the branch length (ScGeom reference)
@@ -95,7 +97,7 @@ inline Vector3r ScGeom::getIncidentVel(const KinRef& st1, const KinRef& st2, con
 	return (st2.vel + st2.angVel.cross(c2x)) - (st1.vel + st1.angVel.cross(c1x));
 }
 
-inline void ScGeom::precompute(const KinRef& st1, const KinRef& st2, Real dt, const Vector3r& currentNormal, bool isNew, const Vector3r& shift2,
+YADE_ALWAYS_INLINE void ScGeom::precompute(const KinRef& st1, const KinRef& st2, Real dt, const Vector3r& currentNormal, bool isNew, const Vector3r& shift2,
                                bool avoidGranularRatcheting) {
 	if (!isNew) {
 		orthonormal_axis = normal.cross(currentNormal);
@@ -110,15 +112,43 @@ inline void ScGeom::precompute(const KinRef& st1, const KinRef& st2, Real dt, co
 	shearInc        = relVel * dt;
 }
 
-inline void Ig2_Sphere_Sphere_ScGeom::update(ScGeom& g, Real r1, Real r2, const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool isNew) const {
-	Vector3r n    = (st2.pos + shift2) - st1.pos;
-	Real     dist = n.norm();
+YADE_ALWAYS_INLINE void Ig2_Sphere_Sphere_ScGeom::update(ScGeom& g, Real r1, Real r2, const KinRef& st1, const KinRef& st2, const Vector3r& shift2,
+                                                         bool isNew) const {
+	updateSpheres(g, r1, r2, st1, st2, shift2, isNew, scene->dt, avoidGranularRatcheting);
+}
+
+// The same operations as ScGeom::precompute after the sphere-sphere geometry, written out on local values (the
+// compiler cannot keep them in registers across stores into g, which might alias the inputs), stored at the end.
+YADE_ALWAYS_INLINE void Ig2_Sphere_Sphere_ScGeom::updateSpheres(ScGeom& g, Real r1, Real r2, const KinRef& st1, const KinRef& st2, const Vector3r& shift2,
+                                                                bool isNew, Real dt, bool avoidGranularRatcheting) {
+	const Vector3r x1 = st1.pos, x2 = st2.pos + shift2;
+	Vector3r       n    = x2 - x1;
+	const Real     dist = n.norm();
 	n /= dist;
-	g.penetrationDepth = r1 + r2 - dist;
-	g.contactPoint     = st1.pos + (r1 - Real(0.5) * g.penetrationDepth) * n;
+	const Real     pen = r1 + r2 - dist;
+	const Vector3r cp  = x1 + (r1 - Real(0.5) * pen) * n;
+	Vector3r       ortho, twist;
+	const Vector3r w1 = st1.angVel, w2 = st2.angVel;
+	if (!isNew) {
+		ortho = g.normal.cross(n);
+		twist = (dt * Real(0.5) * n.dot(w1 + w2)) * n;
+	} else
+		ortho = twist = Vector3r::Zero();
+	Vector3r relVel;
+	if (avoidGranularRatcheting) {
+		const Real alpha = (r1 + r2) / (r1 + r2 - pen);
+		relVel           = alpha * (st2.vel - st1.vel) - (r2 * w2 + r1 * w1).cross(n);
+	} else
+		relVel = (st2.vel + w2.cross(cp - x2)) - (st1.vel + w1.cross(cp - x1));
+	relVel -= n.dot(relVel) * n;
+	g.penetrationDepth = pen;
+	g.contactPoint     = cp;
 	g.refR1            = r1;
 	g.refR2            = r2;
-	g.precompute(st1, st2, scene->dt, n, isNew, shift2, avoidGranularRatcheting);
+	g.orthonormal_axis = ortho;
+	g.twist_axis       = twist;
+	g.normal           = n;
+	g.shearInc         = relVel * dt;
 }
 
 }  // namespace yade
