@@ -169,13 +169,16 @@ void ForceContainer::addTorque(Body::id_t id, const Vector3r& tq) {
 }
 void ForceContainer::sync() {
 	if (synced) return;
+	const long n = long(size_);
 	for (size_t t = 1; t < force.size(); t++) {
 		if (force[t].size() < size_) continue;
-		for (size_t i = 0; i < size_; i++) {
-			force[0][i] += force[t][i];
-			torque[0][i] += torque[t][i];
-			force[t][i]  = Vector3r::Zero();
-			torque[t][i] = Vector3r::Zero();
+		Vector3r *f0 = force[0].data(), *t0 = torque[0].data(), *ft = force[t].data(), *tt = torque[t].data();
+#pragma omp parallel for schedule(static) if (n > 5000 && !omp_in_parallel())
+		for (long i = 0; i < n; i++) {
+			f0[i] += ft[i];
+			t0[i] += tt[i];
+			ft[i] = Vector3r::Zero();
+			tt[i] = Vector3r::Zero();
 		}
 	}
 	synced = true;
@@ -194,10 +197,12 @@ void ForceContainer::setPermTorque(Body::id_t id, const Vector3r& t) {
 	permUsed       = true;
 }
 void ForceContainer::reset(bool resetAll) {
-	for (auto& f : force)
-		std::fill(f.begin(), f.end(), Vector3r::Zero());
-	for (auto& t : torque)
-		std::fill(t.begin(), t.end(), Vector3r::Zero());
+	// thread buffers other than 0 are zero already after a sync
+	const size_t nb = synced ? 1 : force.size();
+	for (size_t t = 0; t < nb; t++) {
+		std::fill(force[t].begin(), force[t].end(), Vector3r::Zero());
+		std::fill(torque[t].begin(), torque[t].end(), Vector3r::Zero());
+	}
 	synced = true;
 	if (resetAll) {
 		permForce.clear();

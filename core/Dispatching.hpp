@@ -43,11 +43,19 @@ public:
 	virtual bool go(IGeom& g, IPhys& p, Interaction& I) { return true; }
 
 	// The InteractionLoop's contiguous per-body arrays (indexed by id) and the current thread, for fused kernels.
+	// (position and radius together, as the rejection of potential pairs reads them: one cache line per body)
+	struct alignas(4 * sizeof(Real)) PosRad {
+		Vector3r pos;
+		Real     rad;  // negative: not a sphere
+	};
+	struct alignas(8 * sizeof(Real)) VelAng {
+		Vector3r vel, angVel;
+	};
 	struct SphereArrays {
-		const Vector3r *pos, *vel, *angVel;
-		const Real*     rad;
-		Vector3r *      force, *torque;  // this thread's buffers of the ForceContainer, sized for all bodies
-		Real            dt;
+		const PosRad* pr;
+		const VelAng* va;
+		Vector3r *    force, *torque;  // this thread's buffers of the ForceContainer, sized for all bodies
+		Real          dt;
 	};
 	// A fused kernel updates the geometry of a real contact of two spheres (what `ig2` would do) and applies this law
 	// to it, reading the bodies from the arrays only; it returns false when the contact is gone (the loop then resets
@@ -55,6 +63,9 @@ public:
 	using SphereContactKernel = bool (*)(IGeomFunctor& ig2, LawFunctor& law, const SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& g, IPhys& p);
 	// the kernel for contacts made by this Ig2 with this geometry and physics (exact classes), or nullptr
 	virtual SphereContactKernel sphereContactKernel(const IGeomFunctor& ig2, const IGeom& g, const IPhys& p) const { return nullptr; }
+	// may move I's geometry and physics into one allocation (when nothing else refers to them), so that the kernel
+	// finds them next to each other in memory
+	virtual void packContact(Interaction& I) const { }
 };
 
 // The functor chosen for one cell of a dispatch matrix.

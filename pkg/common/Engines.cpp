@@ -91,6 +91,7 @@ void InteractionLoop::action() {
 	std::string error;
 	bool        missingBodies = false;
 
+	const int nThreads = ompThreads > 0 ? ompThreads : omp_get_max_threads();
 	// Pairs of spheres are handled from contiguous arrays of the bodies' positions, velocities and radii: potential
 	// pairs still apart are rejected, and real contacts whose law has a fused kernel are processed, without touching
 	// the Interaction, Body, State or Shape objects (see InteractionContainer::Hot)
@@ -104,11 +105,10 @@ void InteractionLoop::action() {
 		}
 	}
 	if (sphereFunctor) {
-		quickPos.resize(nb);
-		quickRad.resize(nb);
-		quickVel.resize(nb);
-		quickAngVel.resize(nb);
+		quickPR.resize(nb);
+		quickVA.resize(nb);
 		const ClassInfo& sphereClass = Sphere::staticClassInfo();
+#pragma omp parallel for schedule(static) num_threads(nThreads) if (nThreads > 1 && nb > 2000)
 		for (size_t i = 0; i < nb; i++) {
 			if (i + 8 < nb && bodies[i + 8]) __builtin_prefetch(bodies[i + 8].get());
 			if (i + 4 < nb && bodies[i + 4]) {
@@ -118,12 +118,10 @@ void InteractionLoop::action() {
 			}
 			const Body* b = bodies[i].get();
 			if (b && b->shape && &b->shape->classInfo() == &sphereClass) {
-				quickPos[i]    = b->state->pos;
-				quickVel[i]    = b->state->vel;
-				quickAngVel[i] = b->state->angVel;
-				quickRad[i]    = static_cast<const Sphere&>(*b->shape).radius;
+				quickPR[i] = { b->state->pos, static_cast<const Sphere&>(*b->shape).radius };
+				quickVA[i] = { b->state->vel, b->state->angVel };
 			} else
-				quickRad[i] = -1;
+				quickPR[i].rad = -1;
 		}
 	}
 	InteractionContainer& ic  = *sc.interactions;
@@ -245,7 +243,7 @@ void InteractionLoop::action() {
 		h.id1 = I.id1, h.id2 = I.id2;
 		h.kind = HOT_UNKNOWN;
 		if (!fused || !I.isActive || I.geomF != sphereFunctor || I.cacheGen != gen || size_t(I.id1) >= nb || size_t(I.id2) >= nb ||
-		    quickRad[I.id1] < 0 || quickRad[I.id2] < 0)
+		    quickPR[I.id1].rad < 0 || quickPR[I.id2].rad < 0)
 			return;
 		if (!I.geom) {
 			h.kind = HOT_POTENTIAL;
@@ -266,25 +264,24 @@ void InteractionLoop::action() {
 			}
 		}
 		if (ix < 0) return;  // (more laws with kernels than slots: the others take the generic path)
+		law->packContact(I);
 		h.kind = HOT_REAL, h.law = ix, h.geom = I.geom.get(), h.phys = I.phys.get();
 	};
-	int nThreads = ompThreads > 0 ? ompThreads : omp_get_max_threads();
 	sc.forces.resize(nb, nThreads);
 	const Real factor2 = math::pow2(sphereFactor);
 	// one interaction: from the arrays when its entry says how, else on the objects
 	auto arrays = [&](int thread) {
-		return LawFunctor::SphereArrays { quickPos.data(), quickVel.data(), quickAngVel.data(), quickRad.data(), sc.forces.forceData(thread),
-			                          sc.forces.torqueData(thread), sc.dt };
+		return LawFunctor::SphereArrays { quickPR.data(), quickVA.data(), sc.forces.forceData(thread), sc.forces.torqueData(thread), sc.dt };
 	};
 	auto step = [&](long i, const LawFunctor::SphereArrays& a) {
 		InteractionContainer::Hot& h = hot[i];
 		if (h.kind != HOT_UNKNOWN && size_t(h.id1) < nb && size_t(h.id2) < nb) {
 			const Body::id_t id1 = h.id1, id2 = h.id2;
-			const Real       r1 = quickRad[id1], r2 = quickRad[id2];
-			if (r1 >= 0 && r2 >= 0) {
+			const LawFunctor::PosRad &p1 = quickPR[id1], &p2 = quickPR[id2];
+			if (p1.rad >= 0 && p2.rad >= 0) {
 				if (h.kind == HOT_POTENTIAL) {
 					// still apart: the same test as the Ig2 makes
-					if ((quickPos[id2] - quickPos[id1]).squaredNorm() > factor2 * math::pow2(r1 + r2)) return;
+					if ((p2.pos - p1.pos).squaredNorm() > factor2 * math::pow2(p1.rad + p2.rad)) return;
 				} else {
 					const KernelSlot&             ks = kernels[h.law];
 					if (!ks.kernel(*sphereFunctor, *ks.law, a, id1, id2, *h.geom, *h.phys)) {

@@ -59,8 +59,8 @@ public:
 	void action() override;
 	// the functor generation the interactions' caches were resolved with
 	// scratch arrays of the quick rejection of potential sphere pairs
-	std::vector<Vector3r> quickPos, quickVel, quickAngVel;
-	std::vector<Real>     quickRad;
+	std::vector<LawFunctor::PosRad> quickPR;
+	std::vector<LawFunctor::VelAng> quickVA;
 	// what InteractionContainer::hot entries mean (kind)
 	enum { HOT_UNKNOWN = 0, HOT_POTENTIAL = 1, HOT_REAL = 2 };
 	// the laws with fused sphere kernels of the real contacts (InteractionContainer::Hot::law indexes this)

@@ -137,12 +137,26 @@ namespace {
 	// Ig2_Sphere_Sphere_ScGeom on a real contact, then the law: the same operations as the two go() calls
 	bool sphereKernel(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip) {
 		ScGeom& g = static_cast<ScGeom&>(ig);
-		Ig2_Sphere_Sphere_ScGeom::updateSpheres(g, a.rad[id1], a.rad[id2], KinRef(a.pos[id1], a.vel[id1], a.angVel[id1]),
-		                                        KinRef(a.pos[id2], a.vel[id2], a.angVel[id2]), Vector3r::Zero(), false, a.dt,
+		const LawFunctor::PosRad &p1 = a.pr[id1], &p2 = a.pr[id2];
+		const LawFunctor::VelAng &v1 = a.va[id1], &v2 = a.va[id2];
+		Ig2_Sphere_Sphere_ScGeom::updateSpheres(g, p1.rad, p2.rad, KinRef(p1.pos, v1.vel, v1.angVel), KinRef(p2.pos, v2.vel, v2.angVel), Vector3r::Zero(), false, a.dt,
 		                                        static_cast<Ig2_Sphere_Sphere_ScGeom&>(ig2).avoidGranularRatcheting);
-		return static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law).apply(g, static_cast<FrictPhys&>(ip), id1, id2, &a.pos[id1], &a.pos[id2], a.force,
+		return static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law).apply(g, static_cast<FrictPhys&>(ip), id1, id2, &p1.pos, &p2.pos, a.force,
 		                                                                    a.torque);
 	}
+}
+
+void Law2_ScGeom_FrictPhys_CundallStrack::packContact(Interaction& I) const {
+	struct Pair {
+		ScGeom    g;
+		FrictPhys p;
+	};
+	if (I.geom.use_count() != 1 || I.phys.use_count() != 1 || &I.geom->classInfo() != &ScGeom::staticClassInfo() ||
+	    &I.phys->classInfo() != &FrictPhys::staticClassInfo())
+		return;
+	auto pair = std::make_shared<Pair>(Pair { static_cast<const ScGeom&>(*I.geom), static_cast<const FrictPhys&>(*I.phys) });
+	I.geom    = std::shared_ptr<IGeom>(pair, &pair->g);
+	I.phys    = std::shared_ptr<IPhys>(pair, &pair->p);
 }
 
 LawFunctor::SphereContactKernel Law2_ScGeom_FrictPhys_CundallStrack::sphereContactKernel(const IGeomFunctor& ig2, const IGeom& g, const IPhys& p) const {
