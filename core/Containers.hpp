@@ -64,6 +64,7 @@ public:
 	const void*      hotOwner = nullptr;
 	long             hotGen   = -1;
 	unsigned long    hotEdits = 0;
+	size_t           hotNb    = 0;  // number of body slots then (entries with a kind have both ids below it)
 	std::vector<std::shared_ptr<Interaction>>::iterator end() { return interaction.end(); }
 
 private:

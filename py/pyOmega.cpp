@@ -1,4 +1,5 @@
 // Python binding of Omega (the `O` object), the scene's containers and the extra methods of the core classes.
+#include <unordered_set>
 #include "core/Omega.hpp"
 #include "core/Serialization.hpp"
 #include "pkg/common/Shapes.hpp"
@@ -85,11 +86,12 @@ namespace {
 				bs.push_back(e());
 			}
 			// check all before inserting any, so that a bad list changes nothing
+			std::unordered_set<const Body*> seen;
+			seen.reserve(bs.size());
 			for (size_t i = 0; i < bs.size(); i++) {
 				if (bs[i]->id >= 0)
 					throw IndexError("Body already has id " + std::to_string(bs[i]->id) + " set; appending such body (for the second time) is not allowed.");
-				for (size_t j = 0; j < i; j++)
-					if (bs[j] == bs[i]) throw IndexError("The same body is twice in the list appended to O.bodies.");
+				if (!seen.insert(bs[i].get()).second) throw IndexError("The same body is twice in the list appended to O.bodies.");
 			}
 			bp::list ids;
 			StepLock l;

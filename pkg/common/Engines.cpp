@@ -130,10 +130,10 @@ void InteractionLoop::action() {
 	// edited an interaction
 	const unsigned long edits = Interaction::edits.load();
 	if (hot.size() != intrs.size()) ic.postLoad("");  // (never expected: the container keeps them parallel)
-	if (ic.hotOwner != this || ic.hotGen != gen || ic.hotEdits != edits) {
+	if (ic.hotOwner != this || ic.hotGen != gen || ic.hotEdits != edits || ic.hotNb != nb) {
 		for (auto& h : hot)
 			h.kind = HOT_UNKNOWN;
-		ic.hotOwner = this, ic.hotGen = gen, ic.hotEdits = edits;
+		ic.hotOwner = this, ic.hotGen = gen, ic.hotEdits = edits, ic.hotNb = nb;
 		nKernels = 0;
 	}
 	// O.timingEnabled: time spent in each functor, summed per thread and added to its timingDeltas after the loop
@@ -238,7 +238,7 @@ void InteractionLoop::action() {
 	};
 
 	// the generic path: dispatch, Ig2, Ip2, Law2 on the objects; then what is known of the pair goes to `h`
-	auto process = [&](Interaction& I, InteractionContainer::Hot& h) {
+	auto process = [&](Interaction& I, InteractionContainer::Hot& h) __attribute__((noinline)) {
 		processGeneric(I);
 		h.id1 = I.id1, h.id2 = I.id2;
 		h.kind = HOT_UNKNOWN;
@@ -273,9 +273,9 @@ void InteractionLoop::action() {
 	auto arrays = [&](int thread) {
 		return LawFunctor::SphereArrays { quickPR.data(), quickVA.data(), sc.forces.forceData(thread), sc.forces.torqueData(thread), sc.dt };
 	};
-	auto step = [&](long i, const LawFunctor::SphereArrays& a) {
+	auto step = [&](long i, const LawFunctor::SphereArrays& a) __attribute__((always_inline)) {
 		InteractionContainer::Hot& h = hot[i];
-		if (h.kind != HOT_UNKNOWN && size_t(h.id1) < nb && size_t(h.id2) < nb) {
+		if (h.kind != HOT_UNKNOWN) {  // (then both ids are below nb: see hotNb)
 			const Body::id_t id1 = h.id1, id2 = h.id2;
 			const LawFunctor::PosRad &p1 = quickPR[id1], &p2 = quickPR[id2];
 			if (p1.rad >= 0 && p2.rad >= 0) {
@@ -294,47 +294,34 @@ void InteractionLoop::action() {
 		}
 		process(*intrs[i], h);
 	};
-	// The geometry and physics of the next few real contacts are fetched while this one is computed: each thread
-	// scans ahead of its position (j) and keeps `realAhead` real contacts requested from memory.
-	constexpr int realAhead = 8;
-	constexpr long maxScan   = 256;
-	struct Ahead {
-		long j = 0, last = -2;
-		int  real = 0;
-	};
-	auto prefetchAhead = [&](long i, Ahead& a) {
-		if (i != a.last + 1 || a.j <= i) a.j = i + 1, a.real = 0;  // a new chunk of the loop
-		else if (hot[i].kind == HOT_REAL) a.real--;
-		a.last = i;
-		for (const long end = std::min(n, i + maxScan); a.real < realAhead && a.j < end; a.j++) {
-			const InteractionContainer::Hot& h = hot[a.j];
-			if (h.kind == HOT_REAL) {
-				const char* g = reinterpret_cast<const char*>(h.geom);
-				const char* p = reinterpret_cast<const char*>(h.phys);
-				__builtin_prefetch(g, 1), __builtin_prefetch(g + 64, 1), __builtin_prefetch(g + 128, 1);
-				__builtin_prefetch(p, 1), __builtin_prefetch(p + 64, 1);
-				a.real++;
-			} else if (h.kind == HOT_UNKNOWN)
-				__builtin_prefetch(intrs[a.j].get());
+	// The geometry and physics of real contacts `ahead` entries further are fetched while this one is computed
+	// (with about one real contact in five entries, that is a few contacts ahead).
+	constexpr long ahead    = 32;
+	auto           prefetch = [&](long i) __attribute__((always_inline)) {
+		if (i + ahead >= n) return;
+		const InteractionContainer::Hot& h = hot[i + ahead];
+		if (h.kind == HOT_REAL) {
+			const char* g = reinterpret_cast<const char*>(h.geom);
+			const char* p = reinterpret_cast<const char*>(h.phys);
+			__builtin_prefetch(g, 1), __builtin_prefetch(g + 64, 1), __builtin_prefetch(g + 128, 1);
+			__builtin_prefetch(p, 1), __builtin_prefetch(p + 64, 1);
 		}
 	};
 	if (nThreads > 1 && n > 1000) {
 #pragma omp parallel num_threads(nThreads)
 		{
 			const LawFunctor::SphereArrays arr = arrays(omp_get_thread_num());
-			Ahead                          a;
 #pragma omp for schedule(guided, 256)
 			for (long i = 0; i < n; i++) {
-				prefetchAhead(i, a);
+				prefetch(i);
 				step(i, arr);
 			}
 		}
 		sc.forces.markUnsynced();
 	} else {
 		const LawFunctor::SphereArrays arr = arrays(0);
-		Ahead                          a;
 		for (long i = 0; i < n; i++) {
-			prefetchAhead(i, a);
+			prefetch(i);
 			step(i, arr);
 		}
 	}
