@@ -62,7 +62,9 @@ bool InteractionContainer::insert(const std::shared_ptr<Interaction>& i) {
 	if (i->id1 == i->id2) throw ValueError("An interaction needs two different bodies.");
 	if (find(i->id1, i->id2)) return false;
 	interaction.push_back(i);
-	hot.push_back(Hot { i->id1, i->id2 });
+	Hot h;
+	h.id1 = i->id1, h.id2 = i->id2;
+	hot.push_back(h);
 	link(interaction.size() - 1);
 	return true;
 }

@@ -57,7 +57,10 @@ public:
 		Body::id_t id1, id2;
 		int        kind = 0, law = 0;
 		IGeom*     geom = nullptr;
-		IPhys*     phys = nullptr;
+		union {
+			IPhys* phys = nullptr;  // real contacts
+			double until;           // potential pairs: not looked at before InteractionLoop::approach reaches this
+		};
 	};
 	std::vector<Hot> hot;
 	// who filled the entries' kinds, with which functors (dispatch generation) and after which Interaction::edits
@@ -65,6 +68,7 @@ public:
 	long             hotGen   = -1;
 	unsigned long    hotEdits = 0;
 	size_t           hotNb    = 0;  // number of body slots then (entries with a kind have both ids below it)
+	Real             hotFactor = -1;  // the sphere functor's detection factor then
 	std::vector<std::shared_ptr<Interaction>>::iterator end() { return interaction.end(); }
 
 private:

@@ -104,11 +104,19 @@ void InteractionLoop::action() {
 			sphereFactor  = sphereFunctor->sphereDetectionFactor();
 		}
 	}
+	// how far any body moved (or grew) since the last step, measured on the arrays: potential pairs whose gap exceeds
+	// what all the motion since their last check can have closed are not looked at (see `approach`)
+	Real maxDisp      = 0;
+	bool spheresGone  = false;  // a body that was a sphere in the arrays is not one any more (erased, new shape)
+	const size_t nOld = quickPR.size();
+	const Real   reachPerRadius = std::max(Real(1), sphereFactor);  // a radius grown by dr reaches that much further
 	if (sphereFunctor) {
 		quickPR.resize(nb);
 		quickVA.resize(nb);
+		for (size_t i = nOld; i < nb; i++)
+			quickPR[i].rad = -1;
 		const ClassInfo& sphereClass = Sphere::staticClassInfo();
-#pragma omp parallel for schedule(static) num_threads(nThreads) if (nThreads > 1 && nb > 2000)
+#pragma omp parallel for schedule(static) num_threads(nThreads) if (nThreads > 1 && nb > 2000) reduction(max : maxDisp) reduction(|| : spheresGone)
 		for (size_t i = 0; i < nb; i++) {
 			if (i + 8 < nb && bodies[i + 8]) __builtin_prefetch(bodies[i + 8].get());
 			if (i + 4 < nb && bodies[i + 4]) {
@@ -116,24 +124,34 @@ void InteractionLoop::action() {
 				if (a.shape) __builtin_prefetch(a.shape.get());
 				if (a.state) __builtin_prefetch(a.state.get()), __builtin_prefetch(reinterpret_cast<const char*>(a.state.get()) + 64);
 			}
-			const Body* b = bodies[i].get();
+			const Body*          b = bodies[i].get();
+			LawFunctor::PosRad& pr = quickPR[i];
 			if (b && b->shape && &b->shape->classInfo() == &sphereClass) {
-				quickPR[i] = { b->state->pos, static_cast<const Sphere&>(*b->shape).radius };
+				const Vector3r& x = b->state->pos;
+				const Real      r = static_cast<const Sphere&>(*b->shape).radius;
+				if (pr.rad >= 0) maxDisp = std::max(maxDisp, (x - pr.pos).norm() + reachPerRadius * std::abs(r - pr.rad));
+				pr         = { x, r };
 				quickVA[i] = { b->state->vel, b->state->angVel };
-			} else
-				quickPR[i].rad = -1;
+			} else {
+				if (pr.rad >= 0) spheresGone = true;
+				pr.rad = -1;
+			}
 		}
 	}
+	// the distance between two bodies shrank by at most twice the largest motion
+	approach += 2 * maxDisp;
 	InteractionContainer& ic  = *sc.interactions;
 	auto&                 hot = ic.hot;
 	// what was cached of the interactions is stale when another loop cached it, the functors changed, or Python
 	// edited an interaction
 	const unsigned long edits = Interaction::edits.load();
 	if (hot.size() != intrs.size()) ic.postLoad("");  // (never expected: the container keeps them parallel)
-	if (ic.hotOwner != this || ic.hotGen != gen || ic.hotEdits != edits || ic.hotNb != nb) {
+	if (ic.hotOwner != this || ic.hotGen != gen || ic.hotEdits != edits || ic.hotNb != nb || ic.hotFactor != sphereFactor || spheresGone ||
+	    !std::isfinite(approach)) {
 		for (auto& h : hot)
 			h.kind = HOT_UNKNOWN;
-		ic.hotOwner = this, ic.hotGen = gen, ic.hotEdits = edits, ic.hotNb = nb;
+		ic.hotOwner = this, ic.hotGen = gen, ic.hotEdits = edits, ic.hotNb = nb, ic.hotFactor = sphereFactor;
+		approach = 0;
 		nKernels = 0;
 	}
 	// O.timingEnabled: time spent in each functor, summed per thread and added to its timingDeltas after the loop
@@ -246,7 +264,7 @@ void InteractionLoop::action() {
 		    quickPR[I.id1].rad < 0 || quickPR[I.id2].rad < 0)
 			return;
 		if (!I.geom) {
-			h.kind = HOT_POTENTIAL;
+			h.kind = HOT_POTENTIAL, h.until = approach;  // (checked again in the next step)
 			return;
 		}
 		if (!I.phys || !I.lawF) return;
@@ -273,24 +291,28 @@ void InteractionLoop::action() {
 	auto arrays = [&](int thread) {
 		return LawFunctor::SphereArrays { quickPR.data(), quickVA.data(), sc.forces.forceData(thread), sc.forces.torqueData(thread), sc.dt };
 	};
+	// (entries with a kind have both ids below nb, and both bodies are spheres in the arrays: the kinds are reset
+	// when the number of bodies changes or a sphere disappears)
 	auto step = [&](long i, const LawFunctor::SphereArrays& a) __attribute__((always_inline)) {
 		InteractionContainer::Hot& h = hot[i];
-		if (h.kind != HOT_UNKNOWN) {  // (then both ids are below nb: see hotNb)
-			const Body::id_t id1 = h.id1, id2 = h.id2;
-			const LawFunctor::PosRad &p1 = quickPR[id1], &p2 = quickPR[id2];
-			if (p1.rad >= 0 && p2.rad >= 0) {
-				if (h.kind == HOT_POTENTIAL) {
-					// still apart: the same test as the Ig2 makes
-					if ((p2.pos - p1.pos).squaredNorm() > factor2 * math::pow2(p1.rad + p2.rad)) return;
-				} else {
-					const KernelSlot&             ks = kernels[h.law];
-					if (!ks.kernel(*sphereFunctor, *ks.law, a, id1, id2, *h.geom, *h.phys)) {
-						intrs[i]->reset();
-						h.kind = HOT_POTENTIAL, h.geom = nullptr, h.phys = nullptr;
-					}
-					return;
-				}
+		if (h.kind == HOT_POTENTIAL) {
+			// the bodies cannot have come closer than this pair's gap at its last check
+			if (approach < h.until) return;
+			// still apart: the same test as the Ig2 makes; the gap tells when to look again
+			const LawFunctor::PosRad &p1 = quickPR[h.id1], &p2 = quickPR[h.id2];
+			const Real                d2 = (p2.pos - p1.pos).squaredNorm(), reach2 = factor2 * math::pow2(p1.rad + p2.rad);
+			if (d2 > reach2) {
+				const Real gap = std::sqrt(d2) - std::sqrt(reach2);
+				h.until        = double(approach + gap * Real(1 - 1e-9));
+				return;
 			}
+		} else if (h.kind == HOT_REAL) {
+			const KernelSlot& ks = kernels[h.law];
+			if (!ks.kernel(*sphereFunctor, *ks.law, a, h.id1, h.id2, *h.geom, *h.phys)) {
+				intrs[i]->reset();
+				h.kind = HOT_POTENTIAL, h.geom = nullptr, h.until = approach;
+			}
+			return;
 		}
 		process(*intrs[i], h);
 	};

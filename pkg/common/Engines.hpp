@@ -61,6 +61,9 @@ public:
 	// scratch arrays of the quick rejection of potential sphere pairs
 	std::vector<LawFunctor::PosRad> quickPR;
 	std::vector<LawFunctor::VelAng> quickVA;
+	// sum over the steps of twice the largest motion of a body (displacement plus change of radius): a potential
+	// pair whose gap was g when this sum was A cannot touch before the sum exceeds A+g (InteractionContainer::Hot::until)
+	double approach = 0;
 	// what InteractionContainer::hot entries mean (kind)
 	enum { HOT_UNKNOWN = 0, HOT_POTENTIAL = 1, HOT_REAL = 2 };
 	// the laws with fused sphere kernels of the real contacts (InteractionContainer::Hot::law indexes this)

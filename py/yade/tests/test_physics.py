@@ -445,3 +445,48 @@ class TestFastPath(unittest.TestCase):
             self.assertGreater(O.interactions.countReal(), 20)
             return [(tuple(b.state.pos), tuple(b.state.vel), tuple(b.state.angVel)) for b in O.bodies]
         self.assertEqual(run(True), run(False))
+
+
+    def _pairAtGap(self):
+        # two spheres 0.2 apart, within each other's Verlet distance (a potential pair), with no motion: the loop
+        # then stops looking at the pair until motion could have closed the gap
+        O.reset()
+        O.bodies.append([utils.sphere((0, 0, 0), 1), utils.sphere((2.2, 0, 0), 1)])
+        O.engines = standardEngines(gravity=(0, 0, 0))
+        O.engines[1].verletDist = .5
+        O.dt = 1e-5
+        O.run(20, True)
+        self.assertTrue(O.interactions.has(0, 1))
+        self.assertFalse(O.interactions[0, 1].isReal)
+
+    def testSkippedPairSeesBodyMovedByPython(self):
+        self._pairAtGap()
+        O.bodies[1].state.pos = (1.95, 0, 0)  # within the Verlet distance: the collider does not run again
+        O.step()
+        self.assertTrue(O.interactions[0, 1].isReal)
+        self.assertAlmostEqual(O.interactions[0, 1].geom.penetrationDepth, .05, delta=1e-9)
+        self.assertGreater(O.forces.f(0).norm(), 0)
+
+    def testSkippedPairSeesRadiusGrown(self):
+        self._pairAtGap()
+        O.bodies[0].shape.radius = 1.3
+        O.step()
+        self.assertTrue(O.interactions[0, 1].isReal)
+        self.assertAlmostEqual(O.interactions[0, 1].geom.penetrationDepth, .1, delta=1e-9)
+
+    def testSkippedPairSeesFastBody(self):
+        # a sphere moving 0.01 per step towards the other: contact exactly when the gap closes, as without the skip
+        # (the loop of step k sees the positions after k-1 moves: 0.01 (k-1) > 0.2 first for k = 22)
+        def run(fast):
+            self._pairAtGap()
+            O.engines[2].sphereFastPath = fast
+            O.bodies[1].state.vel = (-.01 / O.dt, 0, 0)
+            steps = 0
+            while not O.interactions[0, 1].isReal:
+                O.step()
+                steps += 1
+                self.assertLess(steps, 100)
+            return steps, O.interactions[0, 1].geom.penetrationDepth
+        fast, slow = run(True), run(False)
+        self.assertEqual(fast, slow)
+        self.assertEqual(fast[0], 22)
