@@ -35,18 +35,19 @@ public:
 	static std::string dofToString(unsigned dofs);
 	bool isBlocked(int axis) const { return blockedDOFs & (1u << axis); }
 
+	// (the fields the per-step loops read first: NewtonIntegrator reads the first three cache lines only)
 	YADE_CLASS_BASE_DOC_ATTRS(State, Serializable, "State of a body (spatial configuration, internal variables).",
-	        ((Vector3r, pos, (Vector3r::Zero()), 0, "Current position."))
-	        ((Quaternionr, ori, (Quaternionr::Identity()), 0, "Current orientation."))
-	        ((Vector3r, vel, (Vector3r::Zero()), 0, "Current linear velocity."))
-	        ((Real, mass, 0, 0, "Mass of this body"))
-	        ((Vector3r, angVel, (Vector3r::Zero()), 0, "Current angular velocity"))
-	        ((Vector3r, angMom, (Vector3r::Zero()), 0, "Current angular momentum"))
-	        ((Vector3r, inertia, (Vector3r::Zero()), 0, "Inertia of associated body, in local coordinate system."))
-	        ((Vector3r, refPos, (Vector3r::Zero()), 0, "Reference position"))
-	        ((Quaternionr, refOri, (Quaternionr::Identity()), 0, "Reference orientation"))
 	        ((unsigned, blockedDOFs, 0, Attr::hidden, "Degrees of freedom where linear/angular velocity will be always constant (equal to zero, or to an user-defined value), regardless of applied force/torque. String that may contain 'xyzXYZ' (translations and rotations)."))
 	        ((bool, isDamped, true, 0, "Damping in :yref:`Newtonintegrator` can be deactivated for individual particles by setting this variable to FALSE. E.g. damping is inappropriate for particles in free flight under gravity but it might still be useful in passive particles that are nearly static."))
+	        ((Real, mass, 0, 0, "Mass of this body"))
+	        ((Vector3r, pos, (Vector3r::Zero()), 0, "Current position."))
+	        ((Vector3r, vel, (Vector3r::Zero()), 0, "Current linear velocity."))
+	        ((Vector3r, angVel, (Vector3r::Zero()), 0, "Current angular velocity"))
+	        ((Vector3r, inertia, (Vector3r::Zero()), 0, "Inertia of associated body, in local coordinate system."))
+	        ((Quaternionr, ori, (Quaternionr::Identity()), 0, "Current orientation."))
+	        ((Vector3r, angMom, (Vector3r::Zero()), 0, "Current angular momentum"))
+	        ((Vector3r, refPos, (Vector3r::Zero()), 0, "Reference position"))
+	        ((Quaternionr, refOri, (Quaternionr::Identity()), 0, "Reference orientation"))
 	        ((Real, densityScaling, -1, 0, "|yupdate| see :yref:`GlobalStiffnessTimeStepper::targetDt`.")));
 };
 
