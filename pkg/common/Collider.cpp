@@ -18,18 +18,27 @@ bool Collider::mayCollide(const Body& b1, const Body& b2) const {
 
 bool InsertionSortCollider::isActivated() {
 	if (doSort || lastBodyCount != long(scene->bodies->size())) return true;
-	for (auto& b : *scene->bodies) {
+	const auto& bodies = scene->bodies->body;
+	const long  nb     = long(bodies.size());
+	bool        run    = false;
+	// (in parallel for many bodies: this runs every step)
+#pragma omp parallel for schedule(static) reduction(|| : run) if (nb > 5000)
+	for (long i = 0; i < nb; i++) {
+		const Body* b = bodies[i].get();
 		if (!b || !b->shape) continue;
 		if (!b->isBounded()) {
-			if (b->bound) return true;
+			if (b->bound) run = true;
 			continue;
 		}
-		if (!b->bound) return true;
+		if (!b->bound) {
+			run = true;
+			continue;
+		}
 		const Real s = b->bound->sweepLength;
 		// NaN (never bounded) compares false and triggers a run as well
-		if (!((b->state->pos - b->bound->refPos).squaredNorm() <= s * s)) return true;
+		if (!((b->state->pos - b->bound->refPos).squaredNorm() <= s * s)) run = true;
 	}
-	return false;
+	return run;
 }
 
 void InsertionSortCollider::action() {
