@@ -45,6 +45,10 @@ set(YADE_PY_DIR ${CMAKE_BINARY_DIR}/lib/yade/py)
 # ---- the core library: lib, core, pkg (no Python in here) ----
 file(GLOB YADE_CORE_SOURCES CONFIGURE_DEPENDS lib/*/*.cpp core/*.cpp pkg/*/*.cpp)
 add_library(yadecore SHARED ${YADE_CORE_SOURCES})
+# the per-step loops (engines, functors, force container) at -O3: 10-20 % more steps/s on the benchmark than -O2,
+# measured in alternation (doc/performance.md); the rest stays at -O2 for build time
+file(GLOB YADE_HOT_SOURCES CONFIGURE_DEPENDS pkg/*/*.cpp core/Containers.cpp)
+set_source_files_properties(${YADE_HOT_SOURCES} PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
 target_include_directories(yadecore PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(yadecore PUBLIC ${YADE_REAL_DEFINE})
 target_link_libraries(yadecore PUBLIC Eigen3::Eigen Boost::boost OpenMP::OpenMP_CXX Boost::iostreams SQLite::SQLite3)
