@@ -108,6 +108,7 @@ std::vector<std::shared_ptr<Interaction>> InteractionContainer::withBody(Body::i
 void InteractionContainer::clear() {
 	interaction.clear();
 	hot.clear();
+	collidersMustRun = true;
 	adj.clear();
 }
 

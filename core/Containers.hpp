@@ -63,6 +63,8 @@ public:
 		};
 	};
 	std::vector<Hot> hot;
+	// set by clear(): the collider's data are out of date and it must run in the next step (it resets this)
+	bool             collidersMustRun = false;
 	// who filled the entries' kinds, with which functors (dispatch generation) and after which Interaction::edits
 	const void*      hotOwner = nullptr;
 	long             hotGen   = -1;

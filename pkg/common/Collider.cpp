@@ -17,7 +17,7 @@ bool Collider::mayCollide(const Body& b1, const Body& b2) const {
 }
 
 bool InsertionSortCollider::isActivated() {
-	if (doSort || lastBodyCount != long(scene->bodies->size())) return true;
+	if (doSort || lastBodyCount != long(scene->bodies->size()) || scene->interactions->collidersMustRun) return true;
 	const auto& bodies = scene->bodies->body;
 	const long  nb     = long(bodies.size());
 	bool        run    = false;
@@ -44,6 +44,7 @@ bool InsertionSortCollider::isActivated() {
 void InsertionSortCollider::action() {
 	Scene& sc = *scene;
 	doSort    = false;
+	sc.interactions->collidersMustRun = false;
 	if (lastBodyCount < 0) numReinit++;
 	// the Verlet distance: negative means relative to the smallest sphere radius
 	if (verletDist < 0) {

@@ -447,6 +447,55 @@ class TestFastPath(unittest.TestCase):
         self.assertEqual(run(True), run(False))
 
 
+    def _twoInContact(self):
+        # two spheres overlapping by 0.01, kept apart only by their contact: a real contact the fused kernel handles
+        O.reset()
+        O.bodies.append([utils.sphere((0, 0, 0), 1), utils.sphere((1.99, 0, 0), 1)])
+        O.engines = standardEngines(gravity=(0, 0, 0))
+        O.dt = 1e-6
+        O.run(5, True)
+        self.assertTrue(O.interactions[0, 1].isReal)
+
+    def testDeactivatedContactIsSkipped(self):
+        self._twoInContact()
+        O.interactions[0, 1].isActive = False
+        O.step()
+        self.assertEqual(O.forces.f(0).norm(), 0)
+        O.interactions[0, 1].isActive = True
+        O.step()
+        self.assertGreater(O.forces.f(0).norm(), 0)
+
+    def testReplacedPhysIsUsed(self):
+        # a new FrictPhys set from Python replaces what the loop knew (no stale pointer), and its kn is used
+        self._twoInContact()
+        i = O.interactions[0, 1]
+        kn = i.phys.kn
+        i.phys = FrictPhys(kn=2 * kn, ks=0, tangensOfFrictionAngle=.5)
+        O.step()
+        self.assertAlmostEqual(O.interactions[0, 1].phys.kn, 2 * kn, delta=1e-6 * kn)
+        pen = O.interactions[0, 1].geom.penetrationDepth
+        self.assertAlmostEqual(O.forces.f(0)[0], -2 * kn * pen, delta=1e-9 * kn * pen)
+
+    def testErasedBodyDropsItsContacts(self):
+        self._twoInContact()
+        O.bodies.erase(1)
+        O.step()
+        self.assertEqual(len(O.interactions.all()), 0)
+        self.assertEqual(O.forces.f(0).norm(), 0)
+
+    def testContactsAfterReloadAndClear(self):
+        self._twoInContact()
+        O.saveTmp('fastpath')
+        O.step()
+        f = O.forces.f(0)[0]
+        O.loadTmp('fastpath')
+        O.step()
+        self.assertEqual(O.forces.f(0)[0], f)
+        O.interactions.clear()
+        O.step()  # the collider makes the pair again (potential), the loop makes it real in the same step
+        O.step()
+        self.assertTrue(O.interactions[0, 1].isReal)
+
     def _pairAtGap(self):
         # two spheres 0.2 apart, within each other's Verlet distance (a potential pair), with no motion: the loop
         # then stops looking at the pair until motion could have closed the gap
