@@ -162,13 +162,13 @@ void ForceContainer::addForce(Body::id_t id, const Vector3r& f) {
 	grow(id);
 	int t = omp_get_thread_num();  // 0 outside parallel regions
 	force[t][id] += f;
-	if (t) synced = false;
+	if (t) synced.store(false, std::memory_order_relaxed);
 }
 void ForceContainer::addTorque(Body::id_t id, const Vector3r& tq) {
 	grow(id);
 	int t = omp_get_thread_num();  // 0 outside parallel regions
 	torque[t][id] += tq;
-	if (t) synced = false;
+	if (t) synced.store(false, std::memory_order_relaxed);
 }
 void ForceContainer::sync() {
 	if (synced) return;

@@ -63,6 +63,9 @@ public:
 		};
 	};
 	std::vector<Hot> hot;
+	// (of the loop's own: a serial number the loop gives each filling, so that a loop used on two scenes notices)
+	long             hotSerial = -1;
+	bool             hotFused  = false;  // whether the kernels were allowed (sphereFastPath, timing off)
 	// set by clear(): the collider's data are out of date and it must run in the next step (it resets this)
 	bool             collidersMustRun = false;
 	// who filled the entries' kinds, with which functors (dispatch generation) and after which Interaction::edits
@@ -98,17 +101,17 @@ public:
 	// the same for the hot loops: id known to be within size(), thread index given
 	void            addForceUnchecked(Body::id_t id, const Vector3r& f, int thread) {
                 force[thread][id] += f;
-                if (thread) synced = false;
+                if (thread) synced.store(false, std::memory_order_relaxed);
 	}
 	void addTorqueUnchecked(Body::id_t id, const Vector3r& t, int thread) {
 		torque[thread][id] += t;
-		if (thread) synced = false;
+		if (thread) synced.store(false, std::memory_order_relaxed);
 	}
 	// the buffers of one thread, for kernels adding to many bodies (ids within size()); call markUnsynced() when a
 	// thread other than 0 wrote to them
 	Vector3r* forceData(int thread) { return force[thread].data(); }
 	Vector3r* torqueData(int thread) { return torque[thread].data(); }
-	void      markUnsynced() { synced = false; }
+	void      markUnsynced() { synced.store(false, std::memory_order_relaxed); }
 	void            setPermForce(Body::id_t id, const Vector3r& f);
 	void            setPermTorque(Body::id_t id, const Vector3r& t);
 	bool            permForceUsed() const { return permUsed; }
@@ -126,7 +129,7 @@ private:
 	void                               grow(Body::id_t id);
 	std::vector<std::vector<Vector3r>> force, torque;  // [thread][body]; thread 0 holds the synced sum
 	size_t                             size_  = 0;
-	bool                               synced = true;
+	std::atomic<bool>                  synced { true };  // (written by several threads: relaxed atomic)
 	Vector3r                           zero   = Vector3r::Zero();
 };
 

@@ -106,8 +106,9 @@ void InteractionLoop::action() {
 	}
 	// how far any body moved (or grew) since the last step, measured on the arrays: potential pairs whose gap exceeds
 	// what all the motion since their last check can have closed are not looked at (see `approach`)
-	Real maxDisp      = 0;
-	bool spheresGone  = false;  // a body that was a sphere in the arrays is not one any more (erased, new shape)
+	double maxDisp     = 0;      // (double, not Real: an OpenMP reduction)
+	bool   spheresGone = false;  // a body that was a sphere in the arrays is not one any more (erased, new shape),
+	                             // or one moved by a non-finite amount
 	const size_t nOld = quickPR.size();
 	const Real   reachPerRadius = std::max(Real(1), sphereFactor);  // a radius grown by dr reaches that much further
 	if (sphereFunctor) {
@@ -129,7 +130,11 @@ void InteractionLoop::action() {
 			if (b && b->shape && &b->shape->classInfo() == &sphereClass) {
 				const Vector3r& x = b->state->pos;
 				const Real      r = static_cast<const Sphere&>(*b->shape).radius;
-				if (pr.rad >= 0) maxDisp = std::max(maxDisp, (x - pr.pos).norm() + reachPerRadius * std::abs(r - pr.rad));
+				if (pr.rad >= 0) {
+					const double d = double((x - pr.pos).norm() + reachPerRadius * std::abs(r - pr.rad));
+					if (!std::isfinite(d)) spheresGone = true;
+					maxDisp = std::max(maxDisp, d);
+				}
 				pr         = { x, r };
 				quickVA[i] = { b->state->vel, b->state->angVel };
 			} else {
@@ -138,21 +143,28 @@ void InteractionLoop::action() {
 			}
 		}
 	}
-	// the distance between two bodies shrank by at most twice the largest motion
-	approach += 2 * maxDisp;
+	// the distance between two bodies shrank by at most twice the largest motion (compensated sum: it runs for
+	// millions of steps)
+	{
+		const double y = 2 * maxDisp - approachLost, t = approach + y;
+		approachLost   = (t - approach) - y;
+		approach       = t;
+	}
+	const bool fused = sphereFastPath && !Scene::timingEnabled && sphereFunctor;
 	InteractionContainer& ic  = *sc.interactions;
 	auto&                 hot = ic.hot;
 	// what was cached of the interactions is stale when another loop cached it, the functors changed, or Python
 	// edited an interaction
 	const unsigned long edits = Interaction::edits.load();
 	if (hot.size() != intrs.size()) ic.postLoad("");  // (never expected: the container keeps them parallel)
-	if (ic.hotOwner != this || ic.hotGen != gen || ic.hotEdits != edits || ic.hotNb != nb || ic.hotFactor != sphereFactor || spheresGone ||
-	    !std::isfinite(approach)) {
+	if (ic.hotOwner != this || ic.hotSerial != hotSerial || ic.hotGen != gen || ic.hotEdits != edits || ic.hotNb != nb ||
+	    ic.hotFactor != sphereFactor || ic.hotFused != fused || spheresGone || !std::isfinite(approach)) {
 		for (auto& h : hot)
 			h.kind = HOT_UNKNOWN;
-		ic.hotOwner = this, ic.hotGen = gen, ic.hotEdits = edits, ic.hotNb = nb, ic.hotFactor = sphereFactor;
-		approach = 0;
-		nKernels = 0;
+		ic.hotOwner = this, ic.hotSerial = ++hotSerial, ic.hotGen = gen, ic.hotEdits = edits, ic.hotNb = nb, ic.hotFactor = sphereFactor;
+		ic.hotFused = fused;
+		approach = approachLost = 0;
+		nKernels                = 0;
 	}
 	// O.timingEnabled: time spent in each functor, summed per thread and added to its timingDeltas after the loop
 	const bool timing = Scene::timingEnabled;
@@ -173,7 +185,6 @@ void InteractionLoop::action() {
 		v.push_back(FunctorTime { f, ns, 1 });
 	};
 
-	const bool fused = sphereFastPath && !timing && sphereFunctor;
 	auto processGeneric = [&](Interaction& I) {
 		if (!I.isActive) return;
 		if (size_t(I.id1) >= nb || size_t(I.id2) >= nb || !bodies[I.id1] || !bodies[I.id2]) {
@@ -286,7 +297,6 @@ void InteractionLoop::action() {
 		h.kind = HOT_REAL, h.law = ix, h.geom = I.geom.get(), h.phys = I.phys.get();
 	};
 	sc.forces.resize(nb, nThreads);
-	const Real factor2 = math::pow2(sphereFactor);
 	// one interaction: from the arrays when its entry says how, else on the objects
 	auto arrays = [&](int thread) {
 		return LawFunctor::SphereArrays { quickPR.data(), quickVA.data(), sc.forces.forceData(thread), sc.forces.torqueData(thread), sc.dt };
@@ -300,10 +310,11 @@ void InteractionLoop::action() {
 			if (approach < h.until) return;
 			// still apart: the same test as the Ig2 makes; the gap tells when to look again
 			const LawFunctor::PosRad &p1 = quickPR[h.id1], &p2 = quickPR[h.id2];
-			const Real                d2 = (p2.pos - p1.pos).squaredNorm(), reach2 = factor2 * math::pow2(p1.rad + p2.rad);
-			if (d2 > reach2) {
-				const Real gap = std::sqrt(d2) - std::sqrt(reach2);
-				h.until        = double(approach + gap * Real(1 - 1e-9));
+			const Real                d2 = (p2.pos - p1.pos).squaredNorm(), reach = sphereFactor * (p1.rad + p2.rad);
+			if (d2 > math::pow2(reach)) {  // (in the Ig2's own form, to the bit)
+				// margins for the rounding of the gap and of the running sum
+				const double gap = double(std::sqrt(d2) - reach);
+				h.until          = approach + gap * (1 - 1e-9) - 1e-14 * approach;
 				return;
 			}
 		} else if (h.kind == HOT_REAL) {
@@ -319,8 +330,9 @@ void InteractionLoop::action() {
 	// The geometry and physics of real contacts `ahead` entries further are fetched while this one is computed
 	// (with about one real contact in five entries, that is a few contacts ahead).
 	constexpr long ahead    = 32;
-	auto           prefetch = [&](long i) __attribute__((always_inline)) {
-		if (i + ahead >= n) return;
+	// (only within the block of entries the thread walks: another thread may be writing the entries of its block)
+	auto prefetch = [&](long i, long end) __attribute__((always_inline)) {
+		if (i + ahead >= end) return;
 		const InteractionContainer::Hot& h = hot[i + ahead];
 		if (h.kind == HOT_REAL) {
 			const char* g = reinterpret_cast<const char*>(h.geom);
@@ -333,17 +345,21 @@ void InteractionLoop::action() {
 #pragma omp parallel num_threads(nThreads)
 		{
 			const LawFunctor::SphereArrays arr = arrays(omp_get_thread_num());
-#pragma omp for schedule(guided, 256)
-			for (long i = 0; i < n; i++) {
-				prefetch(i);
-				step(i, arr);
+			constexpr long                 block = 1024;
+#pragma omp for schedule(dynamic, 1)
+			for (long b = 0; b < (n + block - 1) / block; b++) {
+				const long end = std::min(n, (b + 1) * block);
+				for (long i = b * block; i < end; i++) {
+					prefetch(i, end);
+					step(i, arr);
+				}
 			}
 		}
 		sc.forces.markUnsynced();
 	} else {
 		const LawFunctor::SphereArrays arr = arrays(0);
 		for (long i = 0; i < n; i++) {
-			prefetch(i);
+			prefetch(i, n);
 			step(i, arr);
 		}
 	}

@@ -63,7 +63,8 @@ public:
 	std::vector<LawFunctor::VelAng> quickVA;
 	// sum over the steps of twice the largest motion of a body (displacement plus change of radius): a potential
 	// pair whose gap was g when this sum was A cannot touch before the sum exceeds A+g (InteractionContainer::Hot::until)
-	double approach = 0;
+	double approach = 0, approachLost = 0;  // (and the part of the sum lost to rounding: Kahan summation)
+	long   hotSerial = 0;                   // the loop's number of its last filling of InteractionContainer::hot
 	// what InteractionContainer::hot entries mean (kind)
 	enum { HOT_UNKNOWN = 0, HOT_POTENTIAL = 1, HOT_REAL = 2 };
 	// the laws with fused sphere kernels of the real contacts (InteractionContainer::Hot::law indexes this)

@@ -129,7 +129,7 @@ bool Law2_ScGeom_FrictPhys_CundallStrack::go(IGeom& ig, IPhys& ip, Interaction& 
 		F.resize(size_t(std::max(I.id1, I.id2)) + 1);
 	}
 	const int t = omp_get_thread_num();
-	if (t) F.markUnsynced();
+	if (t) F.markUnsynced();  // (relaxed atomic; the InteractionLoop marks it after its parallel region anyway)
 	return apply(static_cast<ScGeom&>(ig), static_cast<FrictPhys&>(ip), I.id1, I.id2, pos1, pos2, F.forceData(t), F.torqueData(t));
 }
 

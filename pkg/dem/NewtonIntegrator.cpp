@@ -1,5 +1,6 @@
 #include "pkg/dem/NewtonIntegrator.hpp"
 
+#include <limits>
 #include <omp.h>
 
 namespace yade {
@@ -29,7 +30,9 @@ namespace {
 		if (w2 == 0) return;
 		const Real wn = std::sqrt(w2), x = Real(0.5) * wn * dt;
 		Real       c, sx;
-		if (x < Real(0.01)) {
+		// (x^8/9! must stay below the precision: 0.01 for double and long double, 2e-4 for float128)
+		constexpr double cutoff = std::numeric_limits<Real>::epsilon() >= 1e-20 ? 0.01 : 2e-4;
+		if (x < Real(cutoff)) {
 			const Real x2 = x * x;
 			sx            = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42)));
 			c             = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30 * (1 - x2 / 56)));
@@ -110,7 +113,7 @@ void NewtonIntegrator::action() {
 			// rotation
 			if (!b.isAspherical() || !exactAsphericalRot) {
 				Vector3r angAccel = m.cwiseQuotient(s.inertia);
-				if (!(s.inertia.minCoeff() > 0))
+				if (!(s.inertia[0] > 0 && s.inertia[1] > 0 && s.inertia[2] > 0))
 					for (int k = 0; k < 3; k++)
 						if (!(s.inertia[k] > 0)) angAccel[k] = 0;
 				if (damping != 0 && s.isDamped) {

@@ -483,6 +483,28 @@ class TestFastPath(unittest.TestCase):
         self.assertEqual(len(O.interactions.all()), 0)
         self.assertEqual(O.forces.f(0).norm(), 0)
 
+    def testOneLoopOnTwoScenes(self):
+        # the same engines run on two scenes in turn: what the loop learnt of one scene's pairs is not used on the
+        # other. Scene 0 has much motion (a fast sphere far away), so its pair is skipped until a large sum of
+        # motions; scene 1 has none; back in scene 0 a small move must still close the pair's gap.
+        self._pairAtGap()
+        fast = O.bodies.append(utils.sphere((100, 0, 0), 1))
+        O.bodies[fast].state.vel = (25000, 0, 0)
+        O.run(20, True)
+        O.bodies[fast].state.vel = (0, 0, 0)
+        engines = O.engines
+        O.switchScene()
+        O.resetThisScene()
+        O.bodies.append([utils.sphere((0, 0, 0), 1), utils.sphere((2.2, 0, 0), 1), utils.sphere((105, 0, 0), 1)])  # where the fast one stopped
+        O.engines = engines
+        O.dt = 1e-5
+        O.run(20, True)
+        O.switchScene()
+        O.bodies[1].state.pos = (1.95, 0, 0)
+        O.step()
+        self.assertTrue(O.interactions[0, 1].isReal)
+        O.reset()
+
     def testContactsAfterReloadAndClear(self):
         self._twoInContact()
         O.saveTmp('fastpath')
