@@ -117,38 +117,16 @@ YADE_ALWAYS_INLINE void Ig2_Sphere_Sphere_ScGeom::update(ScGeom& g, Real r1, Rea
 	updateSpheres(g, r1, r2, st1, st2, shift2, isNew, scene->dt, avoidGranularRatcheting);
 }
 
-// The same operations as ScGeom::precompute after the sphere-sphere geometry, written out on local values (the
-// compiler cannot keep them in registers across stores into g, which might alias the inputs), stored at the end.
 YADE_ALWAYS_INLINE void Ig2_Sphere_Sphere_ScGeom::updateSpheres(ScGeom& g, Real r1, Real r2, const KinRef& st1, const KinRef& st2, const Vector3r& shift2,
                                                                 bool isNew, Real dt, bool avoidGranularRatcheting) {
-	const Vector3r x1 = st1.pos, x2 = st2.pos + shift2;
-	Vector3r       n    = x2 - x1;
-	const Real     dist = n.norm();
+	Vector3r   n    = (st2.pos + shift2) - st1.pos;
+	const Real dist = n.norm();
 	n /= dist;
-	const Real     pen = r1 + r2 - dist;
-	const Vector3r cp  = x1 + (r1 - Real(0.5) * pen) * n;
-	Vector3r       ortho, twist;
-	const Vector3r w1 = st1.angVel, w2 = st2.angVel;
-	if (!isNew) {
-		ortho = g.normal.cross(n);
-		twist = (dt * Real(0.5) * n.dot(w1 + w2)) * n;
-	} else
-		ortho = twist = Vector3r::Zero();
-	Vector3r relVel;
-	if (avoidGranularRatcheting) {
-		const Real alpha = (r1 + r2) / (r1 + r2 - pen);
-		relVel           = alpha * (st2.vel - st1.vel) - (r2 * w2 + r1 * w1).cross(n);
-	} else
-		relVel = (st2.vel + w2.cross(cp - x2)) - (st1.vel + w1.cross(cp - x1));
-	relVel -= n.dot(relVel) * n;
-	g.penetrationDepth = pen;
-	g.contactPoint     = cp;
+	g.penetrationDepth = r1 + r2 - dist;
+	g.contactPoint     = st1.pos + (r1 - Real(0.5) * g.penetrationDepth) * n;
 	g.refR1            = r1;
 	g.refR2            = r2;
-	g.orthonormal_axis = ortho;
-	g.twist_axis       = twist;
-	g.normal           = n;
-	g.shearInc         = relVel * dt;
+	g.precompute(st1, st2, dt, n, isNew, shift2, avoidGranularRatcheting);
 }
 
 }  // namespace yade
