@@ -126,10 +126,10 @@ void InteractionContainer::eraseNonReal() {
 void InteractionContainer::postLoad(const std::string&) {
 	adj.clear();
 	hot.assign(interaction.size(), Hot {});
-	for (size_t i = 0; i < interaction.size(); i++)
+	for (size_t i = 0; i < interaction.size(); i++) {
 		hot[i].id1 = interaction[i]->id1, hot[i].id2 = interaction[i]->id2;
-	for (size_t i = 0; i < interaction.size(); i++)
 		link(i);
+	}
 }
 
 ForceContainer::ForceContainer() {

@@ -63,17 +63,23 @@ public:
 		};
 	};
 	std::vector<Hot> hot;
-	// (of the loop's own: a serial number the loop gives each filling, so that a loop used on two scenes notices)
-	long             hotSerial = -1;
-	bool             hotFused  = false;  // whether the kernels were allowed (sphereFastPath, timing off)
 	// set by clear(): the collider's data are out of date and it must run in the next step (it resets this)
-	bool             collidersMustRun = false;
-	// who filled the entries' kinds, with which functors (dispatch generation) and after which Interaction::edits
-	const void*      hotOwner = nullptr;
-	long             hotGen   = -1;
-	unsigned long    hotEdits = 0;
-	size_t           hotNb    = 0;  // number of body slots then (entries with a kind have both ids below it)
-	Real             hotFactor = -1;  // the sphere functor's detection factor then
+	bool collidersMustRun = false;
+	// what the entries' kinds were filled under: which loop, its serial number for that filling (a loop used on two
+	// scenes notices), the dispatch generation, Interaction::edits, the number of body slots (entries with a kind have
+	// both ids below it), the sphere functor's detection factor, whether kernels were allowed (sphereFastPath, timing)
+	struct HotKey {
+		const void*   owner  = nullptr;
+		long          serial = -1, gen = -1;
+		unsigned long edits  = 0;
+		size_t        nb     = 0;
+		Real          factor = -1;
+		bool          fused  = false;
+		bool operator==(const HotKey& o) const {
+			return owner == o.owner && serial == o.serial && gen == o.gen && edits == o.edits && nb == o.nb && factor == o.factor && fused == o.fused;
+		}
+	};
+	HotKey hotKey;
 	std::vector<std::shared_ptr<Interaction>>::iterator end() { return interaction.end(); }
 
 private:
@@ -112,6 +118,8 @@ public:
 	Vector3r* forceData(int thread) { return force[thread].data(); }
 	Vector3r* torqueData(int thread) { return torque[thread].data(); }
 	void      markUnsynced() { synced.store(false, std::memory_order_relaxed); }
+	// makes room for body id (IndexError for a negative id; not inside a parallel region)
+	void            grow(Body::id_t id);
 	void            setPermForce(Body::id_t id, const Vector3r& f);
 	void            setPermTorque(Body::id_t id, const Vector3r& t);
 	bool            permForceUsed() const { return permUsed; }
@@ -126,7 +134,6 @@ public:
 	bool            permUsed = false;
 
 private:
-	void                               grow(Body::id_t id);
 	std::vector<std::vector<Vector3r>> force, torque;  // [thread][body]; thread 0 holds the synced sum
 	size_t                             size_  = 0;
 	std::atomic<bool>                  synced { true };  // (written by several threads: relaxed atomic)

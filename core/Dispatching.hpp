@@ -42,7 +42,7 @@ public:
 	// returns false if the interaction should be erased (made potential)
 	virtual bool go(IGeom& g, IPhys& p, Interaction& I) { return true; }
 
-	// The InteractionLoop's contiguous per-body arrays (indexed by id) and the current thread, for fused kernels.
+	// The InteractionLoop's contiguous per-body arrays (indexed by id) and this thread's force buffers, for fused kernels.
 	// (position and radius together, as the rejection of potential pairs reads them: one cache line per body)
 	struct alignas(4 * sizeof(Real)) PosRad {
 		Vector3r pos;

@@ -150,24 +150,24 @@ void InteractionLoop::action() {
 		approachLost   = (t - approach) - y;
 		approach       = t;
 	}
-	const bool fused = sphereFastPath && !Scene::timingEnabled && sphereFunctor;
+	// O.timingEnabled: time spent in each functor (generic path only), summed per thread and added to its timingDeltas
+	const bool timing = Scene::timingEnabled;
+	const bool fused  = sphereFastPath && !timing && sphereFunctor;
 	InteractionContainer& ic  = *sc.interactions;
 	auto&                 hot = ic.hot;
 	// what was cached of the interactions is stale when another loop cached it, the functors changed, or Python
 	// edited an interaction
 	const unsigned long edits = Interaction::edits.load();
 	if (hot.size() != intrs.size()) ic.postLoad("");  // (never expected: the container keeps them parallel)
-	if (ic.hotOwner != this || ic.hotSerial != hotSerial || ic.hotGen != gen || ic.hotEdits != edits || ic.hotNb != nb ||
-	    ic.hotFactor != sphereFactor || ic.hotFused != fused || spheresGone || !std::isfinite(approach)) {
+	InteractionContainer::HotKey key { this, hotSerial, gen, edits, nb, sphereFactor, fused };
+	if (!(ic.hotKey == key) || spheresGone || !std::isfinite(approach)) {
 		for (auto& h : hot)
 			h.kind = HOT_UNKNOWN;
-		ic.hotOwner = this, ic.hotSerial = ++hotSerial, ic.hotGen = gen, ic.hotEdits = edits, ic.hotNb = nb, ic.hotFactor = sphereFactor;
-		ic.hotFused = fused;
+		key.serial = ++hotSerial;
+		ic.hotKey  = key;
 		approach = approachLost = 0;
 		nKernels                = 0;
 	}
-	// O.timingEnabled: time spent in each functor, summed per thread and added to its timingDeltas after the loop
-	const bool timing = Scene::timingEnabled;
 	struct FunctorTime {
 		Functor*  f;
 		long long ns, n;

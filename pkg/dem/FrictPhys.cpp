@@ -123,11 +123,7 @@ bool Law2_ScGeom_FrictPhys_CundallStrack::go(IGeom& ig, IPhys& ip, Interaction& 
 	const Vector3r *pos1 = nullptr, *pos2 = nullptr;
 	if (!sphericalBodies) pos1 = &(*scene->bodies)[I.id1]->state->pos, pos2 = &(*scene->bodies)[I.id2]->state->pos;
 	auto& F = scene->forces;
-	if (I.id1 < 0 || I.id2 < 0) throw IndexError("Body id out of range.");
-	if (size_t(std::max(I.id1, I.id2)) >= F.size()) {
-		if (omp_in_parallel()) throw std::logic_error("ForceContainer must be resized before a parallel region.");
-		F.resize(size_t(std::max(I.id1, I.id2)) + 1);
-	}
+	F.grow(I.id1), F.grow(I.id2);
 	const int t = omp_get_thread_num();
 	if (t) F.markUnsynced();  // (relaxed atomic; the InteractionLoop marks it after its parallel region anyway)
 	return apply(static_cast<ScGeom&>(ig), static_cast<FrictPhys&>(ip), I.id1, I.id2, pos1, pos2, F.forceData(t), F.torqueData(t));
