@@ -4,6 +4,7 @@
 
 #include "core/Engine.hpp"
 #include "core/Interaction.hpp"
+#include "core/Kinematics.hpp"
 
 namespace yade {
 
@@ -42,15 +43,9 @@ public:
 	// returns false if the interaction should be erased (made potential)
 	virtual bool go(IGeom& g, IPhys& p, Interaction& I) { return true; }
 
-	// The InteractionLoop's contiguous per-body arrays (indexed by id) and this thread's force buffers, for fused kernels.
-	// (position and radius together, as the rejection of potential pairs reads them: one cache line per body)
-	struct alignas(4 * sizeof(Real)) PosRad {
-		Vector3r pos;
-		Real     rad;  // negative: not a sphere
-	};
-	struct alignas(8 * sizeof(Real)) VelAng {
-		Vector3r vel, angVel;
-	};
+	// The scene's contiguous per-body arrays (SphereKinematics) and this thread's force buffers, for fused kernels.
+	using PosRad = SphereKinematics::PosRad;
+	using VelAng = SphereKinematics::VelAng;
 	struct SphereArrays {
 		const PosRad* pr;
 		const VelAng* va;

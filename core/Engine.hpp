@@ -33,6 +33,9 @@ public:
 	// whether action() should run this step (PeriodicEngine overrides)
 	virtual bool isActivated() { return true; }
 	virtual void action() { }
+	// true for engines that change no body's state, shape or radius (or, as NewtonIntegrator, keep the scene's
+	// SphereKinematics up to date as they do); before any other engine runs, the scene marks those arrays stale
+	virtual bool keepsKinematics() const { return false; }
 };
 
 class GlobalEngine : public Engine {

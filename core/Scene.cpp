@@ -79,6 +79,7 @@ void Scene::moveToNextTimeStep() {
 	auto runEngine = [this](const std::shared_ptr<Engine>& e) {
 		e->scene = this;
 		if (e->dead || !e->isActivated()) return;
+		if (!e->keepsKinematics()) SphereKinematics::bump();
 		if (timingEnabled) {
 			auto t0 = std::chrono::steady_clock::now();
 			e->action();

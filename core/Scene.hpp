@@ -3,6 +3,7 @@
 
 #include "core/Containers.hpp"
 #include "core/Engine.hpp"
+#include "core/Kinematics.hpp"
 
 #include <map>
 #include <mutex>
@@ -65,6 +66,7 @@ public:
 	        ((std::vector<Vector3r>, permTorques, , Attr::hidden, "Permanent torques (saved copy of the force container's).")));
 
 	ForceContainer forces;
+	SphereKinematics kinematics;  // (not saved: filled again from the bodies)
 	// O.timingEnabled: engines' execTime/execCount are measured (program-wide, as in the original)
 	static inline bool timingEnabled = false;
 	// engines assigned from inside a step take effect at the start of the next one

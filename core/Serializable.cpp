@@ -1,4 +1,5 @@
 #include "core/Serializable.hpp"
+#include "core/Kinematics.hpp"
 
 #include <algorithm>
 #include <map>
@@ -117,6 +118,7 @@ void Serializable::setAttr(const std::string& name, AttrValue v) {
 	if (!a) throw AttributeError("'" + getClassName() + "' object has no attribute '" + name + "'");
 	if (v.index() != a->type) throw TypeError("Attribute " + getClassName() + "." + name + " has type " + a->cppType + ".");
 	a->set(*this, std::move(v));
+	SphereKinematics::bump();  // (any object: it may be a body's state or shape)
 	if (a->has(Attr::triggerPostLoad)) postLoad(name);
 }
 

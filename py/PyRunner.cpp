@@ -14,6 +14,8 @@ public:
 	        ((bool, ignoreErrors, false, 0, "Debug only: set this value to true to tell PyRunner to ignore any errors encountered during command execution."))
 	        ((bool, updateGlobals, true, 0, "Whether to update the global namespace of the command (__main__) with the variables it defines; the command always runs in __main__.")));
 	void action() override;
+	// (runs Python: attribute writes from Python mark the kinematics stale themselves)
+	bool keepsKinematics() const override { return true; }
 };
 YADE_PLUGIN(PyRunner)
 

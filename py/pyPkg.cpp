@@ -175,6 +175,7 @@ namespace {
 			if (b && b->maskOk(mask)) {
 				b->state->vel = b->state->angVel = b->state->angMom = Vector3r::Zero();
 			}
+		SphereKinematics::bump();
 	}
 	Vector3r scalarOnColorScale(double x, double xmin, double xmax) {
 		// blue at xmin, through cyan, green and yellow, to red at xmax

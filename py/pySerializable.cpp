@@ -1,4 +1,5 @@
 #include "py/pySerializable.hpp"
+#include "core/Kinematics.hpp"
 
 #include <cstdio>
 #include <map>
@@ -166,6 +167,7 @@ namespace {
 				if (!a) throw AttributeError("'" + s.getClassName() + "' object has no attribute '" + k + "'");
 				a->set(s, attrFromPython(bp::object(items[i][1]).ptr(), *a, s.getClassName() + "." + k));
 			}
+			SphereKinematics::bump();
 			s.postLoad("");
 			Py_RETURN_NONE;
 		} catch (...) {
@@ -206,6 +208,8 @@ namespace {
 			if (!v) throw TypeError("Cannot delete attribute " + a->name + ".");
 			if (a->has(Attr::readonly)) throw AttributeError(s.getClassName() + "." + a->name + " is read-only.");
 			a->set(s, attrFromPython(v, *a, s.getClassName() + "." + a->name));
+			// (whatever the object: it may be a body's state or shape, which the scene's SphereKinematics copy)
+			SphereKinematics::bump();
 			if (a->has(Attr::triggerPostLoad)) s.postLoad(a->name);
 			return 0;
 		} catch (...) {

@@ -18,26 +18,51 @@ bool Collider::mayCollide(const Body& b1, const Body& b2) const {
 
 bool InsertionSortCollider::isActivated() {
 	if (doSort || lastBodyCount != long(scene->bodies->size()) || scene->interactions->collidersMustRun) return true;
-	const auto& bodies = scene->bodies->body;
-	const long  nb     = long(bodies.size());
-	bool        run    = false;
-	// (in parallel for many bodies: this runs every step)
+	const auto&             bodies = scene->bodies->body;
+	const long              nb     = long(bodies.size());
+	const SphereKinematics& K      = scene->kinematics;
+	if (refsStamp != SphereKinematics::edits.load() || refs.size() != size_t(nb) || !K.current(size_t(nb))) return checkObjects();
+	// the positions of spheres from the scene's arrays (current: see SphereKinematics), of other bodies from their state
+	bool run = false;
+#pragma omp parallel for schedule(static) reduction(|| : run) if (nb > 5000)
+	for (long i = 0; i < nb; i++) {
+		const SweepRef& r = refs[i];
+		if (r.s2 < 0) continue;
+		const Vector3r& x = K.pr[i].rad >= 0 ? K.pr[i].pos : bodies[i]->state->pos;
+		if (!((x - r.refPos).squaredNorm() <= r.s2)) run = true;  // (NaN compares false: a run)
+	}
+	return run;
+}
+
+bool InsertionSortCollider::checkObjects() {
+	const unsigned long stamp  = SphereKinematics::edits.load();  // (before reading the objects)
+	const auto&         bodies = scene->bodies->body;
+	const long          nb     = long(bodies.size());
+	const Real          nan    = std::numeric_limits<Real>::quiet_NaN();
+	bool                run    = false;
+	refs.resize(nb);
+	// (in parallel for many bodies: this runs every step when the arrays are stale)
 #pragma omp parallel for schedule(static) reduction(|| : run) if (nb > 5000)
 	for (long i = 0; i < nb; i++) {
 		const Body* b = bodies[i].get();
+		SweepRef&   r = refs[i];
+		r.s2          = -1;
 		if (!b || !b->shape) continue;
 		if (!b->isBounded()) {
-			if (b->bound) run = true;
+			if (b->bound) run = true, r.s2 = nan;
 			continue;
 		}
 		if (!b->bound) {
-			run = true;
+			run = true, r.s2 = nan;
 			continue;
 		}
 		const Real s = b->bound->sweepLength;
+		r.refPos     = b->bound->refPos;
+		r.s2         = s * s;
 		// NaN (never bounded) compares false and triggers a run as well
-		if (!((b->state->pos - b->bound->refPos).squaredNorm() <= s * s)) run = true;
+		if (!((b->state->pos - r.refPos).squaredNorm() <= r.s2)) run = true;
 	}
+	refsStamp = stamp;
 	return run;
 }
 
@@ -82,6 +107,7 @@ void InsertionSortCollider::action() {
 	lastBodyCount = long(bs.size());
 	lastRunIter   = iter;
 	numAction++;
+	refsStamp = ~0ul;  // (the bounds moved: isActivated reads them again)
 }
 
 void InsertionSortCollider::detectPairs() {

@@ -38,11 +38,22 @@ public:
 	        ((Real, overlapTolerance, 1e-7, 0, "Tolerance on determining overlap. In rare cases different parts of the code can inconsistently lead to different results in terms of overlap, with false negative by spheres.containsPoint(...) resulting in infinite loop and/or floating point exceptions.")));
 	bool isActivated() override;
 	void action() override;
+	bool keepsKinematics() const override { return true; }
 private:
 	long   lastRunIter   = -1;
 	void   detectPairs();
 	std::vector<std::pair<int, int>> pairs;          // found overlapping pairs (scratch)
 	std::vector<int>                 cellStart, cellBodies, bodyCell;  // grid scratch
+	// What isActivated needs of each body's bound, contiguous: the reference position and the squared sweep length
+	// (negative: nothing to check; NaN: run); valid while SphereKinematics::edits equals refsStamp, i.e. no bound,
+	// shape or body can have changed but in this collider's own runs (which fill it again)
+	struct alignas(4 * sizeof(Real)) SweepRef {
+		Vector3r refPos;
+		Real     s2;
+	};
+	std::vector<SweepRef> refs;
+	unsigned long         refsStamp = ~0ul;
+	bool                  checkObjects();  // isActivated on the Body, State and Bound objects; fills refs
 };
 
 }  // namespace yade

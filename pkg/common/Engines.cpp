@@ -104,18 +104,24 @@ void InteractionLoop::action() {
 			sphereFactor  = sphereFunctor->sphereDetectionFactor();
 		}
 	}
-	// how far any body moved (or grew) since the last step, measured on the arrays: potential pairs whose gap exceeds
-	// what all the motion since their last check can have closed are not looked at (see `approach`)
-	double maxDisp     = 0;      // (double, not Real: an OpenMP reduction)
-	bool   spheresGone = false;  // a body that was a sphere in the arrays is not one any more (erased, new shape),
-	                             // or one moved by a non-finite amount
-	const size_t nOld = quickPR.size();
-	const Real   reachPerRadius = std::max(Real(1), sphereFactor);  // a radius grown by dr reaches that much further
-	if (sphereFunctor) {
-		quickPR.resize(nb);
-		quickVA.resize(nb);
+	// The spheres' positions, velocities and radii in the scene's arrays (SphereKinematics): gathered from the objects,
+	// with how far any body moved (or grew) since the arrays were written last, unless NewtonIntegrator kept them up
+	// to date (and added that motion itself). Potential pairs whose gap exceeds what all the motion since their last
+	// check can have closed are not looked at (see SphereKinematics::approach).
+	SphereKinematics& K           = sc.kinematics;
+	bool              spheresGone = false;  // a body that was a sphere in the arrays is not one any more (erased, new
+	                                        // shape), or one moved by a non-finite amount
+	if (sphereFunctor && !K.current(nb)) {
+		const unsigned long stamp = SphereKinematics::edits.load();  // (before reading the objects)
+		double              maxDisp = 0;  // (double, not Real: an OpenMP reduction)
+		const size_t        nOld = K.pr.size();
+		const Real          reachPerRadius = std::max(Real(1), sphereFactor);  // a radius grown by dr reaches that much further
+		K.pr.resize(nb);
+		K.va.resize(nb);
 		for (size_t i = nOld; i < nb; i++)
-			quickPR[i].rad = -1;
+			K.pr[i].rad = -1;
+		auto&            quickPR = K.pr;
+		auto&            quickVA = K.va;
 		const ClassInfo& sphereClass = Sphere::staticClassInfo();
 #pragma omp parallel for schedule(static) num_threads(nThreads) if (nThreads > 1 && nb > 2000) reduction(max : maxDisp) reduction(|| : spheresGone)
 		for (size_t i = 0; i < nb; i++) {
@@ -142,14 +148,12 @@ void InteractionLoop::action() {
 				pr.rad = -1;
 			}
 		}
+		// the distance between two bodies shrank by at most twice the largest motion
+		K.addMotion(maxDisp);
+		K.stamp = stamp;
 	}
-	// the distance between two bodies shrank by at most twice the largest motion (compensated sum: it runs for
-	// millions of steps)
-	{
-		const double y = 2 * maxDisp - approachLost, t = approach + y;
-		approachLost   = (t - approach) - y;
-		approach       = t;
-	}
+	const auto& quickPR  = K.pr;
+	double&     approach = K.approach;
 	// O.timingEnabled: time spent in each functor (generic path only), summed per thread and added to its timingDeltas
 	const bool timing = Scene::timingEnabled;
 	const bool fused  = sphereFastPath && !timing && sphereFunctor;
@@ -165,8 +169,8 @@ void InteractionLoop::action() {
 			h.kind = HOT_UNKNOWN;
 		key.serial = ++hotSerial;
 		ic.hotKey  = key;
-		approach = approachLost = 0;
-		nKernels                = 0;
+		if (!std::isfinite(approach)) approach = K.approachLost = 0;
+		nKernels = 0;
 	}
 	struct FunctorTime {
 		Functor*  f;
@@ -299,7 +303,7 @@ void InteractionLoop::action() {
 	sc.forces.resize(nb, nThreads);
 	// one interaction: from the arrays when its entry says how, else on the objects
 	auto arrays = [&](int thread) {
-		return LawFunctor::SphereArrays { quickPR.data(), quickVA.data(), sc.forces.forceData(thread), sc.forces.torqueData(thread), sc.dt };
+		return LawFunctor::SphereArrays { K.pr.data(), K.va.data(), sc.forces.forceData(thread), sc.forces.torqueData(thread), sc.dt };
 	};
 	// (entries with a kind have both ids below nb, and both bodies are spheres in the arrays: the kinds are reset
 	// when the number of bodies changes or a sphere disappears)

@@ -12,6 +12,7 @@ class ForceResetter : public GlobalEngine {
 public:
 	YADE_CLASS_BASE_DOC(ForceResetter, GlobalEngine, "Reset all forces stored in Scene::forces (``O.forces`` in python). Typically, this is the first engine to be run at every step. In addition, reset those energies that should be reset, if energy tracing is enabled.");
 	void action() override;
+	bool keepsKinematics() const override { return true; }
 };
 
 class FieldApplier : public GlobalEngine {
@@ -26,6 +27,7 @@ public:
 	        ((int, mask, 0, 0, "If mask defined, only bodies with corresponding groupMask will be affected by this engine. If 0, all bodies will be affected."))
 	        ((bool, warnOnce, true, 0, "For deprecation warning once.")));
 	void action() override;
+	bool keepsKinematics() const override { return true; }
 	int  gravWorkIx = -1;
 };
 
@@ -57,13 +59,8 @@ public:
 	        ((bool, sphereFastPath, true, 0, "Process established sphere-sphere contacts from contiguous arrays of positions and velocities, without touching the bodies (the results are identical; switching it off is for testing)."))
 	        ((bool, loopOnSortedInteractions, false, 0, "If true, the main interaction loop will occur on a sorted list of interactions. This is SLOW but useful to workaround floating point force addition non-reproducibility when debugging parallel programs.")));
 	void action() override;
+	bool keepsKinematics() const override { return true; }
 	// the functor generation the interactions' caches were resolved with
-	// scratch arrays of the quick rejection of potential sphere pairs
-	std::vector<LawFunctor::PosRad> quickPR;
-	std::vector<LawFunctor::VelAng> quickVA;
-	// sum over the steps of twice the largest motion of a body (displacement plus change of radius): a potential
-	// pair whose gap was g when this sum was A cannot touch before the sum exceeds A+g (InteractionContainer::Hot::until)
-	double approach = 0, approachLost = 0;  // (and the part of the sum lost to rounding: Kahan summation)
 	long   hotSerial = 0;                   // the loop's number of its last filling of InteractionContainer::hot
 	// what InteractionContainer::hot entries mean (kind)
 	enum { HOT_UNKNOWN = 0, HOT_POTENTIAL = 1, HOT_REAL = 2 };

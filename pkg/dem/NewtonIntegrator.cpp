@@ -78,8 +78,14 @@ void NewtonIntegrator::action() {
 	sc.forces.sync();
 	const bool usePerm = sc.forces.permForceUsed();
 	Real       maxV2 = 0, eKin = 0, eKinT = 0, eKinR = 0, eDamp = 0, eGrav = 0;
+	// The scene's SphereKinematics, when they are current (the InteractionLoop gathered them in this step and nothing
+	// changed a body since), are kept so as the bodies move: the next step's loop then need not read the objects.
+	SphereKinematics& K       = sc.kinematics;
+	const bool        writeK  = K.current(size_t(nb));
+	double            maxDisp = 0;      // the largest displacement of a sphere in the arrays
+	bool              badDisp = false;  // a non-finite one: the arrays are left stale (the loop then starts again)
 
-	auto integrate = [&](long i, Real& mv2, Real& kin, Real& kinT, Real& kinR, Real& damp, Real& grav) {
+	auto integrate = [&](long i, Real& mv2, Real& kin, Real& kinT, Real& kinR, Real& damp, Real& grav, double& md, bool& bad) {
 		const auto& bp = bodies[i];
 		if (!bp || bp->isClumpMember()) return;
 		Body&    b = *bp;
@@ -125,18 +131,32 @@ void NewtonIntegrator::action() {
 			}
 		}
 		const bool move = mask <= 0 || (b.groupMask & mask);
-		if (!move) return;
-		// positions and orientations
-		s.pos += s.vel * dt;
-		if (b.isAspherical() && exactAsphericalRot && s.blockedDOFs != State::DOF_ALL && s.inertia.minCoeff() > 0) {
-			Vector3r M = m;
-			if (damping != 0 && s.isDamped)  // first-order form: the angular acceleration is not known in global axes
-				for (int k = 0; k < 3; k++)
-					M[k] *= 1 - damping * math::sign(M[k] * s.angVel[k]);
-			asphericalRotate(s, blockedZero(M, s.blockedDOFs, 3), dt);
-		} else
-			rotateByAngVel(s.ori, s.angVel, dt);
-		mv2 = std::max(mv2, s.vel.squaredNorm());
+		if (move) {
+			// positions and orientations
+			s.pos += s.vel * dt;
+			if (b.isAspherical() && exactAsphericalRot && s.blockedDOFs != State::DOF_ALL && s.inertia.minCoeff() > 0) {
+				Vector3r M = m;
+				if (damping != 0 && s.isDamped)  // first-order form: the angular acceleration is not known in global axes
+					for (int k = 0; k < 3; k++)
+						M[k] *= 1 - damping * math::sign(M[k] * s.angVel[k]);
+				asphericalRotate(s, blockedZero(M, s.blockedDOFs, 3), dt);
+			} else
+				rotateByAngVel(s.ori, s.angVel, dt);
+			mv2 = std::max(mv2, s.vel.squaredNorm());
+		}
+		if (writeK) {
+			SphereKinematics::PosRad& pr = K.pr[i];
+			if (pr.rad < 0) return;  // (not a sphere in the arrays)
+			// (the motion as the loop's gather would measure it)
+			const double d = double((s.pos - pr.pos).norm());
+			if (!std::isfinite(d)) {
+				bad = true;
+				return;
+			}
+			md     = std::max(md, d);
+			pr.pos = s.pos;
+			K.va[i] = { s.vel, s.angVel };
+		}
 	};
 
 	// bodies and their states a few ids ahead are fetched while this one is integrated
@@ -151,24 +171,32 @@ void NewtonIntegrator::action() {
 	if (nThreads > 1 && nb > 2000) {
 #pragma omp parallel num_threads(nThreads)
 		{
-			Real mv2 = 0, kin = 0, kinT = 0, kinR = 0, damp = 0, grav = 0;
+			Real   mv2 = 0, kin = 0, kinT = 0, kinR = 0, damp = 0, grav = 0;
+			double md  = 0;
+			bool   bad = false;
 #pragma omp for schedule(static)
 			for (long i = 0; i < nb; i++) {
 				prefetch(i);
-				integrate(i, mv2, kin, kinT, kinR, damp, grav);
+				integrate(i, mv2, kin, kinT, kinR, damp, grav, md, bad);
 			}
 #pragma omp critical(yadeNewtonReduce)
 			{
-				maxV2 = std::max(maxV2, mv2);
+				maxV2   = std::max(maxV2, mv2);
+				maxDisp = std::max(maxDisp, md);
+				badDisp = badDisp || bad;
 				eKin += kin, eKinT += kinT, eKinR += kinR, eDamp += damp, eGrav += grav;
 			}
 		}
 	} else
 		for (long i = 0; i < nb; i++) {
 			prefetch(i);
-			integrate(i, maxV2, eKin, eKinT, eKinR, eDamp, eGrav);
+			integrate(i, maxV2, eKin, eKinT, eKinR, eDamp, eGrav, maxDisp, badDisp);
 		}
 	maxVelocitySq = maxV2;
+	if (writeK) {
+		if (badDisp) K.invalidate();
+		else K.addMotion(maxDisp);
+	}
 	if (energy) {
 		if (kinSplit) {
 			sc.energy->addThreadSafe("kinTrans", eKinT, true, kinTransIx);

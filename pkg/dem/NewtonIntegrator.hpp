@@ -19,6 +19,7 @@ public:
 	        ((bool, dampGravity, true, 0, "By default, numerical damping applies to ALL forces, even gravity. If this option is set to false, then the gravity forces calculated based on NewtonIntegrator.gravity are excluded from the damping calculation. This option has no effect on gravity forces added by GravityEngine."))
 	        ((bool, warnNoForceReset, true, 0, "Warn when forces were not resetted in this step by :yref:`ForceResetter`; this mostly points to :yref:`ForceResetter` being forgotten incidentally and should be disabled only with a good reason.")));
 	void action() override;
+	bool keepsKinematics() const override { return true; }
 
 private:
 	int kinIx = -1, kinTransIx = -1, kinRotIx = -1, dampIx = -1, gravIx = -1;

@@ -24,6 +24,7 @@ public:
 	        ((Real, targetDt, 1, 0, "if :yref:`NewtonIntegrator::densityScaling` is active, this value will be used as the simulation  timestep and the scaling will use this value of dt as the target value. The value of targetDt is arbitrary and should have no effect in the result in general. However if some bodies have imposed velocities, for instance, they will move more or less per each step depending on this value."))
 	        ((bool, viscEl, false, 0, "To use with :yref:`ViscElPhys`. if True, evaluate separetly the minimal timestep due to the elastic and the viscous contributions, and take the minimum of both.")));
 	void action() override;
+	bool keepsKinematics() const override { return true; }
 	// the critical step of the current contact network (sqrt(2) min sqrt(m/K) over bodies and DOFs); infinity if none
 	Real computeCriticalDt() const;
 };

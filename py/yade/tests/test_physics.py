@@ -447,6 +447,59 @@ class TestFastPath(unittest.TestCase):
         self.assertEqual(run(True), run(False))
 
 
+    def _fastSlow(self, setup, steps):
+        # the same scene with and without the fast path: positions, velocities and contact forces identical
+        def run(fast):
+            O.reset()
+            setup()
+            for e in O.engines:
+                if isinstance(e, InteractionLoop):
+                    e.sphereFastPath = fast
+            for k in range(steps):
+                O.step()
+            return ([(tuple(b.state.pos), tuple(b.state.vel), tuple(b.state.angVel)) for b in O.bodies],
+                    sorted((i.id1, i.id2, tuple(i.phys.normalForce), tuple(i.phys.shearForce)) for i in O.interactions))
+        fast, slow = run(True), run(False)
+        self.assertGreater(len(fast[1]), 0)
+        self.assertEqual(fast, slow)
+
+    def _shearedPair(self, engines):
+        O.bodies.append([utils.sphere((0, 0, 0), 1), utils.sphere((1.99, 0, 0), 1)])
+        O.bodies[1].state.vel = (0, .3, 0)
+        O.bodies[1].state.angVel = (0, 0, .2)
+        O.engines = engines
+        O.dt = 1e-4
+
+    def testPythonEditsBetweenNewtonAndLoop(self):
+        # NewtonIntegrator keeps the spheres' arrays for the next step's loop; a PyRunner after it that changes
+        # velocities and positions (through attributes), and utils.calm, make the loop read the bodies again
+        def setup():
+            self._shearedPair(standardEngines(gravity=(0, 0, 0)) + [
+                PyRunner(iterPeriod=3, command='O.bodies[1].state.vel = O.bodies[1].state.vel + Vector3(0, 0, .1)'),
+                PyRunner(iterPeriod=5, command='O.bodies[0].state.pos = O.bodies[0].state.pos + Vector3(0, 1e-4, 0)'),
+                PyRunner(iterPeriod=7, command='import yade.utils; yade.utils.calm()')])
+        self._fastSlow(setup, 30)
+
+    def testNewtonBeforeLoop(self):
+        # an unusual order: the loop of a step uses the arrays NewtonIntegrator wrote in the same step
+        def setup():
+            e = standardEngines(gravity=(0, 0, 0))
+            self._shearedPair([e[0], e[1], e[3], e[2]])
+        self._fastSlow(setup, 30)
+
+    def testColliderSeesBodyMovedByPython(self):
+        # the collider checks the spheres' motion on the arrays; a body moved from Python far into another one's
+        # reach must make it run again
+        O.reset()
+        O.bodies.append([utils.sphere((0, 0, 0), 1), utils.sphere((10, 0, 0), 1)])
+        O.engines = standardEngines(gravity=(0, 0, 0))
+        O.dt = 1e-5
+        O.run(20, True)
+        self.assertFalse(O.interactions.has(0, 1))
+        O.bodies[1].state.pos = (1.9, 0, 0)
+        O.step()
+        self.assertTrue(O.interactions[0, 1].isReal)
+
     def _twoInContact(self):
         # two spheres overlapping by 0.01, kept apart only by their contact: a real contact the fused kernel handles
         O.reset()
