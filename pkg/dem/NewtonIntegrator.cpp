@@ -22,25 +22,31 @@ namespace {
 			if (blocked & (1u << (i + shift))) v[i] = 0;
 		return v;
 	}
-	// ori := rotation by |w| dt about w, then ori (the quaternion of AngleAxis(|w| dt, w/|w|)). For the small
-	// half-angles of DEM steps the sine and cosine come from their Taylor series, exact to rounding there (the first
-	// omitted terms are below 1e-21 relative for x < 0.01), which costs a tenth of sincos.
+	// ori := rotation by |w| dt about w, then ori (the quaternion of AngleAxis(|w| dt, w/|w|): cos x and sin(x) w/|w| with
+	// the half-angle x = |w| dt/2). For the small half-angles of DEM steps cos x and sin(x)/|w| = dt/2 (sin x)/x come
+	// from their Taylor series in x² = |w|² dt²/4, exact to rounding there (the first omitted terms are below 1e-21
+	// relative for x < 0.01), with neither square root nor division: the Horner form with the coefficients 1/n! as
+	// constants multiplies where the terms x²/6, x²/20, ... would divide in a chain (which cost more than the rest of
+	// the body's step). The normalisation multiplies by the reciprocal norm (within an ulp of dividing).
 	inline void rotateByAngVel(Quaternionr& ori, const Vector3r& w, Real dt) {
 		const Real w2 = w.squaredNorm();
 		if (w2 == 0) return;
-		const Real wn = std::sqrt(w2), x = Real(0.5) * wn * dt;
-		Real       c, sx;
+		const Real h = Real(0.5) * dt, x2 = w2 * h * h;
+		Real       c, k;  // cos x, sin(x)/|w|
 		// (x^8/9! must stay below the precision: 0.01 for double and long double, 2e-4 for float128)
 		constexpr double cutoff = std::numeric_limits<Real>::epsilon() >= 1e-20 ? 0.01 : 2e-4;
-		if (x < Real(cutoff)) {
-			const Real x2 = x * x;
-			sx            = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42)));
-			c             = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30 * (1 - x2 / 56)));
-		} else
-			sx = std::sin(x), c = std::cos(x);
-		const Vector3r v = (sx / wn) * w;
+		if (x2 < Real(cutoff * cutoff)) {
+			const Real s3 = Real(1) / 6, s5 = Real(1) / 120, s7 = Real(1) / 5040;
+			const Real c2 = Real(1) / 2, c4 = Real(1) / 24, c6 = Real(1) / 720, c8 = Real(1) / 40320;
+			k = h * (1 - x2 * (s3 - x2 * (s5 - x2 * s7)));
+			c = 1 - x2 * (c2 - x2 * (c4 - x2 * (c6 - x2 * c8)));
+		} else {
+			const Real wn = std::sqrt(w2), x = h * wn;
+			k = std::sin(x) / wn, c = std::cos(x);
+		}
+		const Vector3r v = k * w;
 		ori              = Quaternionr(c, v[0], v[1], v[2]) * ori;
-		ori.normalize();
+		ori.coeffs() *= 1 / ori.norm();
 	}
 	// one Fincham/Allen step for aspherical rotation (§2.1.5); updates angMom, angVel and ori
 	void asphericalRotate(State& s, const Vector3r& M, Real dt) {
@@ -87,7 +93,7 @@ void NewtonIntegrator::action() {
 
 	auto integrate = [&](long i, Real& mv2, Real& kin, Real& kinT, Real& kinR, Real& damp, Real& grav, double& md, bool& bad) {
 		const auto& bp = bodies[i];
-		if (!bp || bp->isClumpMember()) return;
+		if (!bp || bp->isClumpMember()) return;  // (clump members, when clumps come, must keep the SphereKinematics too)
 		Body&    b = *bp;
 		State&   s = *b.state;
 		Vector3r f = sc.forces.getForce(b.id), m = sc.forces.getTorque(b.id);
