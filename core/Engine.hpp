@@ -49,7 +49,9 @@ public:
 	        ((std::vector<int>, ids, , 0, ":yref:`Ids<Body::id>` list of bodies affected by this PartialEngine.")));
 };
 
-class Functor : public Serializable {
+// (functors can give a shared pointer to themselves: the dispatchers keep raw pointers to them, and Python's
+// dispFunctor returns the functor; other objects do without the 16 bytes this costs)
+class Functor : public Serializable, public std::enable_shared_from_this<Functor> {
 public:
 	Scene* scene = nullptr;
 	YADE_CLASS_BASE_DOC_ATTRS(Functor, Serializable, "Function-like object that is called by Dispatcher, if types of arguments match those the Functor declares to accept.",

@@ -88,7 +88,7 @@ namespace ClassRegistry {
 	void                          finalize();  // assigns dispatch indices; cheap when nothing changed
 }
 
-class Serializable : public std::enable_shared_from_this<Serializable> {
+class Serializable {
 public:
 	virtual ~Serializable() = default;
 	static ClassInfo&        staticClassInfo();

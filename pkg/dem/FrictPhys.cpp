@@ -143,7 +143,8 @@ namespace {
 }
 
 void Law2_ScGeom_FrictPhys_CundallStrack::packContact(Interaction& I) const {
-	struct Pair {
+	// (aligned to a cache line: the kernel reads and writes the whole pair, 232 bytes, i.e. four lines)
+	struct alignas(64) Pair {
 		ScGeom    g;
 		FrictPhys p;
 	};
