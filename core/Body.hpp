@@ -75,7 +75,7 @@ public:
 	        ((int, flags, FLAG_BOUNDED, Attr::readonly, "Bits of various body-related flags. *Do not access directly*. In c++, use isDynamic/setDynamic, isBounded/setBounded, isAspherical/setAspherical. In python, use :yref:`Body.dynamic`, :yref:`Body.bounded`, :yref:`Body.aspherical`."))
 	        ((std::shared_ptr<Material>, material, , 0, ":yref:`Material` instance associated with this body."))
 	        ((std::shared_ptr<State>, state, (std::make_shared<State>()), 0, "Physical :yref:`state<State>`."))
-	        ((std::shared_ptr<Shape>, shape, , 0, "Geometrical :yref:`Shape`."))
+	        ((std::shared_ptr<Shape>, shape, , Attr::triggerPostLoad, "Geometrical :yref:`Shape`."))
 	        ((std::shared_ptr<Bound>, bound, , 0, ":yref:`Bound`, approximating volume for the purposes of collision detection."))
 	        ((id_t, clumpId, ID_NONE, Attr::readonly, "Id of clump this body makes part of; invalid number if not part of clump; see :yref:`Body::isStandalone`, :yref:`Body::isClump`, :yref:`Body::isClumpMember` properties. \n\nNot meant to be modified directly from Python, use :yref:`O.bodies.appendClumped<BodyContainer.appendClumped>` instead."))
 	        ((long, chain, -1, 0, "Id of chain to which the body belongs."))
@@ -93,6 +93,8 @@ public:
 	bool isStandalone() const { return clumpId == ID_NONE; }
 	bool maskOk(int mask) const { return mask == 0 || (groupMask & mask); }
 	bool maskCompatible(int mask) const { return groupMask & mask; }
+	// (a new shape: what the InteractionLoop knew of this body's interactions is stale, see Interaction::edits)
+	void postLoad(const std::string&) override;
 };
 
 }  // namespace yade

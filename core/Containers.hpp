@@ -21,7 +21,7 @@ public:
 	Body::id_t                   insert(const std::shared_ptr<Body>& b, long iter = -1, Real time = -1);  // IndexError if b->id is set
 	Body::id_t                   insertAtId(const std::shared_ptr<Body>& b, Body::id_t id);
 	bool                         erase(Body::id_t id);
-	void                         clear() { body.clear(), SphereKinematics::bump(); }
+	void                         clear() { body.clear(), SphereKinematics::bump(), Interaction::edits++; }
 	iterator                     begin() { return body.begin(); }
 	iterator                     end() { return body.end(); }
 };

@@ -38,8 +38,8 @@ public:
 	        ((long, iterLastSeen, -1, 0, "At which step this interaction was last detected by the collider. InteractionLoop will remove it if InteractionContainer::iterColliderLastRun==scene->iter, InteractionContainer::iterColliderLastRun is positive (some colliders manage interaction deletion themselves, such as :yref:`InsertionSortCollider`) and iterLastSeen<scene->iter."))
 	        ((long, iterBorn, -1, 0, "Step number at which the interaction was added to simulation.")));
 
-	// counts changes of geom, phys or isActive made from outside the InteractionLoop (Python, loading); the loop
-	// forgets what it cached of the interactions when it changes
+	// counts changes of geom, phys or isActive made from outside the InteractionLoop (Python, loading), of a body's
+	// shape, and of the set of bodies; the loop forgets what it cached of the interactions when it changes
 	static std::atomic<unsigned long> edits;
 	void postLoad(const std::string&) override { edits++; }
 

@@ -275,24 +275,28 @@ void InteractionLoop::action() {
 		processGeneric(I);
 		h.id1 = I.id1, h.id2 = I.id2;
 		h.kind = HOT_UNKNOWN;
-		if (!fused || !I.isActive || I.geomF != sphereFunctor || I.cacheGen != gen || size_t(I.id1) >= nb || size_t(I.id2) >= nb ||
-		    quickPR[I.id1].rad < 0 || quickPR[I.id2].rad < 0)
+		// (the second body a sphere in the arrays; the first one too for the sphere functor, else a body the kernel
+		// reads from its objects)
+		if (!fused || !I.isActive || !I.geomF || I.cacheGen != gen || size_t(I.id1) >= nb || size_t(I.id2) >= nb || quickPR[I.id2].rad < 0)
 			return;
+		const bool spheres = I.geomF == sphereFunctor;
+		if (spheres && quickPR[I.id1].rad < 0) return;
 		if (!I.geom) {
-			h.kind = HOT_POTENTIAL, h.until = approach;  // (checked again in the next step)
+			if (spheres) h.kind = HOT_POTENTIAL, h.until = approach;  // (checked again in the next step)
 			return;
 		}
 		if (!I.phys || !I.lawF) return;
+		auto* ig2 = static_cast<IGeomFunctor*>(I.geomF);
 		auto* law = static_cast<LawFunctor*>(I.lawF);
-		auto  k   = law->sphereContactKernel(*sphereFunctor, *I.geom, *I.phys);
+		auto  k   = law->sphereContactKernel(*ig2, *I.geom, *I.phys);
 		if (!k) return;
 		int ix = -1;
 #pragma omp critical(yadeInteractionLoopKernels)
 		{
 			for (int j = 0; j < nKernels; j++)
-				if (kernels[j].law == law && kernels[j].kernel == k) ix = j;
+				if (kernels[j].ig2 == ig2 && kernels[j].law == law && kernels[j].kernel == k) ix = j;
 			if (ix < 0 && nKernels < int(kernels.size())) {
-				kernels[nKernels] = { law, k };
+				kernels[nKernels] = { ig2, law, k };
 				ix                = nKernels++;
 			}
 		}
@@ -303,7 +307,7 @@ void InteractionLoop::action() {
 	sc.forces.resize(nb, nThreads);
 	// one interaction: from the arrays when its entry says how, else on the objects
 	auto arrays = [&](int thread) {
-		return LawFunctor::SphereArrays { K.pr.data(), K.va.data(), sc.forces.forceData(thread), sc.forces.torqueData(thread), sc.dt };
+		return LawFunctor::SphereArrays { K.pr.data(), K.va.data(), sc.forces.forceData(thread), sc.forces.torqueData(thread), sc.dt, bodies.data() };
 	};
 	// (entries with a kind have both ids below nb, and both bodies are spheres in the arrays: the kinds are reset
 	// when the number of bodies changes or a sphere disappears)
@@ -323,9 +327,11 @@ void InteractionLoop::action() {
 			}
 		} else if (h.kind == HOT_REAL) {
 			const KernelSlot& ks = kernels[h.law];
-			if (!ks.kernel(*sphereFunctor, *ks.law, a, h.id1, h.id2, *h.geom, *h.phys)) {
+			if (!ks.kernel(*ks.ig2, *ks.law, a, h.id1, h.id2, *h.geom, *h.phys)) {
 				intrs[i]->reset();
-				h.kind = HOT_POTENTIAL, h.geom = nullptr, h.until = approach;
+				// (a pair of spheres is tested from the arrays from now on; other pairs go by the objects)
+				if (ks.ig2 == sphereFunctor) h.kind = HOT_POTENTIAL, h.geom = nullptr, h.until = approach;
+				else h.kind = HOT_UNKNOWN;
 			}
 			return;
 		}

@@ -66,12 +66,17 @@ public:
 	enum { HOT_UNKNOWN = 0, HOT_POTENTIAL = 1, HOT_REAL = 2 };
 	// the laws with fused sphere kernels of the real contacts (InteractionContainer::Hot::law indexes this)
 	struct KernelSlot {
+		IGeomFunctor*                   ig2    = nullptr;
 		LawFunctor*                     law    = nullptr;
 		LawFunctor::SphereContactKernel kernel = nullptr;
 	};
 	std::array<KernelSlot, 8> kernels;
 	int                       nKernels = 0;
-	long cacheGeneration() const { return (geomDispatcher->generation << 40) ^ (physDispatcher->generation << 20) ^ lawDispatcher->generation; }
+	// (also changes with Interaction::edits: a body's new shape needs its interactions' functors resolved again)
+	long cacheGeneration() const {
+		return (geomDispatcher->generation << 40) ^ (physDispatcher->generation << 20) ^ lawDispatcher->generation ^
+		       long(Interaction::edits.load() * 0x9E3779B97F4A7C15ull);
+	}
 };
 
 }  // namespace yade

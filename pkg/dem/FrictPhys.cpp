@@ -140,6 +140,19 @@ namespace {
 		return static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law).apply(g, static_cast<FrictPhys&>(ip), id1, id2, &p1.pos, &p2.pos, a.force,
 		                                                                    a.torque);
 	}
+	// Ig2_Wall_Sphere_ScGeom on a real contact, then the law; the wall (#1) from its objects (a few bodies: in cache)
+	bool wallKernel(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip) {
+		ScGeom&                   g  = static_cast<ScGeom&>(ig);
+		const Body&               wb = *a.bodies[id1];
+		const Wall&               w  = static_cast<const Wall&>(*wb.shape);
+		const State&              s1 = *wb.state;
+		const LawFunctor::PosRad& p2 = a.pr[id2];
+		const LawFunctor::VelAng& v2 = a.va[id2];
+		const Real                dist = p2.pos[w.axis] - s1.pos[w.axis];
+		static_cast<const Ig2_Wall_Sphere_ScGeom&>(ig2).update(g, w, p2.rad, dist, KinRef(s1), KinRef(p2.pos, v2.vel, v2.angVel), Vector3r::Zero(), false, a.dt);
+		return static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law).apply(g, static_cast<FrictPhys&>(ip), id1, id2, &s1.pos, &p2.pos, a.force,
+		                                                                    a.torque);
+	}
 }
 
 void Law2_ScGeom_FrictPhys_CundallStrack::packContact(Interaction& I) const {
@@ -157,9 +170,9 @@ void Law2_ScGeom_FrictPhys_CundallStrack::packContact(Interaction& I) const {
 }
 
 LawFunctor::SphereContactKernel Law2_ScGeom_FrictPhys_CundallStrack::sphereContactKernel(const IGeomFunctor& ig2, const IGeom& g, const IPhys& p) const {
-	if (&ig2.classInfo() == &Ig2_Sphere_Sphere_ScGeom::staticClassInfo() && &g.classInfo() == &ScGeom::staticClassInfo() &&
-	    &p.classInfo() == &FrictPhys::staticClassInfo())
-		return &sphereKernel;
+	if (&g.classInfo() != &ScGeom::staticClassInfo() || &p.classInfo() != &FrictPhys::staticClassInfo()) return nullptr;
+	if (&ig2.classInfo() == &Ig2_Sphere_Sphere_ScGeom::staticClassInfo()) return &sphereKernel;
+	if (&ig2.classInfo() == &Ig2_Wall_Sphere_ScGeom::staticClassInfo()) return &wallKernel;
 	return nullptr;
 }
 

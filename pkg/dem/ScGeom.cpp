@@ -88,21 +88,9 @@ bool Ig2_Wall_Sphere_ScGeom::go(const Shape& sh1, const Shape& sh2, const State&
 	const Real  r    = static_cast<const Sphere&>(sh2).radius;
 	Real        dist = st2.pos[w.axis] + shift2[w.axis] - st1.pos[w.axis];
 	if (!force && !I.isReal() && std::abs(dist) > r) return false;
-	// which side: by the wall's sense, or by where the sphere is
-	Real side;
-	if (w.sense == 0) {
-		if (I.geom) side = static_cast<ScGeom&>(*I.geom).normal[w.axis] >= 0 ? 1 : -1;  // keep the side of an existing contact
-		else side = dist >= 0 ? 1 : -1;
-	} else side = w.sense;
-	Vector3r n    = Vector3r::Zero();
-	n[w.axis]     = side;
 	bool    isNew;
-	ScGeom& g          = scGeomOf(I, isNew);
-	g.penetrationDepth = r - side * dist;
-	g.contactPoint     = st2.pos + shift2 - (r - Real(0.5) * g.penetrationDepth) * n;
-	g.refR1            = hertzian ? Real(1e8) * r : r;
-	g.refR2            = r;
-	g.precompute(st1, st2, scene->dt, n, isNew, shift2, noRatch);
+	ScGeom& g = scGeomOf(I, isNew);
+	update(g, w, r, dist, st1, st2, shift2, isNew, scene->dt);
 	return true;
 }
 

@@ -3,6 +3,7 @@
 
 #include "core/Dispatching.hpp"
 #include "core/Scene.hpp"
+#include "pkg/common/Shapes.hpp"
 
 namespace yade {
 
@@ -74,6 +75,9 @@ public:
 	        ((bool, noRatch, true, 0, "Avoid granular ratcheting")));
 	std::vector<std::string> argTypes() const override { return { "Wall", "Sphere" }; }
 	bool go(const Shape& s1, const Shape& s2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) override;
+	// the geometry of a wall and a sphere of radius r whose centre is `dist` from the wall along its axis (existing
+	// contact when !isNew: its side is kept)
+	inline void update(ScGeom& g, const Wall& w, Real r, Real dist, const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool isNew, Real dt) const;
 };
 
 class Ig2_Box_Sphere_ScGeom : public IGeomFunctor {
@@ -127,6 +131,23 @@ YADE_ALWAYS_INLINE void Ig2_Sphere_Sphere_ScGeom::updateSpheres(ScGeom& g, Real 
 	g.refR1            = r1;
 	g.refR2            = r2;
 	g.precompute(st1, st2, dt, n, isNew, shift2, avoidGranularRatcheting);
+}
+
+YADE_ALWAYS_INLINE void Ig2_Wall_Sphere_ScGeom::update(ScGeom& g, const Wall& w, Real r, Real dist, const KinRef& st1, const KinRef& st2, const Vector3r& shift2,
+                                                       bool isNew, Real dt) const {
+	// which side: by the wall's sense, or by where the sphere is
+	Real side;
+	if (w.sense == 0) {
+		if (!isNew) side = g.normal[w.axis] >= 0 ? 1 : -1;  // keep the side of an existing contact
+		else side = dist >= 0 ? 1 : -1;
+	} else side = w.sense;
+	Vector3r n         = Vector3r::Zero();
+	n[w.axis]          = side;
+	g.penetrationDepth = r - side * dist;
+	g.contactPoint     = st2.pos + shift2 - (r - Real(0.5) * g.penetrationDepth) * n;
+	g.refR1            = hertzian ? Real(1e8) * r : r;
+	g.refR2            = r;
+	g.precompute(st1, st2, dt, n, isNew, shift2, noRatch);
 }
 
 }  // namespace yade

@@ -500,6 +500,34 @@ class TestFastPath(unittest.TestCase):
         O.step()
         self.assertTrue(O.interactions[0, 1].isReal)
 
+    def testWallKernelGivesIdenticalResults(self):
+        # sphere-wall contacts through the fused wall kernel: the numbers of the generic path, a moving wall included
+        def setup():
+            O.bodies.append([utils.wall((0, 0, 0), axis=2, sense=0), utils.wall((-.05, 0, 0), axis=0, sense=1)])
+            O.bodies[1].state.vel = (.02, 0, 0)
+            for k in range(6):
+                O.bodies.append(utils.sphere((.9 + 2.1 * k, .1 * k, .97 - .01 * k), 1))
+                O.bodies[-1].state.vel = (0, .05 * k, 0)
+                O.bodies[-1].state.angVel = (.1 * k, 0, .2)
+            O.engines = standardEngines(damping=.2)
+            O.dt = .5 * utils.PWaveTimeStep()
+        self._fastSlow(setup, 200)
+
+    def testWallErasedOrReshaped(self):
+        # a wall in contact erased, another given a sphere's shape: no stale use of what the loop knew of it
+        O.reset()
+        O.bodies.append([utils.wall((0, 0, 0), axis=2), utils.wall((0, 0, 3), axis=2), utils.sphere((0, 0, .95), 1),
+                         utils.sphere((5, 0, 2.05), 1)])
+        O.engines = standardEngines(gravity=(0, 0, 0))
+        O.dt = 1e-5
+        O.run(5, True)
+        self.assertTrue(O.interactions[0, 2].isReal and O.interactions[1, 3].isReal)
+        O.bodies.erase(0)
+        O.bodies[1].shape = Sphere(radius=.1)
+        O.run(5, True)
+        self.assertFalse(O.interactions.has(0, 2))
+        self.assertEqual(O.forces.f(2).norm(), 0)
+
     def _twoInContact(self):
         # two spheres overlapping by 0.01, kept apart only by their contact: a real contact the fused kernel handles
         O.reset()
