@@ -27,6 +27,10 @@ public:
 	// a functor for two spheres that rejects a potential contact exactly when |x2-x1| > factor*(r1+r2) returns the
 	// factor, which lets the InteractionLoop reject such pairs from contiguous position arrays (no body access)
 	virtual Real sphereDetectionFactor() const { return -1; }
+	// true if this functor (Wall+Sphere) finds no contact for a pair that is not real exactly when the sphere's centre
+	// is further than its radius from the wall along the wall's axis (the InteractionLoop then tests such pairs from
+	// its arrays and the wall's objects)
+	virtual bool wallSphereTest() const { return false; }
 };
 
 class IPhysFunctor : public Functor {

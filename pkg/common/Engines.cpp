@@ -283,6 +283,9 @@ void InteractionLoop::action() {
 		if (spheres && quickPR[I.id1].rad < 0) return;
 		if (!I.geom) {
 			if (spheres) h.kind = HOT_POTENTIAL, h.until = approach;  // (checked again in the next step)
+			else if (static_cast<IGeomFunctor*>(I.geomF)->wallSphereTest() && bodies[I.id1]->shape &&
+			         &bodies[I.id1]->shape->classInfo() == &Wall::staticClassInfo())
+				h.kind = HOT_WALL_POTENTIAL;
 			return;
 		}
 		if (!I.phys || !I.lawF) return;
@@ -325,6 +328,12 @@ void InteractionLoop::action() {
 				h.until          = approach + gap * (1 - 1e-9) - 1e-14 * approach;
 				return;
 			}
+		} else if (h.kind == HOT_WALL_POTENTIAL) {
+			// (the first body a wall, the second a sphere in the arrays: the entry is reset when either changes)
+			const Body&               wb = *bodies[h.id1];
+			const Wall&               w  = static_cast<const Wall&>(*wb.shape);
+			const LawFunctor::PosRad& p2 = quickPR[h.id2];
+			if (std::abs(p2.pos[w.axis] - wb.state->pos[w.axis]) > p2.rad) return;  // (the Ig2's own test)
 		} else if (h.kind == HOT_REAL) {
 			const KernelSlot& ks = kernels[h.law];
 			if (!ks.kernel(*ks.ig2, *ks.law, a, h.id1, h.id2, *h.geom, *h.phys)) {

@@ -63,7 +63,7 @@ public:
 	// the functor generation the interactions' caches were resolved with
 	long   hotSerial = 0;                   // the loop's number of its last filling of InteractionContainer::hot
 	// what InteractionContainer::hot entries mean (kind)
-	enum { HOT_UNKNOWN = 0, HOT_POTENTIAL = 1, HOT_REAL = 2 };
+	enum { HOT_UNKNOWN = 0, HOT_POTENTIAL = 1, HOT_REAL = 2, HOT_WALL_POTENTIAL = 3 };
 	// the laws with fused sphere kernels of the real contacts (InteractionContainer::Hot::law indexes this)
 	struct KernelSlot {
 		IGeomFunctor*                   ig2    = nullptr;

@@ -74,6 +74,7 @@ public:
 	        ((bool, hertzian, false, 0, "Set to true to compute contact radius (:yref:`GenericSpheresContact::refR1`) as 1e8 times the sphere radius; by default refR1 is the sphere radius."))
 	        ((bool, noRatch, true, 0, "Avoid granular ratcheting")));
 	std::vector<std::string> argTypes() const override { return { "Wall", "Sphere" }; }
+	bool                     wallSphereTest() const override { return true; }
 	bool go(const Shape& s1, const Shape& s2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) override;
 	// the geometry of a wall and a sphere of radius r whose centre is `dist` from the wall along its axis (existing
 	// contact when !isNew: its side is kept)

@@ -509,6 +509,7 @@ class TestFastPath(unittest.TestCase):
                 O.bodies.append(utils.sphere((.9 + 2.1 * k, .1 * k, .97 - .01 * k), 1))
                 O.bodies[-1].state.vel = (0, .05 * k, 0)
                 O.bodies[-1].state.angVel = (.1 * k, 0, .2)
+            O.bodies.append(utils.sphere((13.5, 0, 1.3), 1))  # a potential pair with the floor first, falling onto it
             O.engines = standardEngines(damping=.2)
             O.dt = .5 * utils.PWaveTimeStep()
         self._fastSlow(setup, 200)
