@@ -55,8 +55,8 @@ void InteractionContainer::link(size_t ix) {
 	const auto& I = interaction[ix];
 	size_t      m = size_t(std::max(I->id1, I->id2));
 	if (adj.size() <= m) adj.resize(m + 1);
-	adj[I->id1][I->id2] = ix;
-	adj[I->id2][I->id1] = ix;
+	adj[I->id1][I->id2] = I.get();
+	adj[I->id2][I->id1] = I.get();
 	I->linIx            = int(ix);
 }
 
@@ -76,14 +76,14 @@ const std::shared_ptr<Interaction>& InteractionContainer::find(Body::id_t id1, B
 	static const std::shared_ptr<Interaction> none;
 	if (id1 < 0 || id2 < 0 || size_t(id1) >= adj.size()) return none;
 	auto it = adj[id1].find(id2);
-	return it == adj[id1].end() ? none : interaction[it->second];
+	return it == adj[id1].end() ? none : interaction[it->second->linIx];
 }
 
 bool InteractionContainer::erase(Body::id_t id1, Body::id_t id2) {
 	if (id1 < 0 || id2 < 0 || size_t(id1) >= adj.size()) return false;
 	auto it = adj[id1].find(id2);
 	if (it == adj[id1].end()) return false;
-	size_t ix = it->second;
+	size_t ix = size_t(it->second->linIx);
 	adj[id1].erase(it);
 	adj[id2].erase(id1);
 	interaction[ix]->linIx = -1;
@@ -92,7 +92,7 @@ bool InteractionContainer::erase(Body::id_t id1, Body::id_t id2) {
 		interaction.pop_back();
 		hot[ix] = hot.back();
 		hot.pop_back();
-		link(ix);
+		interaction[ix]->linIx = int(ix);
 	} else interaction.pop_back(), hot.pop_back();
 	return true;
 }
@@ -101,7 +101,7 @@ std::vector<std::shared_ptr<Interaction>> InteractionContainer::withBody(Body::i
 	std::vector<std::shared_ptr<Interaction>> r;
 	if (id < 0 || size_t(id) >= adj.size()) return r;
 	for (auto& kv : adj[id])
-		r.push_back(interaction[kv.second]);
+		r.push_back(interaction[kv.second->linIx]);
 	std::sort(r.begin(), r.end(), [id](const auto& a, const auto& b) {
 		return (a->id1 == id ? a->id2 : a->id1) < (b->id1 == id ? b->id2 : b->id1);
 	});

@@ -84,8 +84,9 @@ public:
 	std::vector<std::shared_ptr<Interaction>>::iterator end() { return interaction.end(); }
 
 private:
-	// per body id: the other body's id -> index in `interaction`
-	std::vector<std::unordered_map<Body::id_t, size_t>> adj;
+	// per body id: the other body's id -> the interaction (its index in `interaction` is Interaction::linIx, so that
+	// moving interactions in the vector changes no map)
+	std::vector<std::unordered_map<Body::id_t, Interaction*>> adj;
 	void                                                link(size_t ix);
 };
 
@@ -152,9 +153,9 @@ template <class Pred> size_t InteractionContainer::eraseIf(Pred pred) {
 			continue;
 		}
 		if (w != r) {
-			interaction[w] = std::move(interaction[r]);
-			hot[w]         = hot[r];
-			link(w);
+			interaction[w]        = std::move(interaction[r]);
+			interaction[w]->linIx = int(w);
+			hot[w]                = hot[r];
 		}
 		w++;
 	}
