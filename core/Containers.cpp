@@ -21,7 +21,7 @@ Body::id_t BodyContainer::insert(const std::shared_ptr<Body>& b, long iter, Real
 	b->iterBorn = iter;
 	b->timeBorn = time;
 	body.push_back(b);
-	SphereKinematics::bump(), Interaction::edits++;  // (kernels may read bodies other than spheres from the objects)
+	SphereKinematics::bump();  // (a new slot: the loop starts again anyway, the number of bodies changed)
 	return b->id;
 }
 

@@ -569,6 +569,7 @@ namespace {
 			if (!e) throw TypeError("O.runEngine needs an Engine.");
 			StepLock l;
 			e->scene = &scene();
+			if (!e->keepsKinematics()) SphereKinematics::bump();
 			e->action();
 		}
 		bp::object labeledEngine(const std::string& label) {
@@ -603,11 +604,12 @@ namespace {
 
 	// ---------------- extra methods of the core classes ----------------
 	bool     bodyDynamic(const Body& b) { return b.isDynamic(); }
-	void     bodySetDynamic(Body& b, bool d) { b.setDynamic(d); }
+	// (setters that change a body without going through attr_set mark the scene's SphereKinematics stale themselves)
+	void     bodySetDynamic(Body& b, bool d) { b.setDynamic(d), SphereKinematics::bump(); }
 	bool     bodyBounded(const Body& b) { return b.isBounded(); }
-	void     bodySetBounded(Body& b, bool d) { b.setBounded(d); }
+	void     bodySetBounded(Body& b, bool d) { b.setBounded(d), SphereKinematics::bump(); }
 	bool     bodyAspherical(const Body& b) { return b.isAspherical(); }
-	void     bodySetAspherical(Body& b, bool d) { b.setAspherical(d); }
+	void     bodySetAspherical(Body& b, bool d) { b.setAspherical(d), SphereKinematics::bump(); }
 	int      bodyMask(const Body& b) { return b.groupMask; }
 	void     bodySetMask(Body& b, int m) { b.groupMask = m; }
 	std::shared_ptr<Material> bodyMat(const Body& b) { return b.material; }
@@ -632,8 +634,9 @@ namespace {
 	void       stateSetSe3(State& s, bp::object se3) {
                 s.pos = bp::extract<Vector3r>(se3[0]);
                 s.ori = bp::extract<Quaternionr>(se3[1]);
+                SphereKinematics::bump();
 	}
-	void       facetSetVertices(Facet& f, const Vector3r& a, const Vector3r& b, const Vector3r& c) { f.setVertices(a, b, c); }
+	void       facetSetVertices(Facet& f, const Vector3r& a, const Vector3r& b, const Vector3r& c) { f.setVertices(a, b, c), SphereKinematics::bump(); }
 	bool       interactionIsReal(const Interaction& i) { return i.isReal(); }
 	std::shared_ptr<State> materialNewAssocState(const Material& m) { return m.newAssocState(); }
 	int        dispIndex(const Serializable& s) { return s.classInfo().classIndex; }

@@ -164,7 +164,8 @@ namespace {
 			for (int i = 0; i < bp::len(items); i++) {
 				std::string     k = bp::extract<std::string>(items[i][0]);
 				const AttrInfo* a = s.classInfo().findAttr(k);
-				if (!a) throw AttributeError("'" + s.getClassName() + "' object has no attribute '" + k + "'");
+				// (hidden attributes are never pickled: they are internal, such as an interaction's index)
+				if (!a || a->has(Attr::hidden)) throw AttributeError("'" + s.getClassName() + "' object has no attribute '" + k + "'");
 				a->set(s, attrFromPython(bp::object(items[i][1]).ptr(), *a, s.getClassName() + "." + k));
 			}
 			SphereKinematics::bump();

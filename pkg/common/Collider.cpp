@@ -21,7 +21,8 @@ bool InsertionSortCollider::isActivated() {
 	const auto&             bodies = scene->bodies->body;
 	const long              nb     = long(bodies.size());
 	const SphereKinematics& K      = scene->kinematics;
-	if (refsStamp != SphereKinematics::edits.load() || refs.size() != size_t(nb) || !K.current(size_t(nb))) return checkObjects();
+	if (refsStamp != SphereKinematics::edits.load() || refsScene != scene || refs.size() != size_t(nb) || !K.current(size_t(nb)))
+		return checkObjects();
 	// the positions of spheres from the scene's arrays (current: see SphereKinematics), of other bodies from their state
 	bool run = false;
 #pragma omp parallel for schedule(static) reduction(|| : run) if (nb > 5000)
@@ -62,7 +63,7 @@ bool InsertionSortCollider::checkObjects() {
 		// NaN (never bounded) compares false and triggers a run as well
 		if (!((b->state->pos - r.refPos).squaredNorm() <= r.s2)) run = true;
 	}
-	refsStamp = stamp;
+	refsStamp = stamp, refsScene = scene;
 	return run;
 }
 

@@ -53,6 +53,7 @@ private:
 	};
 	std::vector<SweepRef> refs;
 	unsigned long         refsStamp = ~0ul;
+	const Scene*          refsScene = nullptr;  // (the same engines may run on two scenes in turn)
 	bool                  checkObjects();  // isActivated on the Body, State and Bound objects; fills refs
 };
 

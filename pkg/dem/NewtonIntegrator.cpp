@@ -46,7 +46,8 @@ namespace {
 		}
 		const Vector3r v = k * w;
 		ori              = Quaternionr(c, v[0], v[1], v[2]) * ori;
-		ori.coeffs() *= 1 / ori.norm();
+		const Real n = ori.norm();
+		if (n > 0) ori.coeffs() *= 1 / n;  // (as normalize(): a zero quaternion stays zero)
 	}
 	// one Fincham/Allen step for aspherical rotation (§2.1.5); updates angMom, angVel and ori
 	void asphericalRotate(State& s, const Vector3r& M, Real dt) {

@@ -477,7 +477,9 @@ class TestFastPath(unittest.TestCase):
             self._shearedPair(standardEngines(gravity=(0, 0, 0)) + [
                 PyRunner(iterPeriod=3, command='O.bodies[1].state.vel = O.bodies[1].state.vel + Vector3(0, 0, .1)'),
                 PyRunner(iterPeriod=5, command='O.bodies[0].state.pos = O.bodies[0].state.pos + Vector3(0, 1e-4, 0)'),
-                PyRunner(iterPeriod=7, command='import yade.utils; yade.utils.calm()')])
+                PyRunner(iterPeriod=7, command='import yade.utils; yade.utils.calm()'),
+                PyRunner(iterPeriod=4, command='O.bodies[0].state.se3 = (O.bodies[0].state.pos + Vector3(0, 0, 1e-4), O.bodies[0].state.ori)'),
+                PyRunner(iterPeriod=11, command='O.bodies[1].dynamic = False')])
         self._fastSlow(setup, 30)
 
     def testNewtonBeforeLoop(self):
@@ -528,6 +530,21 @@ class TestFastPath(unittest.TestCase):
         O.run(5, True)
         self.assertFalse(O.interactions.has(0, 2))
         self.assertEqual(O.forces.f(2).norm(), 0)
+
+    def testColliderSeesSe3AndBounded(self):
+        # the other setters that change a body outside its attributes: State.se3, Body.bounded
+        O.reset()
+        O.bodies.append([utils.sphere((0, 0, 0), 1), utils.sphere((10, 0, 0), 1), utils.sphere((0, 0, 1.95), 1)])
+        O.bodies[2].bounded = False
+        O.engines = standardEngines(gravity=(0, 0, 0))
+        O.dt = 1e-5
+        O.run(20, True)
+        self.assertFalse(O.interactions.has(0, 1) or O.interactions.has(0, 2))
+        O.bodies[1].state.se3 = (Vector3(1.9, 0, 0), Quaternion.Identity)
+        O.bodies[2].bounded = True
+        O.step()
+        self.assertTrue(O.interactions[0, 1].isReal)
+        self.assertTrue(O.interactions[0, 2].isReal)
 
     def _twoInContact(self):
         # two spheres overlapping by 0.01, kept apart only by their contact: a real contact the fused kernel handles
