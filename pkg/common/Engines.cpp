@@ -312,8 +312,9 @@ void InteractionLoop::action() {
 	auto arrays = [&](int thread) {
 		return LawFunctor::SphereArrays { K.pr.data(), K.va.data(), sc.forces.forceData(thread), sc.forces.torqueData(thread), sc.dt, bodies.data() };
 	};
-	// (entries with a kind have both ids below nb, and both bodies are spheres in the arrays: the kinds are reset
-	// when the number of bodies changes or a sphere disappears)
+	// (entries with a kind have both ids below nb, their second body is a sphere in the arrays and the first one a
+	// sphere too, or a wall for the wall kinds: the kinds are reset when the number of bodies changes, a sphere
+	// disappears, a body is erased or gets a new shape)
 	auto step = [&](long i, const LawFunctor::SphereArrays& a) __attribute__((always_inline)) {
 		InteractionContainer::Hot& h = hot[i];
 		if (h.kind == HOT_POTENTIAL) {
