@@ -34,7 +34,7 @@ Body::id_t BodyContainer::insertAtId(const std::shared_ptr<Body>& b, Body::id_t 
 	if (size_t(id) >= body.size()) body.resize(id + 1);
 	b->id    = id;
 	body[id] = b;
-	SphereKinematics::bump(), Interaction::edits++;  // (kernels may read bodies other than spheres from the objects)
+	bodiesChanged();
 	return id;
 }
 
@@ -42,7 +42,7 @@ bool BodyContainer::erase(Body::id_t id) {
 	if (!exists(id)) return false;
 	body[id]->id = Body::ID_NONE;  // so that it can be appended again
 	body[id].reset();
-	SphereKinematics::bump(), Interaction::edits++;  // (kernels may read bodies other than spheres from the objects)
+	bodiesChanged();
 	// trailing empty slots are not kept
 	while (!body.empty() && !body.back())
 		body.pop_back();

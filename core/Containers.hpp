@@ -21,9 +21,14 @@ public:
 	Body::id_t                   insert(const std::shared_ptr<Body>& b, long iter = -1, Real time = -1);  // IndexError if b->id is set
 	Body::id_t                   insertAtId(const std::shared_ptr<Body>& b, Body::id_t id);
 	bool                         erase(Body::id_t id);
-	void                         clear() { body.clear(), SphereKinematics::bump(), Interaction::edits++; }
+	void                         clear() { body.clear(), bodiesChanged(); }
 	iterator                     begin() { return body.begin(); }
 	iterator                     end() { return body.end(); }
+
+private:
+	// a body slot was filled again, emptied or all were: the sphere arrays are stale, and what the InteractionLoop
+	// knew of the interactions too (kernels read bodies other than spheres from their objects)
+	static void bodiesChanged() { SphereKinematics::bump(), Interaction::edits++; }
 };
 
 class InteractionContainer : public Serializable {

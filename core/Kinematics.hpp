@@ -28,7 +28,6 @@ struct SphereKinematics {
 	static void                       bump() { edits.fetch_add(1, std::memory_order_relaxed); }
 	unsigned long                     stamp = ~0ul;
 	bool current(size_t nBodies) const { return stamp == edits.load(std::memory_order_relaxed) && pr.size() == nBodies; }
-	void markCurrent() { stamp = edits.load(std::memory_order_relaxed); }
 	void invalidate() { stamp = ~0ul; }
 	// Sum over all writes of twice the largest motion of a body (displacement plus what a change of radius adds to
 	// the reach): a potential pair whose gap was g when this sum was A cannot touch before it exceeds A+g

@@ -45,8 +45,8 @@ private:
 	std::vector<std::pair<int, int>> pairs;          // found overlapping pairs (scratch)
 	std::vector<int>                 cellStart, cellBodies, bodyCell;  // grid scratch
 	// What isActivated needs of each body's bound, contiguous: the reference position and the squared sweep length
-	// (negative: nothing to check; NaN: run); valid while SphereKinematics::edits equals refsStamp, i.e. no bound,
-	// shape or body can have changed but in this collider's own runs (which fill it again)
+	// (negative: nothing to check; NaN: run); valid for refsScene while SphereKinematics::edits equals refsStamp, i.e.
+	// no bound, shape or body can have changed but in this collider's own runs (which fill it again)
 	struct alignas(4 * sizeof(Real)) SweepRef {
 		Vector3r refPos;
 		Real     s2;

@@ -120,8 +120,6 @@ void InteractionLoop::action() {
 		K.va.resize(nb);
 		for (size_t i = nOld; i < nb; i++)
 			K.pr[i].rad = -1;
-		auto&            quickPR = K.pr;
-		auto&            quickVA = K.va;
 		const ClassInfo& sphereClass = Sphere::staticClassInfo();
 #pragma omp parallel for schedule(static) num_threads(nThreads) if (nThreads > 1 && nb > 2000) reduction(max : maxDisp) reduction(|| : spheresGone)
 		for (size_t i = 0; i < nb; i++) {
@@ -132,7 +130,7 @@ void InteractionLoop::action() {
 				if (a.state) __builtin_prefetch(a.state.get()), __builtin_prefetch(reinterpret_cast<const char*>(a.state.get()) + 64);
 			}
 			const Body*          b = bodies[i].get();
-			LawFunctor::PosRad& pr = quickPR[i];
+			LawFunctor::PosRad& pr = K.pr[i];
 			if (b && b->shape && &b->shape->classInfo() == &sphereClass) {
 				const Vector3r& x = b->state->pos;
 				const Real      r = static_cast<const Sphere&>(*b->shape).radius;
@@ -142,7 +140,7 @@ void InteractionLoop::action() {
 					maxDisp = std::max(maxDisp, d);
 				}
 				pr         = { x, r };
-				quickVA[i] = { b->state->vel, b->state->angVel };
+				K.va[i]    = { b->state->vel, b->state->angVel };
 			} else {
 				if (pr.rad >= 0) spheresGone = true;
 				pr.rad = -1;

@@ -60,7 +60,6 @@ public:
 	        ((bool, loopOnSortedInteractions, false, 0, "If true, the main interaction loop will occur on a sorted list of interactions. This is SLOW but useful to workaround floating point force addition non-reproducibility when debugging parallel programs.")));
 	void action() override;
 	bool keepsKinematics() const override { return true; }
-	// the functor generation the interactions' caches were resolved with
 	long   hotSerial = 0;                   // the loop's number of its last filling of InteractionContainer::hot
 	// what InteractionContainer::hot entries mean (kind)
 	enum { HOT_UNKNOWN = 0, HOT_POTENTIAL = 1, HOT_REAL = 2, HOT_WALL_POTENTIAL = 3 };
