@@ -489,14 +489,18 @@ class TestFastPath(unittest.TestCase):
             self._shearedPair([e[0], e[1], e[3], e[2]])
         self._fastSlow(setup, 30)
 
-    def testColliderSeesBodyMovedByPython(self):
-        # the collider checks the spheres' motion on the arrays; a body moved from Python far into another one's
-        # reach must make it run again
+    def _apart(self, bodies):
+        # bodies out of each other's reach (or unbounded), 20 steps without motion: the collider's per-step check,
+        # made on the arrays, finds nothing to do until a body is changed
         O.reset()
-        O.bodies.append([utils.sphere((0, 0, 0), 1), utils.sphere((10, 0, 0), 1)])
+        O.bodies.append(bodies)
         O.engines = standardEngines(gravity=(0, 0, 0))
         O.dt = 1e-5
         O.run(20, True)
+
+    def testColliderSeesBodyMovedByPython(self):
+        # a body moved from Python far into another one's reach must make the collider run again
+        self._apart([utils.sphere((0, 0, 0), 1), utils.sphere((10, 0, 0), 1)])
         self.assertFalse(O.interactions.has(0, 1))
         O.bodies[1].state.pos = (1.9, 0, 0)
         O.step()
@@ -533,17 +537,17 @@ class TestFastPath(unittest.TestCase):
 
     def testColliderSeesSe3AndBounded(self):
         # the other setters that change a body outside its attributes: State.se3, Body.bounded
-        O.reset()
-        O.bodies.append([utils.sphere((0, 0, 0), 1), utils.sphere((10, 0, 0), 1), utils.sphere((0, 0, 1.95), 1)])
-        O.bodies[2].bounded = False
-        O.engines = standardEngines(gravity=(0, 0, 0))
-        O.dt = 1e-5
-        O.run(20, True)
+        unbounded = utils.sphere((0, 0, 1.95), 1)
+        unbounded.bounded = False
+        self._apart([utils.sphere((0, 0, 0), 1), utils.sphere((10, 0, 0), 1), unbounded])
         self.assertFalse(O.interactions.has(0, 1) or O.interactions.has(0, 2))
+        # (one at a time: each marks the arrays stale by itself)
         O.bodies[1].state.se3 = (Vector3(1.9, 0, 0), Quaternion.Identity)
-        O.bodies[2].bounded = True
         O.step()
         self.assertTrue(O.interactions[0, 1].isReal)
+        O.step()  # (the collider's copy of the bounds is made again in this step)
+        O.bodies[2].bounded = True
+        O.step()
         self.assertTrue(O.interactions[0, 2].isReal)
 
     def _twoInContact(self):
