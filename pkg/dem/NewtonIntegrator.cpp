@@ -49,6 +49,82 @@ namespace {
 		const Real n = ori.norm();
 		if (n > 0) ori.coeffs() *= 1 / n;  // (as normalize(): a zero quaternion stays zero)
 	}
+	// What one step of the common case needs: a free body (no blocked DOFs) with positive mass and inertia, damped,
+	// rotating as a sphere, without energies, permanent forces or a group mask.
+	struct PlainStep {
+		Real     dt, dm, dp;  // dm, dp: Cundall's factor 1 - λ sgn(x) for x > 0 and x < 0
+		Vector3r gravity;
+		bool     dampGravity, exactAsphericalRot;
+		SphereKinematics::PosRad* pr;  // the scene's arrays to write (null: they are stale)
+		SphereKinematics::VelAng* va;
+	};
+	struct PlainResult {
+		Real   maxV2   = 0;
+		double maxDisp = 0;
+		bool   badDisp = false;
+	};
+	// Bodies begin..end-1: those of the common case here, with the same operations as NewtonIntegrator's general code
+	// in the same order (bit-identical results) but without its tests, and with every parameter in a local (the
+	// general code, a lambda capturing by reference, reloads them after each store into a State); the others by
+	// general(i).
+	template <class General>
+	PlainResult integratePlain(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end, const Vector3r* F, const Vector3r* T,
+	                           General& general) {
+		const Real     dt = P.dt, hdt = Real(0.5) * P.dt, dm = P.dm, dp = P.dp;
+		const Vector3r g     = P.gravity;
+		const bool     dampG = P.dampGravity, exact = P.exactAsphericalRot;
+		SphereKinematics::PosRad* const pr = P.pr;
+		SphereKinematics::VelAng* const va = P.va;
+		PlainResult                     r;
+		Real                            maxV2 = 0;
+		double                          maxDisp = 0;
+		bool                            bad     = false;
+		// (1 - λ sgn(x) is exactly 1 - λ, 1 + λ or 1)
+		auto damped = [hdt, dm, dp](Real a, Real v) {
+			const Real x = a * (v + hdt * a);
+			Real       c = x > 0 ? dm : Real(1);
+			c            = x < 0 ? dp : c;
+			return a * c;
+		};
+		for (long i = begin; i < end; i++) {
+			if (i + 8 < end && bodies[i + 8]) __builtin_prefetch(bodies[i + 8].get());
+			if (i + 4 < end && bodies[i + 4]) {
+				const char* s = reinterpret_cast<const char*>(bodies[i + 4]->state.get());
+				__builtin_prefetch(s, 1), __builtin_prefetch(s + 64, 1), __builtin_prefetch(s + 128, 1), __builtin_prefetch(s + 192, 1);
+			}
+			const Body* b = bodies[i].get();
+			if (!b) continue;
+			State& s = *b->state;
+			if (!(s.blockedDOFs == 0 && s.isDamped && s.mass > 0 && s.inertia[0] > 0 && s.inertia[1] > 0 && s.inertia[2] > 0 && b->id == i &&
+			      !b->isClumpMember() && !(exact && b->isAspherical()))) {
+				general(i);
+				continue;
+			}
+			Vector3r la = F[i] / s.mass;
+			if (dampG) la += g;
+			la = Vector3r(damped(la[0], s.vel[0]), damped(la[1], s.vel[1]), damped(la[2], s.vel[2]));
+			if (!dampG) la += g;
+			Vector3r vel = s.vel + dt * la;
+			Vector3r aa  = T[i].cwiseQuotient(s.inertia);
+			aa           = Vector3r(damped(aa[0], s.angVel[0]), damped(aa[1], s.angVel[1]), damped(aa[2], s.angVel[2]));
+			const Vector3r angVel = s.angVel + dt * aa;
+			const Vector3r pos    = s.pos + vel * dt;
+			s.vel = vel, s.angVel = angVel, s.pos = pos;
+			rotateByAngVel(s.ori, angVel, dt);
+			maxV2 = std::max(maxV2, vel.squaredNorm());
+			if (pr && pr[i].rad >= 0) {
+				const double d = double((pos - pr[i].pos).norm());
+				if (!std::isfinite(d)) bad = true;
+				else {
+					maxDisp   = std::max(maxDisp, d);
+					pr[i].pos = pos;
+					va[i]     = { vel, angVel };
+				}
+			}
+		}
+		r.maxV2 = maxV2, r.maxDisp = maxDisp, r.badDisp = bad;
+		return r;
+	}
 	// one Fincham/Allen step for aspherical rotation (§2.1.5); updates angMom, angVel and ori
 	void asphericalRotate(State& s, const Vector3r& M, Real dt) {
 		Matrix3r A = s.ori.conjugate().toRotationMatrix();  // global -> local
@@ -174,6 +250,11 @@ void NewtonIntegrator::action() {
 			__builtin_prefetch(s, 1), __builtin_prefetch(s + 64, 1), __builtin_prefetch(s + 128, 1), __builtin_prefetch(s + 192, 1);
 		}
 	};
+	// the common case (see integratePlain): all bodies of a step without energies, permanent forces or a group mask
+	const bool      plain = !energy && !usePerm && mask <= 0;
+	const PlainStep P { dt, 1 - damping, 1 + damping, gravity, dampGravity, exactAsphericalRot, writeK ? K.pr.data() : nullptr, writeK ? K.va.data() : nullptr };
+	const Vector3r* F = sc.forces.forceData(0);
+	const Vector3r* T = sc.forces.torqueData(0);
 	const int nThreads = ompThreads > 0 ? ompThreads : omp_get_max_threads();
 	if (nThreads > 1 && nb > 2000) {
 #pragma omp parallel num_threads(nThreads)
@@ -181,10 +262,17 @@ void NewtonIntegrator::action() {
 			Real   mv2 = 0, kin = 0, kinT = 0, kinR = 0, damp = 0, grav = 0;
 			double md  = 0;
 			bool   bad = false;
+			if (plain) {
+				const int   t = omp_get_thread_num(), nt = omp_get_num_threads();
+				auto        general = [&](long i) { integrate(i, mv2, kin, kinT, kinR, damp, grav, md, bad); };
+				PlainResult r = integratePlain(P, bodies.data(), nb * t / nt, nb * (t + 1) / nt, F, T, general);
+				mv2 = std::max(mv2, r.maxV2), md = std::max(md, r.maxDisp), bad = bad || r.badDisp;
+			} else {
 #pragma omp for schedule(static)
-			for (long i = 0; i < nb; i++) {
-				prefetch(i);
-				integrate(i, mv2, kin, kinT, kinR, damp, grav, md, bad);
+				for (long i = 0; i < nb; i++) {
+					prefetch(i);
+					integrate(i, mv2, kin, kinT, kinR, damp, grav, md, bad);
+				}
 			}
 #pragma omp critical(yadeNewtonReduce)
 			{
@@ -194,6 +282,10 @@ void NewtonIntegrator::action() {
 				eKin += kin, eKinT += kinT, eKinR += kinR, eDamp += damp, eGrav += grav;
 			}
 		}
+	} else if (plain) {
+		auto        general = [&](long i) { integrate(i, maxV2, eKin, eKinT, eKinR, eDamp, eGrav, maxDisp, badDisp); };
+		PlainResult r       = integratePlain(P, bodies.data(), 0, nb, F, T, general);
+		maxV2 = std::max(maxV2, r.maxV2), maxDisp = std::max(maxDisp, r.maxDisp), badDisp = badDisp || r.badDisp;
 	} else
 		for (long i = 0; i < nb; i++) {
 			prefetch(i);

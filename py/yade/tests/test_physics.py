@@ -68,6 +68,31 @@ class TestFreeFall(unittest.TestCase):
         self.assertEqual(O.bodies[1].state.pos, Vector3(5, 0, 0))  # mask: not moved
 
 
+    def testCommonCaseGivesTheGeneralNumbers(self):
+        # NewtonIntegrator integrates free damped spheres without energies in a loop of its own; with energy tracking
+        # every body takes the general code: trajectories identical to the bit, damped, with and without dampGravity,
+        # and alongside bodies the general code handles (blocked DOFs, not damped)
+        def run(energy, dampGravity):
+            O.reset()
+            from yade import pack
+            O.bodies.append(utils.wall(0, axis=2, sense=1))
+            sp = pack.SpherePack()
+            sp.makeCloud((0, 0, 0), (.6, .6, .6), rMean=.05, rRelFuzz=.3, seed=3)
+            sp.toSimulation()
+            O.bodies[3].state.blockedDOFs = 'xZ'
+            O.bodies[4].state.isDamped = False
+            for b in O.bodies:
+                b.state.angVel = (b.id % 3, -1, .5)
+            O.engines = standardEngines(damping=.4, gravity=(1, 0, -300))
+            O.engines[-1].dampGravity = dampGravity
+            O.dt = .5 * utils.PWaveTimeStep()
+            O.trackEnergy = energy
+            O.run(400, True)
+            self.assertGreater(O.interactions.countReal(), 10)
+            return [(tuple(b.state.pos), tuple(b.state.vel), tuple(b.state.angVel), tuple(b.state.ori)) for b in O.bodies]
+        for dampGravity in (True, False):
+            self.assertEqual(run(False, dampGravity), run(True, dampGravity))
+
 class TestContact(unittest.TestCase):
     def setUp(self):
         O.reset()
