@@ -310,54 +310,65 @@ void InteractionLoop::action() {
 	auto arrays = [&](int thread) {
 		return LawFunctor::SphereArrays { K.pr.data(), K.va.data(), sc.forces.forceData(thread), sc.forces.torqueData(thread), sc.dt, bodies.data() };
 	};
-	// (entries with a kind have both ids below nb, their second body is a sphere in the arrays and the first one a
-	// sphere too, or a wall for the wall kinds: the kinds are reset when the number of bodies changes, a sphere
-	// disappears, a body is erased or gets a new shape)
-	auto step = [&](long i, const LawFunctor::SphereArrays& a) __attribute__((always_inline)) {
-		InteractionContainer::Hot& h = hot[i];
-		if (h.kind == HOT_POTENTIAL) {
-			// the bodies cannot have come closer than this pair's gap at its last check
-			if (approach < h.until) return;
-			// still apart: the same test as the Ig2 makes; the gap tells when to look again
-			const LawFunctor::PosRad &p1 = quickPR[h.id1], &p2 = quickPR[h.id2];
-			const Real                d2 = (p2.pos - p1.pos).squaredNorm(), reach = sphereFactor * (p1.rad + p2.rad);
-			if (d2 > math::pow2(reach)) {  // (in the Ig2's own form, to the bit)
-				// margins for the rounding of the gap and of the running sum
-				const double gap = double(std::sqrt(d2) - reach);
-				h.until          = approach + gap * (1 - 1e-9) - 1e-14 * approach;
+	// Entries start..end-1, with what the walk reads in locals (the lambdas capture by reference: their values would be
+	// read again from memory after every store into an entry). Entries with a kind have both ids below nb, their
+	// second body is a sphere in the arrays and the first one a sphere too, or a wall for the wall kinds (the kinds are
+	// reset when the number of bodies changes, a sphere disappears, a body is erased or gets a new shape).
+	auto walk = [&](long start, long end, const LawFunctor::SphereArrays& a) {
+		InteractionContainer::Hot* const  H      = hot.data();
+		const LawFunctor::PosRad* const   PR     = quickPR.data();
+		const double                      appr   = approach;  // (not changed during the walk)
+		const Real                        factor = sphereFactor;
+		const std::shared_ptr<Body>* const B     = bodies.data();
+		auto step = [&](long i) __attribute__((always_inline)) {
+			InteractionContainer::Hot& h = H[i];
+			if (h.kind == HOT_POTENTIAL) {
+				// the bodies cannot have come closer than this pair's gap at its last check
+				if (appr < h.until) return;
+				// still apart: the same test as the Ig2 makes; the gap tells when to look again
+				const LawFunctor::PosRad &p1 = PR[h.id1], &p2 = PR[h.id2];
+				const Real                d2 = (p2.pos - p1.pos).squaredNorm(), reach = factor * (p1.rad + p2.rad);
+				if (d2 > math::pow2(reach)) {  // (in the Ig2's own form, to the bit)
+					// margins for the rounding of the gap and of the running sum
+					const double gap = double(std::sqrt(d2) - reach);
+					h.until          = appr + gap * (1 - 1e-9) - 1e-14 * appr;
+					return;
+				}
+			} else if (h.kind == HOT_WALL_POTENTIAL) {
+				// (the first body a wall, the second a sphere in the arrays: the entry is reset when either changes)
+				const Body&               wb = *B[h.id1];
+				const Wall&               w  = static_cast<const Wall&>(*wb.shape);
+				const LawFunctor::PosRad& p2 = PR[h.id2];
+				if (std::abs(p2.pos[w.axis] - wb.state->pos[w.axis]) > p2.rad) return;  // (the Ig2's own test)
+			} else if (h.kind == HOT_REAL) {
+				const KernelSlot& ks = kernels[h.law];
+				if (!ks.kernel(*ks.ig2, *ks.law, a, h.id1, h.id2, *h.geom, *h.phys)) {
+					intrs[i]->reset();
+					// (a pair of spheres is tested from the arrays from now on; other pairs go by the objects)
+					if (ks.ig2 == sphereFunctor) h.kind = HOT_POTENTIAL, h.geom = nullptr, h.until = approach;
+					else h.kind = HOT_UNKNOWN;
+				}
 				return;
 			}
-		} else if (h.kind == HOT_WALL_POTENTIAL) {
-			// (the first body a wall, the second a sphere in the arrays: the entry is reset when either changes)
-			const Body&               wb = *bodies[h.id1];
-			const Wall&               w  = static_cast<const Wall&>(*wb.shape);
-			const LawFunctor::PosRad& p2 = quickPR[h.id2];
-			if (std::abs(p2.pos[w.axis] - wb.state->pos[w.axis]) > p2.rad) return;  // (the Ig2's own test)
-		} else if (h.kind == HOT_REAL) {
-			const KernelSlot& ks = kernels[h.law];
-			if (!ks.kernel(*ks.ig2, *ks.law, a, h.id1, h.id2, *h.geom, *h.phys)) {
-				intrs[i]->reset();
-				// (a pair of spheres is tested from the arrays from now on; other pairs go by the objects)
-				if (ks.ig2 == sphereFunctor) h.kind = HOT_POTENTIAL, h.geom = nullptr, h.until = approach;
-				else h.kind = HOT_UNKNOWN;
+			process(*intrs[i], h);
+		};
+		// The geometry and physics of real contacts `ahead` entries further are fetched while this one is computed
+		// (with about one real contact in five entries, that is a few contacts ahead); only within the block of entries
+		// this thread walks: another thread may be writing the entries of its block.
+		constexpr long ahead = 32;
+		const long     mid   = std::max(start, end - ahead);
+		for (long i = start; i < mid; i++) {
+			const InteractionContainer::Hot& f = H[i + ahead];
+			if (f.kind == HOT_REAL) {
+				const char* g = reinterpret_cast<const char*>(f.geom);
+				const char* p = reinterpret_cast<const char*>(f.phys);
+				__builtin_prefetch(g, 1), __builtin_prefetch(g + 64, 1), __builtin_prefetch(g + 128, 1);
+				__builtin_prefetch(p, 1), __builtin_prefetch(p + 64, 1);
 			}
-			return;
+			step(i);
 		}
-		process(*intrs[i], h);
-	};
-	// The geometry and physics of real contacts `ahead` entries further are fetched while this one is computed
-	// (with about one real contact in five entries, that is a few contacts ahead).
-	constexpr long ahead    = 32;
-	// (only within the block of entries the thread walks: another thread may be writing the entries of its block)
-	auto prefetch = [&](long i, long end) __attribute__((always_inline)) {
-		if (i + ahead >= end) return;
-		const InteractionContainer::Hot& h = hot[i + ahead];
-		if (h.kind == HOT_REAL) {
-			const char* g = reinterpret_cast<const char*>(h.geom);
-			const char* p = reinterpret_cast<const char*>(h.phys);
-			__builtin_prefetch(g, 1), __builtin_prefetch(g + 64, 1), __builtin_prefetch(g + 128, 1);
-			__builtin_prefetch(p, 1), __builtin_prefetch(p + 64, 1);
-		}
+		for (long i = mid; i < end; i++)
+			step(i);
 	};
 	if (nThreads > 1 && n > 1000) {
 #pragma omp parallel num_threads(nThreads)
@@ -365,22 +376,12 @@ void InteractionLoop::action() {
 			const LawFunctor::SphereArrays arr = arrays(omp_get_thread_num());
 			constexpr long                 block = 1024;
 #pragma omp for schedule(dynamic, 1)
-			for (long b = 0; b < (n + block - 1) / block; b++) {
-				const long end = std::min(n, (b + 1) * block);
-				for (long i = b * block; i < end; i++) {
-					prefetch(i, end);
-					step(i, arr);
-				}
-			}
+			for (long b = 0; b < (n + block - 1) / block; b++)
+				walk(b * block, std::min(n, (b + 1) * block), arr);
 		}
 		sc.forces.markUnsynced();
-	} else {
-		const LawFunctor::SphereArrays arr = arrays(0);
-		for (long i = 0; i < n; i++) {
-			prefetch(i, n);
-			step(i, arr);
-		}
-	}
+	} else
+		walk(0, n, arrays(0));
 	for (auto& v : times)
 		for (auto& x : v)
 			x.f->timingDeltas->add("go", x.ns, x.n);
