@@ -352,9 +352,9 @@ void InteractionLoop::action() {
 			}
 			process(*intrs[i], h);
 		};
-		// The geometry and physics of real contacts `ahead` entries further are fetched while this one is computed
-		// (with about one real contact in five entries, that is a few contacts ahead); only within the block of entries
-		// this thread walks: another thread may be writing the entries of its block.
+		// The geometry and physics of real contacts `ahead` entries further, and their bodies' data, are fetched while
+		// this one is computed (with about one real contact in five entries, that is a few contacts ahead); only within
+		// the block of entries this thread walks: another thread may be writing the entries of its block.
 		constexpr long ahead = 32;
 		const long     mid   = std::max(start, end - ahead);
 		for (long i = start; i < mid; i++) {
@@ -364,6 +364,11 @@ void InteractionLoop::action() {
 				const char* p = reinterpret_cast<const char*>(f.phys);
 				__builtin_prefetch(g, 1), __builtin_prefetch(g + 64, 1), __builtin_prefetch(g + 128, 1);
 				__builtin_prefetch(p, 1), __builtin_prefetch(p + 64, 1);
+				// and the two bodies' entries in the arrays and force buffers (random ids: out of cache in large scenes)
+				__builtin_prefetch(PR + f.id1), __builtin_prefetch(PR + f.id2);
+				__builtin_prefetch(a.va + f.id1), __builtin_prefetch(a.va + f.id2);
+				__builtin_prefetch(a.force + f.id1, 1), __builtin_prefetch(a.force + f.id2, 1);
+				__builtin_prefetch(a.torque + f.id1, 1), __builtin_prefetch(a.torque + f.id2, 1);
 			}
 			step(i);
 		}
