@@ -131,7 +131,8 @@ bool Law2_ScGeom_FrictPhys_CundallStrack::go(IGeom& ig, IPhys& ip, Interaction& 
 
 namespace {
 	// Ig2_Sphere_Sphere_ScGeom on a real contact, then the law: the same operations as the two go() calls
-	bool sphereKernel(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip) {
+	bool sphereKernelGeneral(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig,
+	                         IPhys& ip) {
 		ScGeom& g = static_cast<ScGeom&>(ig);
 		const LawFunctor::PosRad &p1 = a.pr[id1], &p2 = a.pr[id2];
 		const LawFunctor::VelAng &v1 = a.va[id1], &v2 = a.va[id2];
@@ -139,6 +140,76 @@ namespace {
 		                                        static_cast<Ig2_Sphere_Sphere_ScGeom&>(ig2).avoidGranularRatcheting);
 		return static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law).apply(g, static_cast<FrictPhys&>(ip), id1, id2, &p1.pos, &p2.pos, a.force,
 		                                                                    a.torque);
+	}
+	// Three components in scalars (the vectors of the common case below: Eigen keeps a Vector3r as a pair plus a
+	// single in SSE registers, and each cross product then costs about three times its nine operations in shuffles)
+	struct S3 {
+		Real x, y, z;
+		S3() = default;
+		S3(Real a, Real b, Real c) : x(a), y(b), z(c) { }
+		explicit S3(const Vector3r& v) : x(v[0]), y(v[1]), z(v[2]) { }
+		void put(Vector3r& v) const { v[0] = x, v[1] = y, v[2] = z; }
+	};
+	YADE_ALWAYS_INLINE S3 operator+(const S3& a, const S3& b) { return { a.x + b.x, a.y + b.y, a.z + b.z }; }
+	YADE_ALWAYS_INLINE S3 operator-(const S3& a, const S3& b) { return { a.x - b.x, a.y - b.y, a.z - b.z }; }
+	YADE_ALWAYS_INLINE S3 operator-(const S3& a) { return { -a.x, -a.y, -a.z }; }
+	YADE_ALWAYS_INLINE S3 operator*(Real k, const S3& a) { return { k * a.x, k * a.y, k * a.z }; }
+	YADE_ALWAYS_INLINE S3 operator*(const S3& a, Real k) { return { a.x * k, a.y * k, a.z * k }; }
+	YADE_ALWAYS_INLINE S3 operator/(const S3& a, Real k) { return { a.x / k, a.y / k, a.z / k }; }
+	// (Eigen's order of operations: dot products summed left to right, cross products as in Eigen's cross())
+	YADE_ALWAYS_INLINE Real dot(const S3& a, const S3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+	YADE_ALWAYS_INLINE S3   cross(const S3& a, const S3& b) { return { a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x }; }
+	YADE_ALWAYS_INLINE void addTo(Vector3r& v, const S3& a) { v[0] += a.x, v[1] += a.y, v[2] += a.z; }
+	YADE_ALWAYS_INLINE void subFrom(Vector3r& v, const S3& a) { v[0] -= a.x, v[1] -= a.y, v[2] -= a.z; }
+
+	// The common case (McNamara's relative velocity, spherical bodies, no energies): Ig2_Sphere_Sphere_ScGeom's
+	// updateSpheres and the law's apply() written out in scalars, operation for operation (bit-identical results: the
+	// fast-path tests compare them with the generic path); other settings take sphereKernelGeneral.
+	bool sphereKernel(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip) {
+		auto& L = static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law);
+		if (!static_cast<Ig2_Sphere_Sphere_ScGeom&>(ig2).avoidGranularRatcheting || !L.sphericalBodies || L.traceEnergy || L.neverErase ||
+		    L.scene->trackEnergy)
+			return sphereKernelGeneral(ig2, law, a, id1, id2, ig, ip);
+		ScGeom&                   g = static_cast<ScGeom&>(ig);
+		FrictPhys&                phys = static_cast<FrictPhys&>(ip);
+		const LawFunctor::PosRad &p1 = a.pr[id1], &p2 = a.pr[id2];
+		const LawFunctor::VelAng &v1 = a.va[id1], &v2 = a.va[id2];
+		const Real                r1 = p1.rad, r2 = p2.rad, dt = a.dt;
+		const S3                  x1(p1.pos), w1(v1.angVel), w2(v2.angVel);
+		// geometry (Ig2_Sphere_Sphere_ScGeom::updateSpheres and ScGeom::precompute, an existing contact)
+		S3         n    = S3(p2.pos) - x1;
+		const Real dist = std::sqrt(dot(n, n));
+		n               = n / dist;
+		const Real un   = r1 + r2 - dist;
+		(x1 + (r1 - Real(0.5) * un) * n).put(g.contactPoint);
+		g.penetrationDepth = un;
+		g.refR1 = r1, g.refR2 = r2;
+		const S3 orth = cross(S3(g.normal), n);
+		const Real angle = dt * Real(0.5) * dot(n, w1 + w2);
+		const S3   twist = angle * n;
+		orth.put(g.orthonormal_axis), twist.put(g.twist_axis), n.put(g.normal);
+		const Real alpha  = (r1 + r2) / (r1 + r2 - un);
+		S3         relVel = alpha * (S3(v2.vel) - S3(v1.vel)) - cross(r2 * w2 + r1 * w1, n);
+		relVel            = relVel - dot(n, relVel) * n;
+		const S3 shearInc = relVel * dt;
+		shearInc.put(g.shearInc);
+		// the law (Law2_ScGeom_FrictPhys_CundallStrack::apply)
+		if (un < 0) return false;
+		const S3 fn = phys.kn * std::max(un, Real(0)) * n;
+		S3       fs(phys.shearForce);
+		fs               = fs - cross(fs, orth) - cross(fs, twist);
+		fs               = fs - phys.ks * shearInc;
+		const Real maxFs = dot(fn, fn) * math::pow2(phys.tangensOfFrictionAngle);
+		const Real fs2   = dot(fs, fs);
+		if (fs2 > maxFs) fs = fs * (std::sqrt(maxFs) / std::sqrt(fs2));
+		fn.put(phys.normalForce), fs.put(phys.shearForce);
+		const S3 f = -fn - fs;
+		const S3 c = cross(n, f);
+		addTo(a.force[id1], f);
+		subFrom(a.force[id2], f);
+		addTo(a.torque[id1], (r1 - Real(0.5) * un) * c);
+		addTo(a.torque[id2], (r2 - Real(0.5) * un) * c);
+		return true;
 	}
 	// Ig2_Wall_Sphere_ScGeom on a real contact, then the law; the wall (#1) from its objects (a few bodies: in cache)
 	bool wallKernel(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip) {
