@@ -1,6 +1,7 @@
 #include "lib/base/Math.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 namespace yade {
@@ -12,6 +13,18 @@ const char* realTypeName() {
 	return "float128";
 #else
 	return "double";
+#endif
+}
+
+bool useAvx2() {
+#if defined(YADE_AVX2_CLONES)
+	static const bool on = [] {
+		const char* off = std::getenv("YADE_NO_AVX2");  // (set, not empty and not "0": the baseline code)
+		return __builtin_cpu_supports("avx2") && !(off && *off && std::string(off) != "0");
+	}();
+	return on;
+#else
+	return false;
 #endif
 }
 

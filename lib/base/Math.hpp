@@ -15,6 +15,14 @@
 // for the few small functions of the per-contact kernels, which the compiler would not always inline at -O2
 #define YADE_ALWAYS_INLINE inline __attribute__((always_inline))
 
+// The per-step loops of the common cases are compiled a second time for AVX2 (three-operand instructions and wider
+// registers; without FMA, so that every rounding is the baseline's: bit-identical results), and that copy runs where
+// the processor has AVX2, unless the environment sets YADE_NO_AVX2 (see useAvx2()). Only for Real = double.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(YADE_REAL_LONG_DOUBLE) && !defined(YADE_REAL_FLOAT128)
+#define YADE_AVX2_CLONES 1
+#define YADE_TARGET_AVX2 __attribute__((target("avx2")))
+#endif
+
 namespace yade {
 
 #if defined(YADE_REAL_LONG_DOUBLE)
@@ -27,6 +35,7 @@ using Real = double;
 
 constexpr int realDigits10 = std::numeric_limits<Real>::digits10;
 const char* realTypeName();  // "double", "long double" or "float128", for yade.config
+bool        useAvx2();       // whether the AVX2 copies run (YADE_AVX2_CLONES; decided once per process)
 
 using Vector2r    = Eigen::Matrix<Real, 2, 1>;
 using Vector2i    = Eigen::Matrix<int, 2, 1>;

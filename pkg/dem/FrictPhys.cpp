@@ -165,7 +165,8 @@ namespace {
 	// The common case (McNamara's relative velocity, spherical bodies, no energies): Ig2_Sphere_Sphere_ScGeom's
 	// updateSpheres and the law's apply() written out in scalars, operation for operation (bit-identical results: the
 	// fast-path tests compare them with the generic path); other settings take sphereKernelGeneral.
-	bool sphereKernel(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip) {
+	YADE_ALWAYS_INLINE bool sphereKernelBody(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig,
+	                                         IPhys& ip) {
 		auto& L = static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law);
 		if (!static_cast<Ig2_Sphere_Sphere_ScGeom&>(ig2).avoidGranularRatcheting || !L.sphericalBodies || L.traceEnergy || L.neverErase ||
 		    L.scene->trackEnergy)
@@ -211,6 +212,16 @@ namespace {
 		addTo(a.torque[id2], (r2 - Real(0.5) * un) * c);
 		return true;
 	}
+	bool sphereKernel(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip) {
+		return sphereKernelBody(ig2, law, a, id1, id2, ig, ip);
+	}
+#if defined(YADE_AVX2_CLONES)
+	// the same compiled for AVX2 (lib/base/Math.hpp)
+	YADE_TARGET_AVX2 bool sphereKernelAvx2(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2,
+	                                                      IGeom& ig, IPhys& ip) {
+		return sphereKernelBody(ig2, law, a, id1, id2, ig, ip);
+	}
+#endif
 	// Ig2_Wall_Sphere_ScGeom on a real contact, then the law; the wall (#1) from its objects (a few bodies: in cache)
 	bool wallKernel(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip) {
 		ScGeom&                   g  = static_cast<ScGeom&>(ig);
@@ -242,7 +253,12 @@ void Law2_ScGeom_FrictPhys_CundallStrack::packContact(Interaction& I) const {
 
 LawFunctor::SphereContactKernel Law2_ScGeom_FrictPhys_CundallStrack::sphereContactKernel(const IGeomFunctor& ig2, const IGeom& g, const IPhys& p) const {
 	if (&g.classInfo() != &ScGeom::staticClassInfo() || &p.classInfo() != &FrictPhys::staticClassInfo()) return nullptr;
-	if (&ig2.classInfo() == &Ig2_Sphere_Sphere_ScGeom::staticClassInfo()) return &sphereKernel;
+	if (&ig2.classInfo() == &Ig2_Sphere_Sphere_ScGeom::staticClassInfo()) {
+#if defined(YADE_AVX2_CLONES)
+		if (useAvx2()) return &sphereKernelAvx2;
+#endif
+		return &sphereKernel;
+	}
 	if (&ig2.classInfo() == &Ig2_Wall_Sphere_ScGeom::staticClassInfo()) return &wallKernel;
 	return nullptr;
 }

@@ -1,5 +1,6 @@
 #include "pkg/dem/NewtonIntegrator.hpp"
 
+#include <functional>
 #include <limits>
 #include <omp.h>
 
@@ -67,9 +68,9 @@ namespace {
 	// in the same order (bit-identical results) but without its tests, and with every parameter in a local (the
 	// general code, a lambda capturing by reference, reloads them after each store into a State); the others by
 	// general(i).
-	template <class General>
-	PlainResult integratePlain(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end, const Vector3r* F, const Vector3r* T,
-	                           General& general) {
+	using General = std::function<void(long)>;
+	YADE_ALWAYS_INLINE PlainResult integratePlainBody(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end, const Vector3r* F,
+	                                                  const Vector3r* T, const General& general) {
 		const Real     dt = P.dt, hdt = Real(0.5) * P.dt, dm = P.dm, dp = P.dp;
 		const Vector3r g     = P.gravity;
 		const bool     dampG = P.dampGravity, exact = P.exactAsphericalRot;
@@ -124,6 +125,24 @@ namespace {
 		}
 		r.maxV2 = maxV2, r.maxDisp = maxDisp, r.badDisp = bad;
 		return r;
+	}
+	PlainResult integratePlain(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end, const Vector3r* F, const Vector3r* T,
+	                           const General& general) {
+		return integratePlainBody(P, bodies, begin, end, F, T, general);
+	}
+#if defined(YADE_AVX2_CLONES)
+	// the same compiled for AVX2 (lib/base/Math.hpp)
+	YADE_TARGET_AVX2 PlainResult integratePlainAvx2(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end,
+	                                                               const Vector3r* F, const Vector3r* T, const General& general) {
+		return integratePlainBody(P, bodies, begin, end, F, T, general);
+	}
+#endif
+	PlainResult integratePlainBest(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end, const Vector3r* F, const Vector3r* T,
+	                               const General& general) {
+#if defined(YADE_AVX2_CLONES)
+		if (useAvx2()) return integratePlainAvx2(P, bodies, begin, end, F, T, general);
+#endif
+		return integratePlain(P, bodies, begin, end, F, T, general);
 	}
 	// one Fincham/Allen step for aspherical rotation (§2.1.5); updates angMom, angVel and ori
 	void asphericalRotate(State& s, const Vector3r& M, Real dt) {
@@ -265,7 +284,7 @@ void NewtonIntegrator::action() {
 			if (plain) {
 				const int   t = omp_get_thread_num(), nt = omp_get_num_threads();
 				auto        general = [&](long i) { integrate(i, mv2, kin, kinT, kinR, damp, grav, md, bad); };
-				PlainResult r = integratePlain(P, bodies.data(), nb * t / nt, nb * (t + 1) / nt, F, T, general);
+				PlainResult r = integratePlainBest(P, bodies.data(), nb * t / nt, nb * (t + 1) / nt, F, T, general);
 				mv2 = std::max(mv2, r.maxV2), md = std::max(md, r.maxDisp), bad = bad || r.badDisp;
 			} else {
 #pragma omp for schedule(static)
@@ -284,7 +303,7 @@ void NewtonIntegrator::action() {
 		}
 	} else if (plain) {
 		auto        general = [&](long i) { integrate(i, maxV2, eKin, eKinT, eKinR, eDamp, eGrav, maxDisp, badDisp); };
-		PlainResult r       = integratePlain(P, bodies.data(), 0, nb, F, T, general);
+		PlainResult r       = integratePlainBest(P, bodies.data(), 0, nb, F, T, general);
 		maxV2 = std::max(maxV2, r.maxV2), maxDisp = std::max(maxDisp, r.maxDisp), badDisp = badDisp || r.badDisp;
 	} else
 		for (long i = 0; i < nb; i++) {

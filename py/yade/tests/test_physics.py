@@ -689,3 +689,39 @@ class TestFastPath(unittest.TestCase):
         fast, slow = run(True), run(False)
         self.assertEqual(fast, slow)
         self.assertEqual(fast[0], 22)
+
+    def testAvx2CopiesGiveTheBaselineNumbers(self):
+        # the sphere kernel and NewtonIntegrator's common case also exist compiled for AVX2 (used where the processor
+        # has it; YADE_NO_AVX2 selects the baseline code): a deposition run gives the same numbers, to the bit, either way
+        import os, subprocess, tempfile, textwrap
+        from yade.tests import yadeExecutable
+        script = textwrap.dedent('''
+            from yade import pack, utils
+            from yade.wrapper import *
+            O.bodies.append([utils.wall(0, axis=2, sense=1), utils.wall(0, axis=0, sense=1), utils.wall(1, axis=0, sense=-1)])
+            sp = pack.SpherePack()
+            sp.makeCloud((0, 0, 0), (1, 1, 1), rMean=.04, rRelFuzz=.3, seed=5)
+            sp.toSimulation(material=FrictMat(young=1e7, frictionAngle=.5))
+            O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]),
+                         InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
+                                         [Law2_ScGeom_FrictPhys_CundallStrack()]),
+                         NewtonIntegrator(gravity=(0, 0, -200), damping=.4)]
+            O.dt = .5 * utils.PWaveTimeStep()
+            O.run(1500, True)
+            print('CONTACTS', O.interactions.countReal())
+            for b in O.bodies:
+                print(repr((tuple(b.state.pos), tuple(b.state.vel), tuple(b.state.angVel), tuple(b.state.ori))))
+        ''')
+        outs = []
+        with tempfile.TemporaryDirectory() as d:
+            p = os.path.join(d, 'avx.py')
+            with open(p, 'w') as f:
+                f.write(script)
+            for off in ('', '1'):
+                env = dict(os.environ, YADE_NO_AVX2=off)
+                r = subprocess.run([yadeExecutable(), '-n', '-x', '-j1', p], cwd=d, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                                   stderr=subprocess.PIPE, timeout=300, env=env, universal_newlines=True)
+                self.assertEqual(r.returncode, 0, r.stderr)
+                outs.append(r.stdout)
+        self.assertGreater(int(outs[0].split('CONTACTS ')[1].split()[0]), 100)
+        self.assertEqual(outs[0], outs[1])
