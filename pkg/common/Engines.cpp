@@ -376,13 +376,13 @@ void InteractionLoop::action() {
 			step(i);
 	};
 	if (nThreads > 1 && n > 1000) {
+		// (each thread the same contiguous part of the table in every step: a contact's data stay with one core, and
+		// the forces are summed in the same order in every run with the same number of threads; faster than dynamic
+		// blocks in paired runs)
 #pragma omp parallel num_threads(nThreads)
 		{
-			const LawFunctor::SphereArrays arr = arrays(omp_get_thread_num());
-			constexpr long                 block = 1024;
-#pragma omp for schedule(dynamic, 1)
-			for (long b = 0; b < (n + block - 1) / block; b++)
-				walk(b * block, std::min(n, (b + 1) * block), arr);
+			const long t = omp_get_thread_num(), k = omp_get_num_threads();
+			walk(n * t / k, n * (t + 1) / k, arrays(int(t)));
 		}
 		sc.forces.markUnsynced();
 	} else
