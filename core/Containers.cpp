@@ -79,6 +79,12 @@ const std::shared_ptr<Interaction>& InteractionContainer::find(Body::id_t id1, B
 	return it == adj[id1].end() ? none : interaction[it->second->linIx];
 }
 
+Interaction* InteractionContainer::findRaw(Body::id_t id1, Body::id_t id2) const {
+	if (id1 < 0 || id2 < 0 || size_t(id1) >= adj.size()) return nullptr;
+	auto it = adj[id1].find(id2);
+	return it == adj[id1].end() ? nullptr : it->second;
+}
+
 bool InteractionContainer::erase(Body::id_t id1, Body::id_t id2) {
 	if (id1 < 0 || id2 < 0 || size_t(id1) >= adj.size()) return false;
 	auto it = adj[id1].find(id2);

@@ -43,6 +43,7 @@ public:
 	bool   erase(Body::id_t id1, Body::id_t id2);
 	// nullptr if none
 	const std::shared_ptr<Interaction>& find(Body::id_t id1, Body::id_t id2) const;
+	Interaction*                        findRaw(Body::id_t id1, Body::id_t id2) const;  // (null if none; thread-safe reading)
 	// interactions of one body (real and potential)
 	std::vector<std::shared_ptr<Interaction>> withBody(Body::id_t id) const;
 	void   clear();

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <omp.h>
 
 namespace yade {
 
@@ -85,24 +86,30 @@ void InsertionSortCollider::action() {
 	boundDispatcher->sweepDist = effectiveVerletDist;
 	boundDispatcher->action();  // all bounds, enlarged by the Verlet distance
 
-	detectPairs();
+	detectPairs();  // (only pairs that may collide)
 	auto&      ic   = *sc.interactions;
 	const long iter = sc.iter;
-	auto&      bs   = *sc.bodies;
-	for (auto& p : pairs) {
-		const Body& b1 = *bs[p.first];
-		const Body& b2 = *bs[p.second];
-		if (!mayCollide(b1, b2)) continue;
-		const auto& I = ic.find(p.first, p.second);
-		if (I) {
-			I->iterLastSeen = iter;
-			continue;
+	// pairs already in the container are marked as seen (in parallel: each pair is its own interaction); the others
+	// become new potential interactions, inserted in the order of `pairs` (as a serial loop would)
+	const long                     np = long(pairs.size());
+	const int                      nt = (np > 20000 && !omp_in_parallel()) ? omp_get_max_threads() : 1;
+	std::vector<std::vector<long>> missing(nt);
+#pragma omp parallel num_threads(nt) if (nt > 1)
+	{
+		const long t = omp_get_thread_num(), lo = np * t / nt, hi = np * (t + 1) / nt;
+		for (long k = lo; k < hi; k++) {
+			if (Interaction* I = ic.findRaw(pairs[k].first, pairs[k].second)) I->iterLastSeen = iter;
+			else missing[t].push_back(k);
 		}
-		auto n          = std::make_shared<Interaction>(p.first, p.second);
-		n->iterLastSeen = iter;
-		n->iterBorn     = iter;
-		ic.insert(n);
 	}
+	for (auto& m : missing)
+		for (long k : m) {
+			auto n          = std::make_shared<Interaction>(pairs[k].first, pairs[k].second);
+			n->iterLastSeen = iter;
+			n->iterBorn     = iter;
+			ic.insert(n);
+		}
+	auto& bs = *sc.bodies;
 	// potential interactions whose bounds do not overlap any more are gone (the others keep their order)
 	ic.eraseIf([iter](const Interaction& I) { return !I.isReal() && I.iterLastSeen < iter; });
 	lastBodyCount = long(bs.size());
@@ -113,26 +120,32 @@ void InsertionSortCollider::action() {
 
 void InsertionSortCollider::detectPairs() {
 	pairs.clear();
-	auto&            bs = scene->bodies->body;
-	std::vector<int> small, big;
+	auto& bs = scene->bodies->body;
+	// what the tests read of each bounded body, contiguous (instead of Body -> Bound objects for every candidate)
+	struct Box {
+		Vector3r min, max;
+		int      id, groupMask, clumpId;
+	};
+	std::vector<Box> small, big;
 	std::vector<Real> ext;
 	for (size_t i = 0; i < bs.size(); i++) {
 		const auto& b = bs[i];
 		if (!b || !b->bound || !b->isBounded()) continue;
-		const Vector3r d = b->bound->max - b->bound->min;
+		const Box      x { b->bound->min, b->bound->max, int(i), b->groupMask, b->clumpId };
+		const Vector3r d = x.max - x.min;
 		if (!d.allFinite()) {
-			big.push_back(int(i));
+			big.push_back(x);
 			continue;
 		}
-		small.push_back(int(i));
+		small.push_back(x);
 		ext.push_back(d.maxCoeff());
 	}
 	// bodies much larger than the typical one (facets of a box, walls) are checked against all others
 	if (!ext.empty()) {
 		std::vector<Real> sorted(ext);
 		std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-		const Real       limit = 4 * sorted[sorted.size() / 2];
-		std::vector<int> keep;
+		const Real        limit = 4 * sorted[sorted.size() / 2];
+		std::vector<Box>  keep;
 		std::vector<Real> keepExt;
 		for (size_t k = 0; k < small.size(); k++) {
 			if (ext[k] > limit) big.push_back(small[k]);
@@ -141,17 +154,25 @@ void InsertionSortCollider::detectPairs() {
 		small.swap(keep);
 		ext.swap(keepExt);
 	}
-	auto overlap = [&](int i, int j) {
-		const Bound &a = *bs[i]->bound, &b = *bs[j]->bound;
+	auto overlap = [](const Box& a, const Box& b) {
 		return a.min[0] <= b.max[0] && b.min[0] <= a.max[0] && a.min[1] <= b.max[1] && b.min[1] <= a.max[1] && a.min[2] <= b.max[2] &&
 		       b.min[2] <= a.max[2];
+	};
+	// Collider::mayCollide on the copies
+	const int selfMask = avoidSelfInteractionMask;
+	auto      may      = [selfMask](const Box& a, const Box& b) {
+                if (!(a.groupMask & b.groupMask)) return false;
+                const bool am = a.clumpId != Body::ID_NONE && a.id != a.clumpId, bm = b.clumpId != Body::ID_NONE && b.id != b.clumpId;
+                if (am && bm && a.clumpId == b.clumpId) return false;
+                if (selfMask && a.groupMask == b.groupMask && (a.groupMask & selfMask)) return false;
+                return true;
 	};
 	if (!small.empty()) {
 		Real     h  = *std::max_element(ext.begin(), ext.end());
 		Vector3r lo = Vector3r::Constant(std::numeric_limits<Real>::infinity()), hi = -lo;
-		for (int i : small) {
-			lo = lo.cwiseMin(bs[i]->bound->min);
-			hi = hi.cwiseMax(bs[i]->bound->min);
+		for (const Box& x : small) {
+			lo = lo.cwiseMin(x.min);
+			hi = hi.cwiseMax(x.min);
 		}
 		if (!(h > 0)) h = std::max(Real(1e-12), (hi - lo).maxCoeff());
 		// keep the grid no larger than a few cells per body (sparse scenes get coarser cells)
@@ -168,40 +189,52 @@ void InsertionSortCollider::detectPairs() {
 		cellStart.assign(nCells + 1, 0);
 		bodyCell.resize(small.size());
 		for (size_t k = 0; k < small.size(); k++) {
-			const Vector3r& m = bs[small[k]]->bound->min;
+			const Vector3r& m = small[k].min;
 			size_t          c = (size_t(cellOf(m, 2)) * dims[1] + cellOf(m, 1)) * dims[0] + cellOf(m, 0);
 			bodyCell[k]       = int(c);
 			cellStart[c + 1]++;
 		}
 		for (size_t c = 0; c < nCells; c++)
 			cellStart[c + 1] += cellStart[c];
-		cellBodies.resize(small.size());
+		cellBodies.resize(small.size());  // (indices into small)
 		{
 			std::vector<int> fill(cellStart.begin(), cellStart.end() - 1);
 			for (size_t k = 0; k < small.size(); k++)
-				cellBodies[fill[bodyCell[k]]++] = small[k];
+				cellBodies[fill[bodyCell[k]]++] = int(k);
 		}
-		for (size_t k = 0; k < small.size(); k++) {
-			const int i  = small[k];
-			const int c  = bodyCell[k];
-			const int cx = c % dims[0], cy = (c / dims[0]) % dims[1], cz = c / (dims[0] * dims[1]);
-			for (int z = std::max(0, cz - 1); z <= std::min(dims[2] - 1, cz + 1); z++)
-				for (int y = std::max(0, cy - 1); y <= std::min(dims[1] - 1, cy + 1); y++)
-					for (int x = std::max(0, cx - 1); x <= std::min(dims[0] - 1, cx + 1); x++) {
-						const size_t cc = (size_t(z) * dims[1] + y) * dims[0] + x;
-						for (int q = cellStart[cc]; q < cellStart[cc + 1]; q++) {
-							const int j = cellBodies[q];
-							if (j > i && overlap(i, j)) pairs.emplace_back(i, j);
+		// in parallel over contiguous ranges of bodies, the pairs of each range in its own list, joined in order (the
+		// order of a serial loop)
+		const long                                    ns = long(small.size());
+		const int                                     nt = (ns > 5000 && !omp_in_parallel()) ? omp_get_max_threads() : 1;
+		std::vector<std::vector<std::pair<int, int>>> part(nt);
+#pragma omp parallel num_threads(nt) if (nt > 1)
+		{
+			const long t = omp_get_thread_num();
+			auto&      out = part[t];
+			for (long k = ns * t / nt; k < ns * (t + 1) / nt; k++) {
+				const Box& a  = small[k];
+				const int  c  = bodyCell[k];
+				const int  cx = c % dims[0], cy = (c / dims[0]) % dims[1], cz = c / (dims[0] * dims[1]);
+				for (int z = std::max(0, cz - 1); z <= std::min(dims[2] - 1, cz + 1); z++)
+					for (int y = std::max(0, cy - 1); y <= std::min(dims[1] - 1, cy + 1); y++)
+						for (int x = std::max(0, cx - 1); x <= std::min(dims[0] - 1, cx + 1); x++) {
+							const size_t cc = (size_t(z) * dims[1] + y) * dims[0] + x;
+							for (int q = cellStart[cc]; q < cellStart[cc + 1]; q++) {
+								const Box& b = small[cellBodies[q]];
+								if (b.id > a.id && overlap(a, b) && may(a, b)) out.emplace_back(a.id, b.id);
+							}
 						}
-					}
+			}
 		}
+		for (auto& v : part)
+			pairs.insert(pairs.end(), v.begin(), v.end());
 	}
 	for (size_t a = 0; a < big.size(); a++) {
-		const int i = big[a];
-		for (int j : small)
-			if (overlap(i, j)) pairs.emplace_back(std::min(i, j), std::max(i, j));
+		const Box& x = big[a];
+		for (const Box& y : small)
+			if (overlap(x, y) && may(x, y)) pairs.emplace_back(std::min(x.id, y.id), std::max(x.id, y.id));
 		for (size_t b = a + 1; b < big.size(); b++)
-			if (overlap(i, big[b])) pairs.emplace_back(std::min(i, big[b]), std::max(i, big[b]));
+			if (overlap(x, big[b]) && may(x, big[b])) pairs.emplace_back(std::min(x.id, big[b].id), std::max(x.id, big[b].id));
 	}
 }
 

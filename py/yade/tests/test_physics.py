@@ -725,3 +725,22 @@ class TestFastPath(unittest.TestCase):
                 outs.append(r.stdout)
         self.assertGreater(int(outs[0].split('CONTACTS ')[1].split()[0]), 100)
         self.assertEqual(outs[0], outs[1])
+
+
+class TestColliderMasks(unittest.TestCase):
+    def testGroupMaskAndSelfInteractionMask(self):
+        # bounds overlapping pairwise: only pairs whose masks share a bit, and not two bodies of the same mask when
+        # that mask has a bit of avoidSelfInteractionMask, become interactions
+        def pairs(selfMask):
+            O.reset()
+            O.bodies.append([utils.sphere((0, 0, 0), 1, mask=1), utils.sphere((1, 0, 0), 1, mask=2), utils.sphere((0, 1, 0), 1, mask=3),
+                             utils.sphere((1, 1, 0), 1, mask=12), utils.sphere((.5, .5, 1), 1, mask=12)])
+            O.engines = standardEngines(gravity=(0, 0, 0))
+            O.engines[1].avoidSelfInteractionMask = selfMask
+            O.dt = 1e-6
+            O.step()
+            return sorted((i.id1, i.id2) for i in O.interactions)
+        # (all bounds overlap; masks 1 and 2 share no bit, nor 12 with 1, 2 or 3)
+        self.assertEqual(pairs(4), [(0, 2), (1, 2)])
+        self.assertEqual(pairs(0), [(0, 2), (1, 2), (3, 4)])
+        self.assertEqual(pairs(1), [(0, 2), (1, 2), (3, 4)])  # (12 has no bit of 1)
