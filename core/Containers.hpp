@@ -65,9 +65,15 @@ public:
 		int        kind = 0, law = 0;
 		IGeom*     geom = nullptr;
 		union {
-			IPhys* phys = nullptr;  // real contacts
-			double until;           // potential pairs: not looked at before InteractionLoop::approach reaches this
+			IPhys* phys = nullptr;  // real contacts (null for the other kinds but potential pairs)
+			double negUntil;        // potential pairs: minus the InteractionLoop::approach they wait for
 		};
+		// Potential pairs are not looked at before the approach reaches their `until`; the loop tests asleep() alone
+		// on every entry: the slot of another kind holds a pointer (a positive subnormal as a double) or null (+0),
+		// neither below -approach <= 0.
+		void setUntil(double until) { negUntil = -until; }
+		bool asleep(double negApproach) const { return negUntil < negApproach; }
+		void setKind(int k) { kind = k, phys = nullptr; }  // (any kind but a potential pair's: the slot cleared)
 	};
 	std::vector<Hot> hot;
 	// set by clear(): the collider's data are out of date and it must run in the next step (it resets this)

@@ -164,7 +164,7 @@ void InteractionLoop::action() {
 	InteractionContainer::HotKey key { this, hotSerial, gen, edits, nb, sphereFactor, fused };
 	if (!(ic.hotKey == key) || spheresGone || !std::isfinite(approach)) {
 		for (auto& h : hot)
-			h.kind = HOT_UNKNOWN;
+			h.setKind(HOT_UNKNOWN);
 		key.serial = ++hotSerial;
 		ic.hotKey  = key;
 		if (!std::isfinite(approach)) approach = K.approachLost = 0;
@@ -272,7 +272,7 @@ void InteractionLoop::action() {
 	auto process = [&](Interaction& I, InteractionContainer::Hot& h) __attribute__((noinline)) {
 		processGeneric(I);
 		h.id1 = I.id1, h.id2 = I.id2;
-		h.kind = HOT_UNKNOWN;
+		h.setKind(HOT_UNKNOWN);
 		// (the second body a sphere in the arrays; the first one too for the sphere functor, else a body the kernel
 		// reads from its objects)
 		if (!fused || !I.isActive || !I.geomF || I.cacheGen != gen || size_t(I.id1) >= nb || size_t(I.id2) >= nb || quickPR[I.id2].rad < 0)
@@ -280,10 +280,10 @@ void InteractionLoop::action() {
 		const bool spheres = I.geomF == sphereFunctor;
 		if (spheres && quickPR[I.id1].rad < 0) return;
 		if (!I.geom) {
-			if (spheres) h.kind = HOT_POTENTIAL, h.until = approach;  // (checked again in the next step)
+			if (spheres) h.kind = HOT_POTENTIAL, h.setUntil(approach);  // (checked again in the next step)
 			else if (static_cast<IGeomFunctor*>(I.geomF)->wallSphereTest() && bodies[I.id1]->shape &&
 			         &bodies[I.id1]->shape->classInfo() == &Wall::staticClassInfo())
-				h.kind = HOT_WALL_POTENTIAL;
+				h.setKind(HOT_WALL_POTENTIAL);
 			return;
 		}
 		if (!I.phys || !I.lawF) return;
@@ -318,20 +318,22 @@ void InteractionLoop::action() {
 		InteractionContainer::Hot* const  H      = hot.data();
 		const LawFunctor::PosRad* const   PR     = quickPR.data();
 		const double                      appr   = approach;  // (not changed during the walk)
+		const double                      nappr  = -appr;
 		const Real                        factor = sphereFactor;
 		const std::shared_ptr<Body>* const B     = bodies.data();
 		auto step = [&](long i) __attribute__((always_inline)) {
 			InteractionContainer::Hot& h = H[i];
+			// a potential pair whose bodies cannot have come closer than its gap at its last check (a single test
+			// for all entries: see Hot::asleep)
+			if (h.asleep(nappr)) return;
 			if (h.kind == HOT_POTENTIAL) {
-				// the bodies cannot have come closer than this pair's gap at its last check
-				if (appr < h.until) return;
 				// still apart: the same test as the Ig2 makes; the gap tells when to look again
 				const LawFunctor::PosRad &p1 = PR[h.id1], &p2 = PR[h.id2];
 				const Real                d2 = (p2.pos - p1.pos).squaredNorm(), reach = factor * (p1.rad + p2.rad);
 				if (d2 > math::pow2(reach)) {  // (in the Ig2's own form, to the bit)
 					// margins for the rounding of the gap and of the running sum
 					const double gap = double(std::sqrt(d2) - reach);
-					h.until          = appr + gap * (1 - 1e-9) - 1e-14 * appr;
+					h.setUntil(appr + gap * (1 - 1e-9) - 1e-14 * appr);
 					return;
 				}
 			} else if (h.kind == HOT_WALL_POTENTIAL) {
@@ -345,8 +347,8 @@ void InteractionLoop::action() {
 				if (!ks.kernel(*ks.ig2, *ks.law, a, h.id1, h.id2, *h.geom, *h.phys)) {
 					intrs[i]->reset();
 					// (a pair of spheres is tested from the arrays from now on; other pairs go by the objects)
-					if (ks.ig2 == sphereFunctor) h.kind = HOT_POTENTIAL, h.geom = nullptr, h.until = approach;
-					else h.kind = HOT_UNKNOWN;
+					if (ks.ig2 == sphereFunctor) h.kind = HOT_POTENTIAL, h.geom = nullptr, h.setUntil(appr);
+					else h.setKind(HOT_UNKNOWN);
 				}
 				return;
 			}
