@@ -156,8 +156,13 @@ namespace {
 	YADE_ALWAYS_INLINE S3 operator*(Real k, const S3& a) { return { k * a.x, k * a.y, k * a.z }; }
 	YADE_ALWAYS_INLINE S3 operator*(const S3& a, Real k) { return { a.x * k, a.y * k, a.z * k }; }
 	YADE_ALWAYS_INLINE S3 operator/(const S3& a, Real k) { return { a.x / k, a.y / k, a.z / k }; }
-	// (Eigen's order of operations: dot products summed left to right, cross products as in Eigen's cross())
-	YADE_ALWAYS_INLINE Real dot(const S3& a, const S3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+	// (Eigen's order of operations: cross products as in Eigen's cross(); a dot product of 3-vectors is summed left to
+	// right where Eigen vectorises Real (one packet of two, then the third), else as Eigen sums it unvectorised,
+	// x + (y + z): taken from Eigen itself)
+	YADE_ALWAYS_INLINE Real dot(const S3& a, const S3& b) {
+		if constexpr (Eigen::internal::packet_traits<Real>::Vectorizable) return a.x * b.x + a.y * b.y + a.z * b.z;
+		else return Vector3r(a.x, a.y, a.z).dot(Vector3r(b.x, b.y, b.z));
+	}
 	YADE_ALWAYS_INLINE S3   cross(const S3& a, const S3& b) { return { a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x }; }
 	YADE_ALWAYS_INLINE void addTo(Vector3r& v, const S3& a) { v[0] += a.x, v[1] += a.y, v[2] += a.z; }
 	YADE_ALWAYS_INLINE void subFrom(Vector3r& v, const S3& a) { v[0] -= a.x, v[1] -= a.y, v[2] -= a.z; }
