@@ -73,8 +73,9 @@ public:
 		// neither below -approach <= 0.
 		void setUntil(double until) { negUntil = -until; }
 		bool asleep(double negApproach) const { return negUntil < negApproach; }
-		void setKind(int k) { kind = k, phys = nullptr; }  // (any kind but a potential pair's: the slot cleared)
+		void setKind(int k) { kind = k, negUntil = 0; }  // (any kind but a potential pair's: the slot cleared, +0 / null)
 	};
+	static_assert(sizeof(IPhys*) == sizeof(double), "Hot::asleep reads a pointer slot as a double (64-bit pointers)");
 	std::vector<Hot> hot;
 	// set by clear(): the collider's data are out of date and it must run in the next step (it resets this)
 	bool collidersMustRun = false;

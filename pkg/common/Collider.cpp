@@ -96,7 +96,8 @@ void InsertionSortCollider::action() {
 	std::vector<std::vector<long>> missing(nt);
 #pragma omp parallel num_threads(nt) if (nt > 1)
 	{
-		const long t = omp_get_thread_num(), lo = np * t / nt, hi = np * (t + 1) / nt;
+		// (split by the team actually started, which may be smaller than asked)
+		const long t = omp_get_thread_num(), m = omp_get_num_threads(), lo = np * t / m, hi = np * (t + 1) / m;
 		for (long k = lo; k < hi; k++) {
 			if (Interaction* I = ic.findRaw(pairs[k].first, pairs[k].second)) I->iterLastSeen = iter;
 			else missing[t].push_back(k);
@@ -124,14 +125,15 @@ void InsertionSortCollider::detectPairs() {
 	// what the tests read of each bounded body, contiguous (instead of Body -> Bound objects for every candidate)
 	struct Box {
 		Vector3r min, max;
-		int      id, groupMask, clumpId;
+		int      id, groupMask, clumpId;  // (id: the slot; bodyId below: Body::id, which isClumpMember compares)
+		int      bodyId;
 	};
 	std::vector<Box> small, big;
 	std::vector<Real> ext;
 	for (size_t i = 0; i < bs.size(); i++) {
 		const auto& b = bs[i];
 		if (!b || !b->bound || !b->isBounded()) continue;
-		const Box      x { b->bound->min, b->bound->max, int(i), b->groupMask, b->clumpId };
+		const Box      x { b->bound->min, b->bound->max, int(i), b->groupMask, b->clumpId, b->id };
 		const Vector3r d = x.max - x.min;
 		if (!d.allFinite()) {
 			big.push_back(x);
@@ -162,7 +164,7 @@ void InsertionSortCollider::detectPairs() {
 	const int selfMask = avoidSelfInteractionMask;
 	auto      may      = [selfMask](const Box& a, const Box& b) {
                 if (!(a.groupMask & b.groupMask)) return false;
-                const bool am = a.clumpId != Body::ID_NONE && a.id != a.clumpId, bm = b.clumpId != Body::ID_NONE && b.id != b.clumpId;
+                const bool am = a.clumpId != Body::ID_NONE && a.bodyId != a.clumpId, bm = b.clumpId != Body::ID_NONE && b.bodyId != b.clumpId;
                 if (am && bm && a.clumpId == b.clumpId) return false;
                 if (selfMask && a.groupMask == b.groupMask && (a.groupMask & selfMask)) return false;
                 return true;
@@ -209,9 +211,9 @@ void InsertionSortCollider::detectPairs() {
 		std::vector<std::vector<std::pair<int, int>>> part(nt);
 #pragma omp parallel num_threads(nt) if (nt > 1)
 		{
-			const long t = omp_get_thread_num();
+			const long t = omp_get_thread_num(), m = omp_get_num_threads();  // (the team may be smaller than asked)
 			auto&      out = part[t];
-			for (long k = ns * t / nt; k < ns * (t + 1) / nt; k++) {
+			for (long k = ns * t / m; k < ns * (t + 1) / m; k++) {
 				const Box& a  = small[k];
 				const int  c  = bodyCell[k];
 				const int  cx = c % dims[0], cy = (c / dims[0]) % dims[1], cz = c / (dims[0] * dims[1]);

@@ -183,7 +183,7 @@ namespace {
 		const Real                r1 = p1.rad, r2 = p2.rad, dt = a.dt;
 		const S3                  x1(p1.pos), w1(v1.angVel), w2(v2.angVel);
 		// geometry (Ig2_Sphere_Sphere_ScGeom::updateSpheres and ScGeom::precompute, an existing contact)
-		S3         n    = S3(p2.pos) - x1;
+		S3         n    = (S3(p2.pos) + S3(0, 0, 0)) - x1;  // (the Ig2's zero shift added too: the same sign of a zero)
 		const Real dist = std::sqrt(dot(n, n));
 		n               = n / dist;
 		const Real un   = r1 + r2 - dist;

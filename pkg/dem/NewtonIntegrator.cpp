@@ -113,7 +113,7 @@ namespace {
 			s.vel = vel, s.angVel = angVel, s.pos = pos;
 			rotateByAngVel(s.ori, angVel, dt);
 			maxV2 = std::max(maxV2, vel.squaredNorm());
-			if (pr && pr[i].rad >= 0) {
+			if (pr && !(pr[i].rad < 0)) {  // (as the general code's test)
 				const double d = double((pos - pr[i].pos).norm());
 				if (!std::isfinite(d)) bad = true;
 				else {
