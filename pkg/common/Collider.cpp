@@ -10,9 +10,9 @@ namespace yade {
 YADE_ABSTRACT(Collider)
 YADE_PLUGIN(InsertionSortCollider)
 
-bool Collider::mayCollide(const Body& b1, const Body& b2) const {
+bool Collider::mayCollide(const Membership& b1, const Membership& b2) const {
 	if (!(b1.groupMask & b2.groupMask)) return false;
-	if (b1.isClumpMember() && b2.isClumpMember() && b1.clumpId == b2.clumpId) return false;
+	if (b1.clumpMember && b2.clumpMember && b1.clumpId == b2.clumpId) return false;
 	if (avoidSelfInteractionMask && b1.groupMask == b2.groupMask && (b1.groupMask & avoidSelfInteractionMask)) return false;
 	return true;
 }
@@ -124,16 +124,16 @@ void InsertionSortCollider::detectPairs() {
 	auto& bs = scene->bodies->body;
 	// what the tests read of each bounded body, contiguous (instead of Body -> Bound objects for every candidate)
 	struct Box {
-		Vector3r min, max;
-		int      id, groupMask, clumpId;  // (id: the slot; bodyId below: Body::id, which isClumpMember compares)
-		int      bodyId;
+		Vector3r   min, max;
+		int        id;  // (the slot)
+		Membership m;
 	};
 	std::vector<Box> small, big;
 	std::vector<Real> ext;
 	for (size_t i = 0; i < bs.size(); i++) {
 		const auto& b = bs[i];
 		if (!b || !b->bound || !b->isBounded()) continue;
-		const Box      x { b->bound->min, b->bound->max, int(i), b->groupMask, b->clumpId, b->id };
+		const Box      x { b->bound->min, b->bound->max, int(i), Membership(*b) };
 		const Vector3r d = x.max - x.min;
 		if (!d.allFinite()) {
 			big.push_back(x);
@@ -160,15 +160,7 @@ void InsertionSortCollider::detectPairs() {
 		return a.min[0] <= b.max[0] && b.min[0] <= a.max[0] && a.min[1] <= b.max[1] && b.min[1] <= a.max[1] && a.min[2] <= b.max[2] &&
 		       b.min[2] <= a.max[2];
 	};
-	// Collider::mayCollide on the copies
-	const int selfMask = avoidSelfInteractionMask;
-	auto      may      = [selfMask](const Box& a, const Box& b) {
-                if (!(a.groupMask & b.groupMask)) return false;
-                const bool am = a.clumpId != Body::ID_NONE && a.bodyId != a.clumpId, bm = b.clumpId != Body::ID_NONE && b.bodyId != b.clumpId;
-                if (am && bm && a.clumpId == b.clumpId) return false;
-                if (selfMask && a.groupMask == b.groupMask && (a.groupMask & selfMask)) return false;
-                return true;
-	};
+	auto may = [this](const Box& a, const Box& b) { return mayCollide(a.m, b.m); };
 	if (!small.empty()) {
 		Real     h  = *std::max_element(ext.begin(), ext.end());
 		Vector3r lo = Vector3r::Constant(std::numeric_limits<Real>::infinity()), hi = -lo;

@@ -11,8 +11,14 @@ public:
 	YADE_CLASS_BASE_DOC_ATTRS(Collider, GlobalEngine, "Abstract class for finding spatial collisions between bodies. \n\n.. admonition:: Special constructor\n\n\tDerived colliders (unless they override ``pyHandleCustomCtorArgs``) can be given list of :yref:`BoundFunctors <BoundFunctor>` which is used to initialize the internal :yref:`boundDispatcher <Collider.boundDispatcher>` instance.",
 	        ((std::shared_ptr<BoundDispatcher>, boundDispatcher, (std::make_shared<BoundDispatcher>()), Attr::readonly, ":yref:`BoundDispatcher` object that is used for creating :yref:`bounds <Body.bound>` on collider's request as necessary."))
 	        ((int, avoidSelfInteractionMask, 0, 0, "This mask is used to avoid the interactions inside a group of particles. To do so, the particles must have the exact same mask and that mask should have one bit in common with this :yref:`avoidSelfInteractionMask<Collider.avoidSelfInteractionMask>` as for their binary representations.")));
-	// whether two bodies may interact at all (masks, clumps)
-	bool mayCollide(const Body& b1, const Body& b2) const;
+	// What decides whether two bodies may interact at all (masks, clumps): a body's group mask and clump.
+	struct Membership {
+		int        groupMask;
+		Body::id_t clumpId;
+		bool       clumpMember;
+		explicit Membership(const Body& b) : groupMask(b.groupMask), clumpId(b.clumpId), clumpMember(b.isClumpMember()) { }
+	};
+	bool mayCollide(const Membership& b1, const Membership& b2) const;
 };
 
 // Sweep-and-prune interface of the original; the pairs are found with a uniform grid over the bounds (see
