@@ -1,4 +1,5 @@
 #include "core/Containers.hpp"
+#include "lib/base/Threads.hpp"
 
 #include <omp.h>
 
@@ -219,7 +220,7 @@ void ForceContainer::reset(bool resetAll) {
 		const long n  = long(std::min(f.size(), tq.size()));
 #pragma omp parallel if (n > 5000 && omp_get_max_threads() > 1 && !omp_in_parallel())
 		{
-			const long k = omp_get_num_threads(), j = omp_get_thread_num(), lo = n * j / k, hi = n * (j + 1) / k;
+			const auto [lo, hi] = threadPart(n);
 			std::fill(f.begin() + lo, f.begin() + hi, Vector3r::Zero());
 			std::fill(tq.begin() + lo, tq.begin() + hi, Vector3r::Zero());
 		}

@@ -1,4 +1,5 @@
 #include "pkg/common/Collider.hpp"
+#include "lib/base/Threads.hpp"
 #include "pkg/common/Shapes.hpp"
 
 #include <algorithm>
@@ -96,11 +97,10 @@ void InsertionSortCollider::action() {
 	std::vector<std::vector<long>> missing(nt);
 #pragma omp parallel num_threads(nt) if (nt > 1)
 	{
-		// (split by the team actually started, which may be smaller than asked)
-		const long t = omp_get_thread_num(), m = omp_get_num_threads(), lo = np * t / m, hi = np * (t + 1) / m;
+		const auto [lo, hi] = threadPart(np);
 		for (long k = lo; k < hi; k++) {
 			if (Interaction* I = ic.findRaw(pairs[k].first, pairs[k].second)) I->iterLastSeen = iter;
-			else missing[t].push_back(k);
+			else missing[omp_get_thread_num()].push_back(k);
 		}
 	}
 	for (auto& m : missing)
@@ -203,9 +203,9 @@ void InsertionSortCollider::detectPairs() {
 		std::vector<std::vector<std::pair<int, int>>> part(nt);
 #pragma omp parallel num_threads(nt) if (nt > 1)
 		{
-			const long t = omp_get_thread_num(), m = omp_get_num_threads();  // (the team may be smaller than asked)
-			auto&      out = part[t];
-			for (long k = ns * t / m; k < ns * (t + 1) / m; k++) {
+			const auto [lo, hi] = threadPart(ns);
+			auto&      out      = part[omp_get_thread_num()];
+			for (long k = lo; k < hi; k++) {
 				const Box& a  = small[k];
 				const int  c  = bodyCell[k];
 				const int  cx = c % dims[0], cy = (c / dims[0]) % dims[1], cz = c / (dims[0] * dims[1]);

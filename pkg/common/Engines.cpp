@@ -1,4 +1,5 @@
 #include "pkg/common/Engines.hpp"
+#include "lib/base/Threads.hpp"
 #include "pkg/common/Shapes.hpp"
 
 #include <chrono>
@@ -383,8 +384,8 @@ void InteractionLoop::action() {
 		// blocks in paired runs)
 #pragma omp parallel num_threads(nThreads)
 		{
-			const long t = omp_get_thread_num(), k = omp_get_num_threads();
-			walk(n * t / k, n * (t + 1) / k, arrays(int(t)));
+			const auto [lo, hi] = threadPart(n);
+			walk(lo, hi, arrays(omp_get_thread_num()));
 		}
 		sc.forces.markUnsynced();
 	} else

@@ -1,4 +1,5 @@
 #include "pkg/dem/NewtonIntegrator.hpp"
+#include "lib/base/Threads.hpp"
 
 #include <functional>
 #include <limits>
@@ -282,9 +283,9 @@ void NewtonIntegrator::action() {
 			double md  = 0;
 			bool   bad = false;
 			if (plain) {
-				const int   t = omp_get_thread_num(), nt = omp_get_num_threads();
+				const auto [lo, hi] = threadPart(nb);
 				auto        general = [&](long i) { integrate(i, mv2, kin, kinT, kinR, damp, grav, md, bad); };
-				PlainResult r = integratePlainBest(P, bodies.data(), nb * t / nt, nb * (t + 1) / nt, F, T, general);
+				PlainResult r = integratePlainBest(P, bodies.data(), lo, hi, F, T, general);
 				mv2 = std::max(mv2, r.maxV2), md = std::max(md, r.maxDisp), bad = bad || r.badDisp;
 			} else {
 #pragma omp for schedule(static)
