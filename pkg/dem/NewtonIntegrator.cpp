@@ -10,13 +10,41 @@ namespace yade {
 YADE_PLUGIN(NewtonIntegrator)
 
 namespace {
-	// Cundall's damping (2.9) applied to an acceleration: a_w *= 1 - λ sgn(a_w (v_w + a_w Δt/2))
-	// (the sign without branches: it is random from body to body, and mispredicted branches cost more than the rest)
+	// Cundall's damping (2.9) on one component a of an acceleration (velocity v, hdt = Δt/2): a (1 - λ sgn(a (v + a Δt/2))),
+	// the factor 1 - λ (dm), 1 + λ (dp) or exactly 1 (selects, not branches: the sign is random from body to body, and
+	// mispredicted branches cost more than the rest)
+	inline Real cundallDamped(Real a, Real v, Real hdt, Real dm, Real dp) {
+		const Real x = a * (v + hdt * a);
+		Real       c = x > 0 ? dm : Real(1);
+		c            = x < 0 ? dp : c;
+		return a * c;
+	}
 	inline void cundallDamp(Real dt, Real damping, const Vector3r& vel, Vector3r& accel) {
-		for (int i = 0; i < 3; i++) {
-			const Real x = accel[i] * (vel[i] + Real(0.5) * dt * accel[i]);
-			accel[i] *= 1 - damping * Real(int(x > 0) - int(x < 0));
+		const Real hdt = Real(0.5) * dt, dm = 1 - damping, dp = 1 + damping;
+		for (int i = 0; i < 3; i++)
+			accel[i] = cundallDamped(accel[i], vel[i], hdt, dm, dp);
+	}
+	// bodies and their states a few ids ahead of i (below end) are fetched while body i is integrated
+	YADE_ALWAYS_INLINE void prefetchBodies(const std::shared_ptr<Body>* bodies, long i, long end) {
+		if (i + 8 < end && bodies[i + 8]) __builtin_prefetch(bodies[i + 8].get());
+		if (i + 4 < end && bodies[i + 4]) {
+			const char* s = reinterpret_cast<const char*>(bodies[i + 4]->state.get());
+			__builtin_prefetch(s, 1), __builtin_prefetch(s + 64, 1), __builtin_prefetch(s + 128, 1), __builtin_prefetch(s + 192, 1);
 		}
+	}
+	// A body moved by NewtonIntegrator, in the scene's arrays (unless it is not a sphere there): its motion as the
+	// loop's gather would measure it into maxDisp, or `bad` for a non-finite one (the arrays are then left stale).
+	YADE_ALWAYS_INLINE void keepKinematics(SphereKinematics::PosRad& pr, SphereKinematics::VelAng& va, const Vector3r& pos, const Vector3r& vel,
+	                                       const Vector3r& angVel, double& maxDisp, bool& bad) {
+		if (pr.rad < 0) return;
+		const double d = double((pos - pr.pos).norm());
+		if (!std::isfinite(d)) {
+			bad = true;
+			return;
+		}
+		maxDisp = std::max(maxDisp, d);
+		pr.pos  = pos;
+		va      = { vel, angVel };
 	}
 	inline Vector3r blockedZero(Vector3r v, unsigned blocked, int shift) {
 		if (!blocked) return v;
@@ -77,23 +105,12 @@ namespace {
 		const bool     dampG = P.dampGravity, exact = P.exactAsphericalRot;
 		SphereKinematics::PosRad* const pr = P.pr;
 		SphereKinematics::VelAng* const va = P.va;
-		PlainResult                     r;
-		Real                            maxV2 = 0;
+		Real                            maxV2   = 0;
 		double                          maxDisp = 0;
 		bool                            bad     = false;
-		// (1 - λ sgn(x) is exactly 1 - λ, 1 + λ or 1)
-		auto damped = [hdt, dm, dp](Real a, Real v) {
-			const Real x = a * (v + hdt * a);
-			Real       c = x > 0 ? dm : Real(1);
-			c            = x < 0 ? dp : c;
-			return a * c;
-		};
+		auto damped = [hdt, dm, dp](Real a, Real v) { return cundallDamped(a, v, hdt, dm, dp); };
 		for (long i = begin; i < end; i++) {
-			if (i + 8 < end && bodies[i + 8]) __builtin_prefetch(bodies[i + 8].get());
-			if (i + 4 < end && bodies[i + 4]) {
-				const char* s = reinterpret_cast<const char*>(bodies[i + 4]->state.get());
-				__builtin_prefetch(s, 1), __builtin_prefetch(s + 64, 1), __builtin_prefetch(s + 128, 1), __builtin_prefetch(s + 192, 1);
-			}
+			prefetchBodies(bodies, i, end);
 			const Body* b = bodies[i].get();
 			if (!b) continue;
 			State& s = *b->state;
@@ -114,18 +131,9 @@ namespace {
 			s.vel = vel, s.angVel = angVel, s.pos = pos;
 			rotateByAngVel(s.ori, angVel, dt);
 			maxV2 = std::max(maxV2, vel.squaredNorm());
-			if (pr && !(pr[i].rad < 0)) {  // (as the general code's test)
-				const double d = double((pos - pr[i].pos).norm());
-				if (!std::isfinite(d)) bad = true;
-				else {
-					maxDisp   = std::max(maxDisp, d);
-					pr[i].pos = pos;
-					va[i]     = { vel, angVel };
-				}
-			}
+			if (pr) keepKinematics(pr[i], va[i], pos, vel, angVel, maxDisp, bad);
 		}
-		r.maxV2 = maxV2, r.maxDisp = maxDisp, r.badDisp = bad;
-		return r;
+		return { maxV2, maxDisp, bad };
 	}
 	PlainResult integratePlain(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end, const Vector3r* F, const Vector3r* T,
 	                           const General& general) {
@@ -247,29 +255,9 @@ void NewtonIntegrator::action() {
 				rotateByAngVel(s.ori, s.angVel, dt);
 			mv2 = std::max(mv2, s.vel.squaredNorm());
 		}
-		if (writeK) {
-			SphereKinematics::PosRad& pr = K.pr[i];
-			if (pr.rad < 0) return;  // (not a sphere in the arrays)
-			// (the motion as the loop's gather would measure it)
-			const double d = double((s.pos - pr.pos).norm());
-			if (!std::isfinite(d)) {
-				bad = true;
-				return;
-			}
-			md     = std::max(md, d);
-			pr.pos = s.pos;
-			K.va[i] = { s.vel, s.angVel };
-		}
+		if (writeK) keepKinematics(K.pr[i], K.va[i], s.pos, s.vel, s.angVel, md, bad);
 	};
 
-	// bodies and their states a few ids ahead are fetched while this one is integrated
-	auto prefetch = [&](long i) {
-		if (i + 8 < nb && bodies[i + 8]) __builtin_prefetch(bodies[i + 8].get());
-		if (i + 4 < nb && bodies[i + 4]) {
-			const char* s = reinterpret_cast<const char*>(bodies[i + 4]->state.get());
-			__builtin_prefetch(s, 1), __builtin_prefetch(s + 64, 1), __builtin_prefetch(s + 128, 1), __builtin_prefetch(s + 192, 1);
-		}
-	};
 	// the common case (see integratePlain): all bodies of a step without energies, permanent forces or a group mask
 	const bool      plain = !energy && !usePerm && mask <= 0;
 	const PlainStep P { dt, 1 - damping, 1 + damping, gravity, dampGravity, exactAsphericalRot, writeK ? K.pr.data() : nullptr, writeK ? K.va.data() : nullptr };
@@ -290,7 +278,7 @@ void NewtonIntegrator::action() {
 			} else {
 #pragma omp for schedule(static)
 				for (long i = 0; i < nb; i++) {
-					prefetch(i);
+					prefetchBodies(bodies.data(), i, nb);
 					integrate(i, mv2, kin, kinT, kinR, damp, grav, md, bad);
 				}
 			}
@@ -308,7 +296,7 @@ void NewtonIntegrator::action() {
 		maxV2 = std::max(maxV2, r.maxV2), maxDisp = std::max(maxDisp, r.maxDisp), badDisp = badDisp || r.badDisp;
 	} else
 		for (long i = 0; i < nb; i++) {
-			prefetch(i);
+			prefetchBodies(bodies.data(), i, nb);
 			integrate(i, maxV2, eKin, eKinT, eKinR, eDamp, eGrav, maxDisp, badDisp);
 		}
 	maxVelocitySq = maxV2;
