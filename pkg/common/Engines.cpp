@@ -357,7 +357,7 @@ void InteractionLoop::action() {
 		};
 		// The geometry and physics of real contacts `ahead` entries further, and their bodies' data, are fetched while
 		// this one is computed (with about one real contact in five entries, that is a few contacts ahead); only within
-		// the block of entries this thread walks: another thread may be writing the entries of its block.
+		// the part of the table this thread walks: another thread may be writing the entries of its part.
 		constexpr long ahead = 32;
 		const long     mid   = std::max(start, end - ahead);
 		for (long i = start; i < mid; i++) {
