@@ -8,7 +8,8 @@ import unittest
 from yade.tests import yadeExecutable
 
 
-def runYade(args, script=None, timeout=120):
+def runYade(args, script=None, timeout=120, env=None):
+    """Run yade with args ('@script' standing for the script's path) in a temporary directory; env: variables to add."""
     with tempfile.TemporaryDirectory() as d:
         cmd = [yadeExecutable()] + list(args)
         if script is not None:
@@ -16,10 +17,10 @@ def runYade(args, script=None, timeout=120):
             with open(p, 'w') as f:
                 f.write(textwrap.dedent(script))
             cmd = [c if c != '@script' else p for c in cmd]
-        env = dict(os.environ)
-        env.pop('PYTHONPATH', None)
+        e = dict(os.environ, **(env or {}))
+        e.pop('PYTHONPATH', None)
         r = subprocess.run(cmd, cwd=d, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=timeout,
-                           env=env, universal_newlines=True)
+                           env=e, universal_newlines=True)
         return r.returncode, r.stdout, r.stderr
 
 

@@ -693,8 +693,8 @@ class TestFastPath(unittest.TestCase):
     def testAvx2CopiesGiveTheBaselineNumbers(self):
         # the sphere kernel and NewtonIntegrator's common case also exist compiled for AVX2 (used where the processor
         # has it; YADE_NO_AVX2 selects the baseline code): a deposition run gives the same numbers, to the bit, either way
-        import os, subprocess, tempfile, textwrap
-        from yade.tests import yadeExecutable
+        import textwrap
+        from yade.tests.test_cli import runYade
         script = textwrap.dedent('''
             from yade import pack, utils
             from yade.wrapper import *
@@ -713,16 +713,10 @@ class TestFastPath(unittest.TestCase):
                 print(repr((tuple(b.state.pos), tuple(b.state.vel), tuple(b.state.angVel), tuple(b.state.ori))))
         ''')
         outs = []
-        with tempfile.TemporaryDirectory() as d:
-            p = os.path.join(d, 'avx.py')
-            with open(p, 'w') as f:
-                f.write(script)
-            for off in ('', '1'):
-                env = dict(os.environ, YADE_NO_AVX2=off)
-                r = subprocess.run([yadeExecutable(), '-n', '-x', '-j1', p], cwd=d, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                                   stderr=subprocess.PIPE, timeout=300, env=env, universal_newlines=True)
-                self.assertEqual(r.returncode, 0, r.stderr)
-                outs.append(r.stdout)
+        for off in ('', '1'):
+            rc, out, err = runYade(['-n', '-x', '-j1', '@script'], script=script, timeout=300, env={'YADE_NO_AVX2': off})
+            self.assertEqual(rc, 0, err)
+            outs.append(out)
         self.assertGreater(int(outs[0].split('CONTACTS ')[1].split()[0]), 100)
         self.assertEqual(outs[0], outs[1])
 
