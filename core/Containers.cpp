@@ -69,6 +69,7 @@ bool InteractionContainer::insert(const std::shared_ptr<Interaction>& i) {
 	Hot h;
 	h.id1 = i->id1, h.id2 = i->id2;
 	hot.push_back(h);
+	layout++;
 	link(interaction.size() - 1);
 	return true;
 }
@@ -94,6 +95,7 @@ bool InteractionContainer::erase(Body::id_t id1, Body::id_t id2) {
 	adj[id1].erase(it);
 	adj[id2].erase(id1);
 	interaction[ix]->linIx = -1;
+	layout++;
 	if (ix + 1 != interaction.size()) {
 		interaction[ix] = std::move(interaction.back());
 		interaction.pop_back();
@@ -118,6 +120,7 @@ std::vector<std::shared_ptr<Interaction>> InteractionContainer::withBody(Body::i
 void InteractionContainer::clear() {
 	interaction.clear();
 	hot.clear();
+	layout++;
 	collidersMustRun = true;
 	adj.clear();
 }
@@ -136,6 +139,7 @@ void InteractionContainer::eraseNonReal() {
 void InteractionContainer::postLoad(const std::string&) {
 	adj.clear();
 	hot.assign(interaction.size(), Hot {});
+	layout++;
 	for (size_t i = 0; i < interaction.size(); i++) {
 		hot[i].id1 = interaction[i]->id1, hot[i].id2 = interaction[i]->id2;
 		link(i);

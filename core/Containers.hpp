@@ -66,16 +66,10 @@ public:
 		IGeom*     geom = nullptr;
 		union {
 			IPhys* phys = nullptr;  // real contacts (null for the other kinds but potential pairs)
-			double negUntil;        // potential pairs: minus the InteractionLoop::approach they wait for
+			double until;           // potential pairs: the InteractionLoop's approach they wait for
 		};
-		// Potential pairs are not looked at before the approach reaches their `until`; the loop tests asleep() alone
-		// on every entry: the slot of another kind holds a pointer (a positive subnormal as a double) or null (+0),
-		// neither below -approach <= 0.
-		void setUntil(double until) { negUntil = -until; }
-		bool asleep(double negApproach) const { return negUntil < negApproach; }
-		void setKind(int k) { kind = k, negUntil = 0; }  // (any kind but a potential pair's: the slot cleared, +0 / null)
+		void setKind(int k) { kind = k, phys = nullptr; }  // (any kind but a potential pair's)
 	};
-	static_assert(sizeof(IPhys*) == sizeof(double), "Hot::asleep reads a pointer slot as a double (64-bit pointers)");
 	std::vector<Hot> hot;
 	// set by clear(): the collider's data are out of date and it must run in the next step (it resets this)
 	bool collidersMustRun = false;
@@ -94,6 +88,8 @@ public:
 		}
 	};
 	HotKey hotKey;
+	// bumped whenever entries appear, disappear or move (what indexes them is then stale)
+	unsigned long layout = 0;
 	std::vector<std::shared_ptr<Interaction>>::iterator end() { return interaction.end(); }
 
 private:
@@ -174,6 +170,7 @@ template <class Pred> size_t InteractionContainer::eraseIf(Pred pred) {
 	}
 	interaction.resize(w);
 	hot.resize(w);
+	layout++;
 	return n - w;
 }
 

@@ -69,6 +69,18 @@ bool PeriodicEngine::isActivated() {
 
 namespace {
 	std::string intrName(const Interaction& I) { return "#" + std::to_string(I.id1) + "+#" + std::to_string(I.id2); }
+
+	// A potential pair of spheres still apart, by the same test as the Ig2 makes (in its own form, to the bit): then
+	// its gap tells when to look again (the approach it waits for, in h), with margins for the rounding of the gap and
+	// of the running sum
+	YADE_ALWAYS_INLINE bool stillApart(InteractionContainer::Hot& h, const LawFunctor::PosRad* PR, Real factor, double approach) {
+		const LawFunctor::PosRad &p1 = PR[h.id1], &p2 = PR[h.id2];
+		const Real                d2 = (p2.pos - p1.pos).squaredNorm(), reach = factor * (p1.rad + p2.rad);
+		if (!(d2 > math::pow2(reach))) return false;
+		const double gap = double(std::sqrt(d2) - reach);
+		h.until = approach + gap * (1 - 1e-9) - 1e-14 * approach;
+		return true;
+	}
 }
 
 void InteractionLoop::action() {
@@ -281,7 +293,7 @@ void InteractionLoop::action() {
 		const bool spheres = I.geomF == sphereFunctor;
 		if (spheres && quickPR[I.id1].rad < 0) return;
 		if (!I.geom) {
-			if (spheres) h.kind = HOT_POTENTIAL, h.setUntil(approach);  // (checked again in the next step)
+			if (spheres) h.kind = HOT_POTENTIAL, h.until = approach;  // (checked again in the next step)
 			else if (static_cast<IGeomFunctor*>(I.geomF)->wallSphereTest() && bodies[I.id1]->shape &&
 			         &bodies[I.id1]->shape->classInfo() == &Wall::staticClassInfo())
 				h.setKind(HOT_WALL_POTENTIAL);
@@ -311,32 +323,76 @@ void InteractionLoop::action() {
 	auto arrays = [&](int thread) {
 		return LawFunctor::SphereArrays { K.pr.data(), K.va.data(), sc.forces.forceData(thread), sc.forces.torqueData(thread), sc.dt, bodies.data() };
 	};
-	// Entries start..end-1, with what the walk reads in locals (the lambdas capture by reference: their values would be
-	// read again from memory after every store into an entry). Entries with a kind have both ids below nb, their
+	// Which entries the walk visits (Schedule): each lane, a contiguous range of the table walked by one thread, keeps
+	// its sleeping potential pairs of spheres in its wheel until the approach reaches their `until`, and its other
+	// entries in `active` (ascending indices). Made again from the entries' kinds when they were reset, entries moved (a
+	// collider's run, Python) or the number of threads changed, with ranges holding equal numbers of active entries.
+	Schedule& S      = sched;
+	const int nLanes = nThreads > 1 && n > 1000 ? nThreads : 1;
+	if (n > long(std::numeric_limits<int>::max())) throw std::runtime_error("InteractionLoop: more than 2^31 interactions.");
+	const bool rebuild = S.ic != &ic || S.serial != ic.hotKey.serial || S.layout != ic.layout || int(S.lanes.size()) != nLanes;
+	if (rebuild) {
+		S.lanes.resize(nLanes);
+		long total = 0;
+		for (long i = 0; i < n; i++)
+			total += hot[i].kind != HOT_POTENTIAL;
+		long i = 0, seen = 0;
+		for (int l = 0; l < nLanes; l++) {
+			S.lanes[l].lo = i;
+			for (const long upto = total * (l + 1) / nLanes; i < n && (seen < upto || l + 1 == nLanes); i++)
+				seen += hot[i].kind != HOT_POTENTIAL;
+			S.lanes[l].hi = i;
+		}
+		S.ic = &ic, S.serial = ic.hotKey.serial, S.layout = ic.layout;
+	}
+	// One lane's step: its entries listed again (rebuild); its sleeping pairs now due, which sleep again if still apart
+	// and join the walk in their place if touching; then the walk over its active entries, from which the pairs found
+	// apart go to sleep. The loops read what they use in locals (the lambdas capture by reference: their values would
+	// be read again from memory after every store into an entry). Entries with a kind have both ids below nb, their
 	// second body is a sphere in the arrays and the first one a sphere too, or a wall for the wall kinds (the kinds are
 	// reset when the number of bodies changes, a sphere disappears, a body is erased or gets a new shape).
-	auto walk = [&](long start, long end, const LawFunctor::SphereArrays& a) {
-		InteractionContainer::Hot* const  H      = hot.data();
-		const LawFunctor::PosRad* const   PR     = quickPR.data();
-		const double                      appr   = approach;  // (not changed during the walk)
-		const double                      nappr  = -appr;
-		const Real                        factor = sphereFactor;
-		const std::shared_ptr<Body>* const B     = bodies.data();
+	auto runLane = [&](Schedule::Lane& L, const LawFunctor::SphereArrays& a) {
+		InteractionContainer::Hot* const   H      = hot.data();
+		const LawFunctor::PosRad* const    PR     = quickPR.data();
+		const double                       appr   = approach;  // (not changed during the walk)
+		const Real                         factor = sphereFactor;
+		const std::shared_ptr<Body>* const B      = bodies.data();
+		if (rebuild) {
+			L.active.clear();
+			L.wheel.clear(appr);
+			for (long i = L.lo; i < L.hi; i++)
+				if (H[i].kind == HOT_POTENTIAL) L.wheel.push(int(i), H[i].until);
+				else L.active.push_back(int(i));
+		}
+		L.due.clear();
+		L.wheel.popDue(appr, L.due);
+		if (!L.due.empty()) {
+			int* const D  = L.due.data();
+			const long nd = long(L.due.size());
+			long       w  = 0;
+			for (long k = 0; k < nd; k++) {
+				if (k + 8 < nd) {
+					const InteractionContainer::Hot& f = H[D[k + 8]];
+					__builtin_prefetch(PR + f.id1), __builtin_prefetch(PR + f.id2);
+					if (k + 16 < nd) __builtin_prefetch(H + D[k + 16], 1);
+				}
+				InteractionContainer::Hot& h = H[D[k]];
+				if (h.kind == HOT_POTENTIAL && stillApart(h, PR, factor, appr)) L.wheel.push(D[k], h.until);
+				else D[w++] = D[k];
+			}
+			if (w) {
+				std::sort(D, D + w);
+				L.merged.resize(L.active.size() + w);
+				std::merge(L.active.begin(), L.active.end(), D, D + w, L.merged.begin());
+				L.active.swap(L.merged);
+			}
+		}
+		int* const A    = L.active.data();
+		long       kept = 0;
 		auto step = [&](long i) __attribute__((always_inline)) {
 			InteractionContainer::Hot& h = H[i];
-			// a potential pair whose bodies cannot have come closer than its gap at its last check (a single test
-			// for all entries: see Hot::asleep)
-			if (h.asleep(nappr)) return;
 			if (h.kind == HOT_POTENTIAL) {
-				// still apart: the same test as the Ig2 makes; the gap tells when to look again
-				const LawFunctor::PosRad &p1 = PR[h.id1], &p2 = PR[h.id2];
-				const Real                d2 = (p2.pos - p1.pos).squaredNorm(), reach = factor * (p1.rad + p2.rad);
-				if (d2 > math::pow2(reach)) {  // (in the Ig2's own form, to the bit)
-					// margins for the rounding of the gap and of the running sum
-					const double gap = double(std::sqrt(d2) - reach);
-					h.setUntil(appr + gap * (1 - 1e-9) - 1e-14 * appr);
-					return;
-				}
+				if (stillApart(h, PR, factor, appr)) return;
 			} else if (h.kind == HOT_WALL_POTENTIAL) {
 				// (the first body a wall, the second a sphere in the arrays: the entry is reset when either changes)
 				const Body&               wb = *B[h.id1];
@@ -347,21 +403,28 @@ void InteractionLoop::action() {
 				const KernelSlot& ks = kernels[h.law];
 				if (!ks.kernel(*ks.ig2, *ks.law, a, h.id1, h.id2, *h.geom, *h.phys)) {
 					intrs[i]->reset();
-					// (a pair of spheres is tested from the arrays from now on; other pairs go by the objects)
-					if (ks.ig2 == sphereFunctor) h.kind = HOT_POTENTIAL, h.geom = nullptr, h.setUntil(appr);
+					// (a pair of spheres is tested from the arrays from the next step on; other pairs go by the objects)
+					if (ks.ig2 == sphereFunctor) h.kind = HOT_POTENTIAL, h.geom = nullptr, h.until = appr;
 					else h.setKind(HOT_UNKNOWN);
 				}
 				return;
 			}
 			process(*intrs[i], h);
 		};
-		// The geometry and physics of real contacts `ahead` entries further, and their bodies' data, are fetched while
-		// this one is computed (with about one real contact in five entries, that is a few contacts ahead); only within
-		// the part of the table this thread walks: another thread may be writing the entries of its part.
-		constexpr long ahead = 32;
-		const long     mid   = std::max(start, end - ahead);
-		for (long i = start; i < mid; i++) {
-			const InteractionContainer::Hot& f = H[i + ahead];
+		auto visit = [&](long k) __attribute__((always_inline)) {
+			const int i = A[k];
+			step(i);
+			if (H[i].kind == HOT_POTENTIAL) L.wheel.push(i, H[i].until);
+			else A[kept++] = i;
+		};
+		// The entries `2 ahead` positions further are fetched, and for real contacts `ahead` further their geometry
+		// and physics and their bodies' data, while this one is computed; only within this lane: another thread may be
+		// writing the entries of its own.
+		constexpr long ahead = 8;
+		const long     na = long(L.active.size()), mid = std::max(0l, na - 2 * ahead);
+		for (long k = 0; k < mid; k++) {
+			__builtin_prefetch(H + A[k + 2 * ahead], 1);
+			const InteractionContainer::Hot& f = H[A[k + ahead]];
 			if (f.kind == HOT_REAL) {
 				const char* g = reinterpret_cast<const char*>(f.geom);
 				const char* p = reinterpret_cast<const char*>(f.phys);
@@ -373,23 +436,24 @@ void InteractionLoop::action() {
 				__builtin_prefetch(a.force + f.id1, 1), __builtin_prefetch(a.force + f.id2, 1);
 				__builtin_prefetch(a.torque + f.id1, 1), __builtin_prefetch(a.torque + f.id2, 1);
 			}
-			step(i);
+			visit(k);
 		}
-		for (long i = mid; i < end; i++)
-			step(i);
+		for (long k = mid; k < na; k++)
+			visit(k);
+		L.active.resize(kept);
 	};
-	if (nThreads > 1 && n > 1000) {
-		// (each thread the same contiguous part of the table in every step: a contact's data stay with one core, and
-		// the forces are summed in the same order in every run with the same number of threads; faster than dynamic
-		// blocks in paired runs)
+	if (nLanes > 1) {
+		// (each thread the same lanes in every step: a contact's data stay with one core, and the forces are summed in
+		// the same order in every run with the same number of threads; faster than dynamic blocks in paired runs)
 #pragma omp parallel num_threads(nThreads)
 		{
-			const auto [lo, hi] = threadPart(n);
-			walk(lo, hi, arrays(omp_get_thread_num()));
+			const int t = omp_get_thread_num(), k = omp_get_num_threads();
+			for (int l = t; l < nLanes; l += k)
+				runLane(S.lanes[l], arrays(t));
 		}
 		sc.forces.markUnsynced();
 	} else
-		walk(0, n, arrays(0));
+		runLane(S.lanes[0], arrays(0));
 	for (auto& v : times)
 		for (auto& x : v)
 			x.f->timingDeltas->add("go", x.ns, x.n);

@@ -3,6 +3,7 @@
 
 #include "core/Dispatching.hpp"
 #include "core/Scene.hpp"
+#include "lib/base/SleepWheel.hpp"
 
 #include <array>
 
@@ -71,6 +72,22 @@ public:
 	};
 	std::array<KernelSlot, 8> kernels;
 	int                       nKernels = 0;
+	// which entries of InteractionContainer::hot the loop visits in a step, made for one container, filling of its
+	// kinds (hotKey.serial), layout and number of threads: per lane (a contiguous range of the table, one thread's)
+	// `active` (ascending indices: real contacts, walls' potential pairs, entries without a kind) every step, the
+	// potential pairs of spheres once the approach reaches their `until` (wheel)
+	struct Schedule {
+		struct Lane {
+			long             lo = 0, hi = 0;
+			std::vector<int> active, due, merged;
+			SleepWheel       wheel;
+		};
+		const InteractionContainer* ic     = nullptr;
+		long                        serial = -1;
+		unsigned long               layout = 0;
+		std::vector<Lane>           lanes;
+	};
+	Schedule sched;
 	// (also changes with Interaction::edits: a body's new shape needs its interactions' functors resolved again)
 	long cacheGeneration() const {
 		return (geomDispatcher->generation << 40) ^ (physDispatcher->generation << 20) ^ lawDispatcher->generation ^
