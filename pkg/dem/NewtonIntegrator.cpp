@@ -1,5 +1,4 @@
 #include "pkg/dem/NewtonIntegrator.hpp"
-#include "lib/base/Threads.hpp"
 
 #include <functional>
 #include <limits>
@@ -271,10 +270,15 @@ void NewtonIntegrator::action() {
 			double md  = 0;
 			bool   bad = false;
 			if (plain) {
-				const auto [lo, hi] = threadPart(nb);
-				auto        general = [&](long i) { integrate(i, mv2, kin, kinT, kinR, damp, grav, md, bad); };
-				PlainResult r = integratePlainBest(P, bodies.data(), lo, hi, F, T, general);
-				mv2 = std::max(mv2, r.maxV2), md = std::max(md, r.maxDisp), bad = bad || r.badDisp;
+				// (in chunks taken in turn: the cores of a virtual machine can run at different speeds, and no body's
+				// motion depends on which thread moves it; faster than a static split in paired runs)
+				auto       general = [&](long i) { integrate(i, mv2, kin, kinT, kinR, damp, grav, md, bad); };
+				const long chunk   = std::clamp(nb / (8 * long(nThreads)), 256l, 4096l);
+#pragma omp for schedule(dynamic, 1) nowait
+				for (long c = 0; c < (nb + chunk - 1) / chunk; c++) {
+					PlainResult r = integratePlainBest(P, bodies.data(), c * chunk, std::min(nb, (c + 1) * chunk), F, T, general);
+					mv2 = std::max(mv2, r.maxV2), md = std::max(md, r.maxDisp), bad = bad || r.badDisp;
+				}
 			} else {
 #pragma omp for schedule(static)
 				for (long i = 0; i < nb; i++) {
