@@ -472,6 +472,32 @@ class TestFastPath(unittest.TestCase):
         self.assertEqual(run(True), run(False))
 
 
+    def testThreadsChangedWhileRunning(self):
+        # the loop's lanes (a range of the pair table per thread, with its own sleeping pairs) are made again when its
+        # number of threads changes: the run goes on as with one thread, to the summation order of the forces
+        def run(threads):
+            O.reset()
+            from yade import pack, geom
+            O.bodies.append(geom.facetBox((.5, .5, .5), (.5, .5, .5), wallMask=31))
+            sp = pack.SpherePack()
+            sp.makeCloud((0, 0, 0), (1, 1, 1), rMean=.04, rRelFuzz=.3, seed=7)
+            sp.toSimulation()
+            loop = InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Facet_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
+                                   [Law2_ScGeom_FrictPhys_CundallStrack()])
+            O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Facet_Aabb()]), loop,
+                         NewtonIntegrator(gravity=(0, 0, -9.81), damping=0.4)]
+            O.dt = .5 * utils.PWaveTimeStep()
+            for j in threads:
+                loop.ompThreads = j
+                O.run(500, True)
+            self.assertGreater(len(O.interactions), 1000)  # (the loop splits larger tables only)
+            return O.interactions.countReal(), [tuple(b.state.pos) for b in O.bodies]
+        one, more = run([1, 1, 1, 1]), run([2, 1, 3, 2])
+        self.assertGreater(one[0], 100)
+        self.assertEqual(one[0], more[0])
+        worst = max(abs(a - b) for p, q in zip(one[1], more[1]) for a, b in zip(p, q))
+        self.assertLess(worst, 1e-9)  # metres; the spheres fell ~0.2 m
+
     def _fastSlow(self, setup, steps):
         # the same scene with and without the fast path: positions, velocities and contact forces identical
         def run(fast):
