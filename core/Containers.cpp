@@ -215,7 +215,7 @@ void ForceContainer::setPermTorque(Body::id_t id, const Vector3r& t) {
 }
 void ForceContainer::reset(bool resetAll) {
 	// thread buffers other than 0 are zero already after a sync
-	// (split as sync() and NewtonIntegrator split the bodies: each thread clears the lines it wrote last, instead of
+	// (split as sync() splits the bodies: each thread clears the lines it wrote last, instead of
 	// one thread taking them all from the other cores' caches: 8x faster on two threads in the benchmark)
 	const size_t nb = synced ? 1 : force.size();
 	for (size_t t = 0; t < nb; t++) {

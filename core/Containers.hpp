@@ -170,7 +170,7 @@ template <class Pred> size_t InteractionContainer::eraseIf(Pred pred) {
 	}
 	interaction.resize(w);
 	hot.resize(w);
-	layout++;
+	if (w != n) layout++;
 	return n - w;
 }
 

@@ -8,15 +8,16 @@
 
 namespace yade {
 
-// The InteractionLoop's sleeping potential pairs: each waits for the scene's approach (a non-decreasing running sum,
-// SphereKinematics::approach) to reach its `until`. popDue(a) hands out every entry whose until <= a, each once, and
-// keeps the others; it reads the entries' own copies of their thresholds only, so that a step touches the pairs that
-// are due and not the others.
+// The InteractionLoop's sleeping potential pairs: each waits for the scene's approach (a running sum that grows, or
+// stays put up to its rounding, SphereKinematics::approach) to reach its `until`. popDue(a) hands out every entry whose
+// until <= a (or NaN), each once, and keeps the others; it reads the entries' own copies of their thresholds only, so
+// that a step touches the pairs that are due and not the others.
 // Buckets of equal width in the sum, from an origin (the sum at the last rebase): bucket b holds the entries with
-// (until - origin) / width in [b, b+1) (those already due in the first bucket not yet passed); entries beyond the last
-// bucket wait in `later`. A rebase (origin at the current sum, a width fitted to the entries and to the last step's
-// advance) happens when the sum leaves the buckets' range (before anything in `later` is due), or when the current
-// bucket is much wider than the steps (many entries looked at and kept).
+// (until - origin) / width in [b, b+1) (and those already due in `base`, the first bucket not yet passed); entries
+// beyond the last bucket wait in `later`. A rebase (origin at the current sum, a width fitted to the entries and to
+// the last step's advance) happens at the first popDue after clear(), when the sum leaves the buckets' range (before
+// anything in `later` is due), or when the current bucket is much wider than the steps (many entries looked at and
+// kept, and a rebase would narrow it).
 class SleepWheel {
 public:
 	struct Sleeper {
@@ -27,11 +28,13 @@ public:
 
 	SleepWheel() : ring(buckets) { }
 	size_t size() const { return n; }
-	// (a: the sum now, the buckets' origin)
+	long   rebases() const { return nRebases; }
+	size_t waitingLater() const { return later.size(); }
+	// (a: the sum now; the next popDue fits the buckets to what was pushed)
 	void clear(double a) {
 		for (auto& r : ring)
 			r.clear();
-		later.clear(), n = 0, base = 0, origin = last = a;
+		later.clear(), n = 0, base = 0, origin = last = a, fresh = true;
 	}
 	// (until need not lie ahead: an entry already due is handed out by the next popDue)
 	void push(int ix, double until) {
@@ -41,16 +44,16 @@ public:
 		else if (r < double(buckets)) ring[long(r)].push_back({ until, ix });
 		else later.push_back({ until, ix });  // (due only once a is past the last bucket: a rebase first)
 	}
-	// appends to `due` the indices of the entries with until <= a (or NaN), removes them; a >= every earlier a
+	// appends to `due` the indices of the entries with until <= a (or NaN) and removes them (a below an earlier a, as
+	// the rounding of a running sum can make it, hands out what is due at a)
 	void popDue(double a, std::vector<int>& due) {
 		if (n == 0) {
-			last = a;
+			last = a, fresh = false;
 			return;
 		}
-		double r = (a - origin) / width;
-		// (many entries looked at and kept: the width came from a larger step than this one, and would shrink)
-		const bool coarse = kept > 4096 + n / 8 && width > 4 * (a - last) && spread / (buckets / 2) < width / 2;
-		if (!(r < double(buckets - 1)) || coarse) rebase(a), r = 0;
+		double     r      = (a - origin) / width;
+		const bool coarse = kept > 64 + n / 8 && width > 4 * (a - last) && fitted < width / 2;
+		if (fresh || !(r < double(buckets - 1)) || coarse) rebase(a), r = 0;
 		const long cur = std::max(base, long(r));
 		kept           = 0;
 		for (long b = base; b <= cur; b++) {
@@ -58,7 +61,8 @@ public:
 			size_t w = 0;
 			for (const Sleeper& s : v)
 				if (s.until <= a || !(s.until == s.until)) due.push_back(s.ix), n--;
-				else v[w++] = s;  // (only in bucket cur: the earlier ones end before a)
+				else if (b == cur) v[w++] = s;
+				else ring[cur].push_back(s);  // (not expected: the earlier buckets end before a)
 			v.resize(w);
 			kept += w;
 		}
@@ -67,27 +71,37 @@ public:
 	}
 
 private:
-	static constexpr double inf = std::numeric_limits<double>::infinity();
+	static constexpr double           inf = std::numeric_limits<double>::infinity();
 	std::vector<std::vector<Sleeper>> ring;
 	std::vector<Sleeper>              later, all;
+	std::vector<double>               gaps;
 	size_t                            n = 0, kept = 0;
-	long                              base = 0;
-	double                            origin = 0, width = 1, last = 0, spread = 0;
+	long                              base = 0, nRebases = 0;
+	double                            origin = 0, width = 1, last = 0, fitted = 0;
+	bool                              fresh  = true;
 
 	void rebase(double a) {
+		nRebases++;
 		all.clear();
 		for (long b = base; b < buckets; b++)
 			all.insert(all.end(), ring[b].begin(), ring[b].end()), ring[b].clear();
 		all.insert(all.end(), later.begin(), later.end());
 		later.clear();
-		// a width of half the last step's advance, or finer where the entries spread further than the buckets reach
-		spread = 0;
+		// a width of half the last step's advance, or finer where 9 in 10 entries wait for more than 1,024 widths (the
+		// farthest tenth may wait in `later`)
+		gaps.clear();
 		for (const Sleeper& s : all)
-			if (s.until - a > spread && s.until - a < inf) spread = s.until - a;
-		const double step = a - last, w = std::max(step / 2, spread / (buckets / 2));
+			if (s.until - a > 0 && s.until - a < inf) gaps.push_back(s.until - a);
+		fitted = 0;
+		if (!gaps.empty()) {
+			auto q = gaps.begin() + long(gaps.size() * 9 / 10);
+			std::nth_element(gaps.begin(), q, gaps.end());
+			fitted = *q / (buckets / 4);
+		}
+		const double w = std::max((a - last) / 2, fitted);
 		if (w > 0 && w < inf && a + w > a) width = w;  // (else keep the old one: nothing waits, or a scale far below a's)
 		else if (!(std::abs(a) + width > std::abs(a))) width = std::max(std::abs(a) * 1e-12, 1e-300);
-		origin = a, base = 0, n = 0, kept = 0;
+		origin = a, base = 0, n = 0, kept = 0, fresh = false;
 		for (const Sleeper& s : all)
 			push(s.ix, s.until);
 	}

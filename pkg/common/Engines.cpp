@@ -1,8 +1,8 @@
 #include "pkg/common/Engines.hpp"
-#include "lib/base/Threads.hpp"
 #include "pkg/common/Shapes.hpp"
 
 #include <chrono>
+#include <exception>
 #include <iostream>
 #include <omp.h>
 
@@ -100,8 +100,9 @@ void InteractionLoop::action() {
 	const long   n      = long(intrs.size());
 	auto&        bodies = sc.bodies->body;
 	const size_t nb     = bodies.size();
-	// errors found inside the parallel loop are raised after it
-	std::string error;
+	// errors found inside the parallel loop are raised after it (the first exception a functor threw, else `error`)
+	std::string        error;
+	std::exception_ptr thrown;
 	bool        missingBodies = false;
 
 	const int nThreads = ompThreads > 0 ? ompThreads : omp_get_max_threads();
@@ -283,7 +284,13 @@ void InteractionLoop::action() {
 
 	// the generic path: dispatch, Ig2, Ip2, Law2 on the objects; then what is known of the pair goes to `h`
 	auto process = [&](Interaction& I, InteractionContainer::Hot& h) __attribute__((noinline)) {
-		processGeneric(I);
+		// (an exception must not leave a parallel region, nor the walk half done: the lanes would be inconsistent)
+		try {
+			processGeneric(I);
+		} catch (...) {
+#pragma omp critical(yadeInteractionLoopError)
+			if (!thrown) thrown = std::current_exception();
+		}
 		h.id1 = I.id1, h.id2 = I.id2;
 		h.setKind(HOT_UNKNOWN);
 		// (the second body a sphere in the arrays; the first one too for the sphere functor, else a body the kernel
@@ -333,16 +340,8 @@ void InteractionLoop::action() {
 	const bool rebuild = S.ic != &ic || S.serial != ic.hotKey.serial || S.layout != ic.layout || int(S.lanes.size()) != nLanes;
 	if (rebuild) {
 		S.lanes.resize(nLanes);
-		long total = 0;
-		for (long i = 0; i < n; i++)
-			total += hot[i].kind != HOT_POTENTIAL;
-		long i = 0, seen = 0;
-		for (int l = 0; l < nLanes; l++) {
-			S.lanes[l].lo = i;
-			for (const long upto = total * (l + 1) / nLanes; i < n && (seen < upto || l + 1 == nLanes); i++)
-				seen += hot[i].kind != HOT_POTENTIAL;
-			S.lanes[l].hi = i;
-		}
+		for (int l = 0; l < nLanes; l++)
+			S.lanes[l].lo = n * l / nLanes, S.lanes[l].hi = n * (l + 1) / nLanes;
 		S.ic = &ic, S.serial = ic.hotKey.serial, S.layout = ic.layout;
 	}
 	// One lane's step: its entries listed again (rebuild); its sleeping pairs now due, which sleep again if still apart
@@ -442,6 +441,7 @@ void InteractionLoop::action() {
 			visit(k);
 		L.active.resize(kept);
 	};
+	S.ic = nullptr;  // (until the walk is done: anything escaping it makes the next step rebuild the lanes)
 	if (nLanes > 1) {
 		// (each thread the same lanes in every step: a contact's data stay with one core, and the forces are summed in
 		// the same order in every run with the same number of threads; faster than dynamic blocks in paired runs)
@@ -454,6 +454,7 @@ void InteractionLoop::action() {
 		sc.forces.markUnsynced();
 	} else
 		runLane(S.lanes[0], arrays(0));
+	S.ic = &ic;
 	for (auto& v : times)
 		for (auto& x : v)
 			x.f->timingDeltas->add("go", x.ns, x.n);
@@ -464,6 +465,7 @@ void InteractionLoop::action() {
 		for (auto& p : dead)
 			sc.interactions->erase(p.first, p.second);
 	}
+	if (thrown) std::rethrow_exception(thrown);
 	if (!error.empty()) throw std::runtime_error(error);
 }
 

@@ -272,8 +272,8 @@ void NewtonIntegrator::action() {
 			if (plain) {
 				// (in chunks taken in turn: the cores of a virtual machine can run at different speeds, and no body's
 				// motion depends on which thread moves it; faster than a static split in paired runs)
-				auto       general = [&](long i) { integrate(i, mv2, kin, kinT, kinR, damp, grav, md, bad); };
-				const long chunk   = std::clamp(nb / (8 * long(nThreads)), 256l, 4096l);
+				const General general = [&](long i) { integrate(i, mv2, kin, kinT, kinR, damp, grav, md, bad); };
+				const long    chunk   = std::clamp(nb / (8 * long(nThreads)), 256l, 4096l);
 #pragma omp for schedule(dynamic, 1) nowait
 				for (long c = 0; c < (nb + chunk - 1) / chunk; c++) {
 					PlainResult r = integratePlainBest(P, bodies.data(), c * chunk, std::min(nb, (c + 1) * chunk), F, T, general);

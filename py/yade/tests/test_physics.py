@@ -472,21 +472,26 @@ class TestFastPath(unittest.TestCase):
         self.assertEqual(run(True), run(False))
 
 
+    def _fallingCloud(self, **loopAttrs):
+        # ~900 spheres falling into a box of facets: more than 1000 interactions, so that the loop splits the table
+        O.reset()
+        from yade import pack, geom
+        O.bodies.append(geom.facetBox((.5, .5, .5), (.5, .5, .5), wallMask=31))
+        sp = pack.SpherePack()
+        sp.makeCloud((0, 0, 0), (1, 1, 1), rMean=.04, rRelFuzz=.3, seed=7)
+        sp.toSimulation()
+        loop = InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Facet_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
+                               [Law2_ScGeom_FrictPhys_CundallStrack()], **loopAttrs)
+        O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Facet_Aabb()]), loop,
+                     NewtonIntegrator(gravity=(0, 0, -9.81), damping=0.4)]
+        O.dt = .5 * utils.PWaveTimeStep()
+        return loop
+
     def testThreadsChangedWhileRunning(self):
         # the loop's lanes (a range of the pair table per thread, with its own sleeping pairs) are made again when its
         # number of threads changes: the run goes on as with one thread, to the summation order of the forces
         def run(threads):
-            O.reset()
-            from yade import pack, geom
-            O.bodies.append(geom.facetBox((.5, .5, .5), (.5, .5, .5), wallMask=31))
-            sp = pack.SpherePack()
-            sp.makeCloud((0, 0, 0), (1, 1, 1), rMean=.04, rRelFuzz=.3, seed=7)
-            sp.toSimulation()
-            loop = InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Facet_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
-                                   [Law2_ScGeom_FrictPhys_CundallStrack()])
-            O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Facet_Aabb()]), loop,
-                         NewtonIntegrator(gravity=(0, 0, -9.81), damping=0.4)]
-            O.dt = .5 * utils.PWaveTimeStep()
+            loop = self._fallingCloud()
             for j in threads:
                 loop.ompThreads = j
                 O.run(500, True)
@@ -497,6 +502,16 @@ class TestFastPath(unittest.TestCase):
         self.assertEqual(one[0], more[0])
         worst = max(abs(a - b) for p, q in zip(one[1], more[1]) for a, b in zip(p, q))
         self.assertLess(worst, 1e-9)  # metres; the spheres fell ~0.2 m
+
+    def testFastPathIdenticalOnTwoThreads(self):
+        # the threads split the table by index whatever the entries hold: the fast path and the generic one sum each
+        # body's forces in the same order, to the bit
+        def run(fast):
+            self._fallingCloud(ompThreads=2, sphereFastPath=fast)
+            O.run(2000, True)
+            self.assertGreater(O.interactions.countReal(), 100)
+            return [(tuple(b.state.pos), tuple(b.state.vel), tuple(b.state.angVel)) for b in O.bodies]
+        self.assertEqual(run(True), run(False))
 
     def _fastSlow(self, setup, steps):
         # the same scene with and without the fast path: positions, velocities and contact forces identical
