@@ -3,6 +3,7 @@
 #include <chrono>
 #include <ctime>
 #include <cstdlib>
+#include <omp.h>
 #include <unistd.h>
 
 namespace yade {
@@ -25,9 +26,22 @@ void EnergyTracker::add(const std::string& name, Real val, bool reset) {
 	}
 	energies[id] += val;
 }
-void EnergyTracker::addThreadSafe(const std::string& name, Real val, bool reset, int& idCache) {
-	int id = idCache;
-	if (id < 0 || size_t(id) >= names.size() || names[id] != name) {
+std::atomic<unsigned long> EnergyTracker::serials { 0 };
+void EnergyTracker::beginDeferred(int threads) {
+	if (int(partial.size()) < threads) partial.resize(threads);
+	deferred = true;
+}
+void EnergyTracker::endDeferred() {
+	deferred = false;
+	for (auto& p : partial) {
+		for (size_t id = 0; id < p.size() && id < energies.size(); id++)
+			energies[id] += p[id];
+		p.clear();
+	}
+}
+void EnergyTracker::addThreadSafe(const char* name, Real val, bool reset, Slot& slot) {
+	if (slot.serial != serial || size_t(slot.id) >= energies.size()) {
+		int id;
 #pragma omp critical(yadeEnergyNames)
 		{
 			id = findId(name);
@@ -38,14 +52,20 @@ void EnergyTracker::addThreadSafe(const std::string& name, Real val, bool reset,
 				id = int(names.size()) - 1;
 			}
 		}
-		idCache = id;
+		slot = { serial, id };
+	}
+	if (deferred && omp_in_parallel()) {
+		auto& p = partial[omp_get_thread_num()];
+		if (p.size() <= size_t(slot.id)) p.resize(slot.id + 1, Real(0));
+		p[slot.id] += val;
+		return;
 	}
 #if defined(YADE_REAL_DOUBLE) || !(defined(YADE_REAL_LONG_DOUBLE) || defined(YADE_REAL_FLOAT128))
 #pragma omp atomic
-	energies[id] += val;
+	energies[slot.id] += val;
 #else
 #pragma omp critical(yadeEnergyAdd)
-	energies[id] += val;
+	energies[slot.id] += val;
 #endif
 }
 
@@ -64,6 +84,7 @@ void EnergyTracker::clear() {
 	names.clear();
 	energies.clear();
 	resetStep.clear();
+	serial = ++serials;
 }
 void EnergyTracker::resetResettables() {
 	for (size_t i = 0; i < energies.size(); i++)

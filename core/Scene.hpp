@@ -1,6 +1,8 @@
 // The scene: all data of one simulation plus its engines.
 #pragma once
 
+#include <atomic>
+
 #include "core/Containers.hpp"
 #include "core/Engine.hpp"
 #include "core/Kinematics.hpp"
@@ -16,7 +18,7 @@ public:
 	        ((std::vector<std::string>, names, , Attr::hidden, "Names of the energies, in order of first use."))
 	        ((std::vector<Real>, energies, , 0, "Energy values, in linear array"))
 	        ((std::vector<int>, resetStep, , Attr::hidden, "Whether an energy is reset every step (1) or accumulated (0).")));
-	EnergyTracker() { reserveSlots(); }
+	EnergyTracker() { reserveSlots(), serial = ++serials; }
 	// room for the names, so that adding one from a parallel region never moves the values of others
 	void reserveSlots() {
 		names.reserve(64);
@@ -25,18 +27,35 @@ public:
 	}
 	// add to the energy `name` (reset: it is zeroed at the start of every step, by ForceResetter)
 	void add(const std::string& name, Real val, bool reset = false);
-	// the same from inside OpenMP parallel regions; idCache (one per call site, initially -1) saves the name lookup
-	void addThreadSafe(const std::string& name, Real val, bool reset, int& idCache);
-	void addThreadSafe(const std::string& name, Real val, bool reset) {
-		int c = -1;
-		addThreadSafe(name, val, reset, c);
+	// where an add site found its energy: valid while `serial` is this tracker's (each tracker has its own, renewed
+	// when it is cleared or loaded), so that the hot loops neither build nor compare the name
+	struct Slot {
+		unsigned long serial = 0;
+		int           id     = -1;
+	};
+	// the same from inside OpenMP parallel regions; slot (one per call site) saves the name lookup
+	void addThreadSafe(const char* name, Real val, bool reset, Slot& slot);
+	void addThreadSafe(const char* name, Real val, bool reset) {
+		Slot s;
+		addThreadSafe(name, val, reset, s);
 	}
 	int  findId(const std::string& name) const;
 	Real get(const std::string& name) const;  // KeyError if unknown
 	Real total() const;
 	void clear();
 	void resetResettables();
-	void postLoad(const std::string&) override { reserveSlots(); }
+	void postLoad(const std::string&) override { reserveSlots(), serial = ++serials; }
+	// Adds from inside a parallel region opened between these two calls go to per-thread sums, folded into the
+	// energies in thread order by endDeferred (the threads do not contend for one cache line with atomic adds, and
+	// the sums do not depend on timing); threads: at least the team's size.
+	void beginDeferred(int threads);
+	void endDeferred();
+
+private:
+	std::vector<std::vector<Real>>    partial;  // [thread][energy id]
+	bool                              deferred = false;
+	unsigned long                     serial;
+	static std::atomic<unsigned long> serials;
 };
 
 class Scene : public Serializable {

@@ -443,6 +443,14 @@ void InteractionLoop::action() {
 	};
 	S.ic = nullptr;  // (until the walk is done: anything escaping it makes the next step rebuild the lanes)
 	if (nLanes > 1) {
+		// (the laws' energies summed per thread, not by atomic adds on one line; folded at the end of the region)
+		struct Deferral {
+			EnergyTracker* e;
+			~Deferral() {
+				if (e) e->endDeferred();
+			}
+		} deferral { sc.trackEnergy && sc.energy ? sc.energy.get() : nullptr };
+		if (deferral.e) deferral.e->beginDeferred(nThreads);
 		// (each thread the same lanes in every step: a contact's data stay with one core, and the forces are summed in
 		// the same order in every run with the same number of threads; faster than dynamic blocks in paired runs)
 #pragma omp parallel num_threads(nThreads)

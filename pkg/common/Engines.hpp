@@ -29,7 +29,7 @@ public:
 	        ((bool, warnOnce, true, 0, "For deprecation warning once.")));
 	void action() override;
 	bool keepsKinematics() const override { return true; }
-	int  gravWorkIx = -1;
+	EnergyTracker::Slot gravWorkIx;
 };
 
 class PeriodicEngine : public GlobalEngine {

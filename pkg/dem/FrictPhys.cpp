@@ -90,7 +90,7 @@ YADE_ALWAYS_INLINE bool Law2_ScGeom_FrictPhys_CundallStrack::apply(ScGeom& geom,
 #pragma omp atomic
 				plasticDissipationValue += dissip;
 			}
-			static thread_local int plastIx = -1;
+			static thread_local EnergyTracker::Slot plastIx;
 			if (trackEnergy) scene->energy->addThreadSafe("plastDissip", dissip, false, plastIx);
 		}
 	}
@@ -98,7 +98,7 @@ YADE_ALWAYS_INLINE bool Law2_ScGeom_FrictPhys_CundallStrack::apply(ScGeom& geom,
 	phys.shearForce  = fs;
 	if (trackEnergy) {
 		Real e = Real(0.5) * (phys.kn > 0 ? fn.squaredNorm() / phys.kn : 0) + Real(0.5) * (phys.ks > 0 ? fs.squaredNorm() / phys.ks : 0);
-		static thread_local int elastIx = -1;
+		static thread_local EnergyTracker::Slot elastIx;
 		scene->energy->addThreadSafe("elastPotential", e, true, elastIx);
 	}
 	// force on #1; #2 gets the opposite

@@ -22,7 +22,7 @@ public:
 	bool keepsKinematics() const override { return true; }
 
 private:
-	int kinIx = -1, kinTransIx = -1, kinRotIx = -1, dampIx = -1, gravIx = -1;
+	EnergyTracker::Slot kinIx, kinTransIx, kinRotIx, dampIx, gravIx;
 };
 
 }  // namespace yade

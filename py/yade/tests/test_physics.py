@@ -503,6 +503,21 @@ class TestFastPath(unittest.TestCase):
         worst = max(abs(a - b) for p, q in zip(one[1], more[1]) for a, b in zip(p, q))
         self.assertLess(worst, 1e-9)  # metres; the spheres fell ~0.2 m
 
+    def testEnergiesOnTwoThreads(self):
+        # with two threads the laws' energies are summed per thread and added after the loop: the same energies as on
+        # one thread, to the summation order
+        def run(threads):
+            self._fallingCloud(ompThreads=threads)
+            O.trackEnergy = True
+            O.run(2000, True)
+            self.assertGreater(O.interactions.countReal(), 100)
+            return dict(O.energy.items())
+        one, two = run(1), run(2)
+        self.assertEqual(sorted(one), sorted(two))
+        for k in ('elastPotential', 'plastDissip', 'kinetic', 'gravWork', 'nonviscDamp'):
+            self.assertGreater(abs(one[k]), 0, k)
+            self.assertAlmostEqual(one[k], two[k], delta=1e-9 * abs(one[k]), msg=k)
+
     def testFastPathIdenticalOnTwoThreads(self):
         # the threads split the table by index whatever the entries hold: the fast path and the generic one sum each
         # body's forces in the same order, to the bit
