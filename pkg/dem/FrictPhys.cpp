@@ -167,15 +167,16 @@ namespace {
 	YADE_ALWAYS_INLINE void addTo(Vector3r& v, const S3& a) { v[0] += a.x, v[1] += a.y, v[2] += a.z; }
 	YADE_ALWAYS_INLINE void subFrom(Vector3r& v, const S3& a) { v[0] -= a.x, v[1] -= a.y, v[2] -= a.z; }
 
-	// The common case (McNamara's relative velocity, spherical bodies, no energies): Ig2_Sphere_Sphere_ScGeom's
-	// updateSpheres and the law's apply() written out in scalars, operation for operation (bit-identical results: the
-	// fast-path tests compare them with the generic path); other settings take sphereKernelGeneral.
+	// The common case (McNamara's relative velocity, spherical bodies, no energy traced by the law itself; with or
+	// without O.trackEnergy): Ig2_Sphere_Sphere_ScGeom's updateSpheres and the law's apply() written out in scalars,
+	// operation for operation (bit-identical results, energies included: the fast-path tests compare them with the
+	// generic path); other settings take sphereKernelGeneral.
 	YADE_ALWAYS_INLINE bool sphereKernelBody(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig,
 	                                         IPhys& ip) {
 		auto& L = static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law);
-		if (!static_cast<Ig2_Sphere_Sphere_ScGeom&>(ig2).avoidGranularRatcheting || !L.sphericalBodies || L.traceEnergy || L.neverErase ||
-		    L.scene->trackEnergy)
+		if (!static_cast<Ig2_Sphere_Sphere_ScGeom&>(ig2).avoidGranularRatcheting || !L.sphericalBodies || L.traceEnergy || L.neverErase)
 			return sphereKernelGeneral(ig2, law, a, id1, id2, ig, ip);
+		const bool trackEnergy = L.scene->trackEnergy;
 		ScGeom&                   g = static_cast<ScGeom&>(ig);
 		FrictPhys&                phys = static_cast<FrictPhys&>(ip);
 		const LawFunctor::PosRad &p1 = a.pr[id1], &p2 = a.pr[id2];
@@ -207,8 +208,20 @@ namespace {
 		fs               = fs - phys.ks * shearInc;
 		const Real maxFs = dot(fn, fn) * math::pow2(phys.tangensOfFrictionAngle);
 		const Real fs2   = dot(fs, fs);
-		if (fs2 > maxFs) fs = fs * (std::sqrt(maxFs) / std::sqrt(fs2));
+		if (fs2 > maxFs) {
+			const S3 trial = fs;
+			fs             = fs * (std::sqrt(maxFs) / std::sqrt(fs2));
+			if (trackEnergy) {
+				static thread_local EnergyTracker::Slot plastIx;
+				L.scene->energy->addThreadSafe("plastDissip", phys.ks > 0 ? (1 / phys.ks) * dot(trial - fs, fs) : Real(0), false, plastIx);
+			}
+		}
 		fn.put(phys.normalForce), fs.put(phys.shearForce);
+		if (trackEnergy) {
+			static thread_local EnergyTracker::Slot elastIx;
+			const Real e = Real(0.5) * (phys.kn > 0 ? dot(fn, fn) / phys.kn : 0) + Real(0.5) * (phys.ks > 0 ? dot(fs, fs) / phys.ks : 0);
+			L.scene->energy->addThreadSafe("elastPotential", e, true, elastIx);
+		}
 		const S3 f = -fn - fs;
 		const S3 c = cross(n, f);
 		addTo(a.force[id1], f);

@@ -453,9 +453,15 @@ class TestTimeStepper(unittest.TestCase):
 
 class TestFastPath(unittest.TestCase):
     def testSphereFastPathGivesIdenticalResults(self):
-        # established sphere-sphere contacts are processed from contiguous arrays; the numbers must not change
+        # established sphere-sphere contacts are processed from contiguous arrays; the numbers must not change, with
+        # energy tracking too (the energies included)
+        for energy in (False, True):
+            self._identicalFastSlow(energy)
+
+    def _identicalFastSlow(self, energy):
         def run(fast):
             O.reset()
+            O.trackEnergy = energy
             from yade import pack, geom
             O.bodies.append(geom.facetBox((.5, .5, .5), (.5, .5, .5), wallMask=31))
             sp = pack.SpherePack()
@@ -468,7 +474,8 @@ class TestFastPath(unittest.TestCase):
             O.dt = .5 * utils.PWaveTimeStep()
             O.run(1500, True)
             self.assertGreater(O.interactions.countReal(), 20)
-            return [(tuple(b.state.pos), tuple(b.state.vel), tuple(b.state.angVel)) for b in O.bodies]
+            if energy: self.assertGreater(O.energy['plastDissip'], 0)
+            return [(tuple(b.state.pos), tuple(b.state.vel), tuple(b.state.angVel)) for b in O.bodies], sorted(O.energy.items())
         self.assertEqual(run(True), run(False))
 
 
