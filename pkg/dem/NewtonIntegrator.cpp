@@ -79,13 +79,18 @@ namespace {
 		if (n > 0) ori.coeffs() *= 1 / n;  // (as normalize(): a zero quaternion stays zero)
 	}
 	// What one step of the common case needs: a free body (no blocked DOFs) with positive mass and inertia, damped,
-	// rotating as a sphere, without energies, permanent forces or a group mask.
+	// rotating as a sphere, without permanent forces or a group mask.
 	struct PlainStep {
 		Real     dt, dm, dp;  // dm, dp: Cundall's factor 1 - λ sgn(x) for x > 0 and x < 0
 		Vector3r gravity;
 		bool     dampGravity, exactAsphericalRot;
+		bool     energy, kinSplit, damped;  // (damped: damping != 0)
 		SphereKinematics::PosRad* pr;  // the scene's arrays to write (null: they are stale)
 		SphereKinematics::VelAng* va;
+	};
+	// the energies of a step's bodies, summed in the order of the bodies
+	struct StepEnergies {
+		Real kin = 0, kinT = 0, kinR = 0, damp = 0, grav = 0;
 	};
 	struct PlainResult {
 		Real   maxV2   = 0;
@@ -93,20 +98,23 @@ namespace {
 		bool   badDisp = false;
 	};
 	// Bodies begin..end-1: those of the common case here, with the same operations as NewtonIntegrator's general code
-	// in the same order (bit-identical results) but without its tests, and with every parameter in a local (the
-	// general code, a lambda capturing by reference, reloads them after each store into a State); the others by
-	// general(i).
+	// in the same order (bit-identical results, energies included) but without its tests, and with every parameter in a
+	// local (the general code, a lambda capturing by reference, reloads them after each store into a State); the
+	// others by general(i), which adds its energies to E (so that all are summed in the order of the bodies).
 	using General = std::function<void(long)>;
+	template <bool energy>
 	YADE_ALWAYS_INLINE PlainResult integratePlainBody(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end, const Vector3r* F,
-	                                                  const Vector3r* T, const General& general) {
+	                                                  const Vector3r* T, const General& general, StepEnergies& E) {
 		const Real     dt = P.dt, hdt = Real(0.5) * P.dt, dm = P.dm, dp = P.dp;
 		const Vector3r g     = P.gravity;
-		const bool     dampG = P.dampGravity, exact = P.exactAsphericalRot;
+		const bool     dampG = P.dampGravity, exact = P.exactAsphericalRot, kinSplit = P.kinSplit, damping = P.damped;
+		const bool     gravity = g != Vector3r::Zero();
 		SphereKinematics::PosRad* const pr = P.pr;
 		SphereKinematics::VelAng* const va = P.va;
 		Real                            maxV2   = 0;
 		double                          maxDisp = 0;
 		bool                            bad     = false;
+		StepEnergies                    e       = E;
 		auto damped = [hdt, dm, dp](Real a, Real v) { return cundallDamped(a, v, hdt, dm, dp); };
 		for (long i = begin; i < end; i++) {
 			prefetchBodies(bodies, i, end);
@@ -115,16 +123,36 @@ namespace {
 			State& s = *b->state;
 			if (!(s.blockedDOFs == 0 && s.isDamped && s.mass > 0 && s.inertia[0] > 0 && s.inertia[1] > 0 && s.inertia[2] > 0 && b->id == i &&
 			      !b->isClumpMember() && !(exact && b->isAspherical()))) {
+				if (energy) E = e;
 				general(i);
+				if (energy) e = E;
 				continue;
+			}
+			if (energy) {
+				// (as the general code: the energies at the start of the step, with the mid-step velocities of the
+				// previous step)
+				const Real et = Real(0.5) * s.mass * s.vel.squaredNorm();
+				Real       er;
+				if (b->isAspherical()) {
+					const Vector3r wl = s.ori.conjugate() * s.angVel;
+					er                = Real(0.5) * wl.dot(s.inertia.cwiseProduct(wl));
+				} else
+					er = Real(0.5) * s.angVel.dot(s.inertia.cwiseProduct(s.angVel));
+				if (kinSplit) e.kinT += et, e.kinR += er;
+				else e.kin += et + er;
+				if (gravity) e.grav += -g.dot(s.vel) * s.mass * dt;
 			}
 			Vector3r la = F[i] / s.mass;
 			if (dampG) la += g;
+			const Vector3r undampedL = la;
 			la = Vector3r(damped(la[0], s.vel[0]), damped(la[1], s.vel[1]), damped(la[2], s.vel[2]));
+			if (energy && damping) e.damp += ((undampedL - la) * s.mass).cwiseProduct(s.vel).cwiseAbs().sum() * dt;
 			if (!dampG) la += g;
 			Vector3r vel = s.vel + dt * la;
 			Vector3r aa  = T[i].cwiseQuotient(s.inertia);
+			const Vector3r undampedA = aa;
 			aa           = Vector3r(damped(aa[0], s.angVel[0]), damped(aa[1], s.angVel[1]), damped(aa[2], s.angVel[2]));
+			if (energy && damping) e.damp += ((undampedA - aa).cwiseProduct(s.inertia)).cwiseProduct(s.angVel).cwiseAbs().sum() * dt;
 			const Vector3r angVel = s.angVel + dt * aa;
 			const Vector3r pos    = s.pos + vel * dt;
 			s.vel = vel, s.angVel = angVel, s.pos = pos;
@@ -132,25 +160,28 @@ namespace {
 			maxV2 = std::max(maxV2, vel.squaredNorm());
 			if (pr) keepKinematics(pr[i], va[i], pos, vel, angVel, maxDisp, bad);
 		}
+		if (energy) E = e;
 		return { maxV2, maxDisp, bad };
 	}
 	PlainResult integratePlain(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end, const Vector3r* F, const Vector3r* T,
-	                           const General& general) {
-		return integratePlainBody(P, bodies, begin, end, F, T, general);
+	                           const General& general, StepEnergies& E) {
+		return P.energy ? integratePlainBody<true>(P, bodies, begin, end, F, T, general, E)
+		                : integratePlainBody<false>(P, bodies, begin, end, F, T, general, E);
 	}
 #if defined(YADE_AVX2_CLONES)
 	// the same compiled for AVX2 (lib/base/Math.hpp)
 	YADE_TARGET_AVX2 PlainResult integratePlainAvx2(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end,
-	                                                               const Vector3r* F, const Vector3r* T, const General& general) {
-		return integratePlainBody(P, bodies, begin, end, F, T, general);
+	                                                               const Vector3r* F, const Vector3r* T, const General& general, StepEnergies& E) {
+		return P.energy ? integratePlainBody<true>(P, bodies, begin, end, F, T, general, E)
+		                : integratePlainBody<false>(P, bodies, begin, end, F, T, general, E);
 	}
 #endif
 	PlainResult integratePlainBest(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end, const Vector3r* F, const Vector3r* T,
-	                               const General& general) {
+	                               const General& general, StepEnergies& E) {
 #if defined(YADE_AVX2_CLONES)
-		if (useAvx2()) return integratePlainAvx2(P, bodies, begin, end, F, T, general);
+		if (useAvx2()) return integratePlainAvx2(P, bodies, begin, end, F, T, general, E);
 #endif
-		return integratePlain(P, bodies, begin, end, F, T, general);
+		return integratePlain(P, bodies, begin, end, F, T, general, E);
 	}
 	// one Fincham/Allen step for aspherical rotation (§2.1.5); updates angMom, angVel and ori
 	void asphericalRotate(State& s, const Vector3r& M, Real dt) {
@@ -257,33 +288,35 @@ void NewtonIntegrator::action() {
 		if (writeK) keepKinematics(K.pr[i], K.va[i], s.pos, s.vel, s.angVel, md, bad);
 	};
 
-	// the common case (see integratePlain): all bodies of a step without energies, permanent forces or a group mask
-	const bool      plain = !energy && !usePerm && mask <= 0;
-	const PlainStep P { dt, 1 - damping, 1 + damping, gravity, dampGravity, exactAsphericalRot, writeK ? K.pr.data() : nullptr, writeK ? K.va.data() : nullptr };
+	// the common case (see integratePlain): all bodies of a step without permanent forces or a group mask
+	const bool      plain = !usePerm && mask <= 0;
+	const PlainStep P { dt,     1 - damping, 1 + damping,  gravity,     dampGravity, exactAsphericalRot, energy, kinSplit, damping != 0,
+                            writeK ? K.pr.data() : nullptr, writeK ? K.va.data() : nullptr };
 	const Vector3r* F = sc.forces.forceData(0);
 	const Vector3r* T = sc.forces.torqueData(0);
 	const int nThreads = ompThreads > 0 ? ompThreads : omp_get_max_threads();
 	if (nThreads > 1 && nb > 2000) {
 #pragma omp parallel num_threads(nThreads)
 		{
-			Real   mv2 = 0, kin = 0, kinT = 0, kinR = 0, damp = 0, grav = 0;
-			double md  = 0;
-			bool   bad = false;
+			Real         mv2 = 0;
+			StepEnergies E;
+			double       md  = 0;
+			bool         bad = false;
 			if (plain) {
 				// (in chunks taken in turn: the cores of a virtual machine can run at different speeds, and no body's
 				// motion depends on which thread moves it; faster than a static split in paired runs)
-				const General general = [&](long i) { integrate(i, mv2, kin, kinT, kinR, damp, grav, md, bad); };
+				const General general = [&](long i) { integrate(i, mv2, E.kin, E.kinT, E.kinR, E.damp, E.grav, md, bad); };
 				const long    chunk   = std::clamp(nb / (8 * long(nThreads)), 256l, 4096l);
 #pragma omp for schedule(dynamic, 1) nowait
 				for (long c = 0; c < (nb + chunk - 1) / chunk; c++) {
-					PlainResult r = integratePlainBest(P, bodies.data(), c * chunk, std::min(nb, (c + 1) * chunk), F, T, general);
+					PlainResult r = integratePlainBest(P, bodies.data(), c * chunk, std::min(nb, (c + 1) * chunk), F, T, general, E);
 					mv2 = std::max(mv2, r.maxV2), md = std::max(md, r.maxDisp), bad = bad || r.badDisp;
 				}
 			} else {
 #pragma omp for schedule(static)
 				for (long i = 0; i < nb; i++) {
 					prefetchBodies(bodies.data(), i, nb);
-					integrate(i, mv2, kin, kinT, kinR, damp, grav, md, bad);
+					integrate(i, mv2, E.kin, E.kinT, E.kinR, E.damp, E.grav, md, bad);
 				}
 			}
 #pragma omp critical(yadeNewtonReduce)
@@ -291,13 +324,17 @@ void NewtonIntegrator::action() {
 				maxV2   = std::max(maxV2, mv2);
 				maxDisp = std::max(maxDisp, md);
 				badDisp = badDisp || bad;
-				eKin += kin, eKinT += kinT, eKinR += kinR, eDamp += damp, eGrav += grav;
+				eKin += E.kin, eKinT += E.kinT, eKinR += E.kinR, eDamp += E.damp, eGrav += E.grav;
 			}
 		}
 	} else if (plain) {
-		auto        general = [&](long i) { integrate(i, maxV2, eKin, eKinT, eKinR, eDamp, eGrav, maxDisp, badDisp); };
-		PlainResult r       = integratePlainBest(P, bodies.data(), 0, nb, F, T, general);
+		// (the energies summed in the order of the bodies, the general code's too: the same numbers as the general
+		// code alone)
+		StepEnergies E;
+		auto         general = [&](long i) { integrate(i, maxV2, E.kin, E.kinT, E.kinR, E.damp, E.grav, maxDisp, badDisp); };
+		PlainResult  r       = integratePlainBest(P, bodies.data(), 0, nb, F, T, general, E);
 		maxV2 = std::max(maxV2, r.maxV2), maxDisp = std::max(maxDisp, r.maxDisp), badDisp = badDisp || r.badDisp;
+		eKin = E.kin, eKinT = E.kinT, eKinR = E.kinR, eDamp = E.damp, eGrav = E.grav;
 	} else
 		for (long i = 0; i < nb; i++) {
 			prefetchBodies(bodies.data(), i, nb);

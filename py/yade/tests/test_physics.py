@@ -69,10 +69,10 @@ class TestFreeFall(unittest.TestCase):
 
 
     def testCommonCaseGivesTheGeneralNumbers(self):
-        # NewtonIntegrator integrates free damped spheres without energies in a loop of its own; with energy tracking
-        # every body takes the general code: trajectories identical to the bit, damped, with and without dampGravity,
-        # and alongside bodies the general code handles (blocked DOFs, not damped)
-        def run(energy, dampGravity):
+        # NewtonIntegrator integrates free damped spheres in a loop of its own; with a group mask every body takes the
+        # general code: trajectories and energies identical to the bit, damped, with and without dampGravity, with and
+        # without energy tracking, and alongside bodies the general code handles (blocked DOFs, not damped)
+        def run(general, energy, dampGravity):
             O.reset()
             from yade import pack
             O.bodies.append(utils.wall(0, axis=2, sense=1))
@@ -85,13 +85,18 @@ class TestFreeFall(unittest.TestCase):
                 b.state.angVel = (b.id % 3, -1, .5)
             O.engines = standardEngines(damping=.4, gravity=(1, 0, -300))
             O.engines[-1].dampGravity = dampGravity
+            if general:
+                self.assertTrue(all(b.groupMask & 1 for b in O.bodies))
+                O.engines[-1].mask = 1  # (every body moves, by the general code)
             O.dt = .5 * utils.PWaveTimeStep()
             O.trackEnergy = energy
             O.run(400, True)
             self.assertGreater(O.interactions.countReal(), 10)
-            return [(tuple(b.state.pos), tuple(b.state.vel), tuple(b.state.angVel), tuple(b.state.ori)) for b in O.bodies]
-        for dampGravity in (True, False):
-            self.assertEqual(run(False, dampGravity), run(True, dampGravity))
+            if energy: self.assertGreater(O.energy['nonviscDamp'], 0)
+            return [(tuple(b.state.pos), tuple(b.state.vel), tuple(b.state.angVel), tuple(b.state.ori)) for b in O.bodies], sorted(O.energy.items())
+        for energy in (False, True):
+            for dampGravity in (True, False):
+                self.assertEqual(run(False, energy, dampGravity), run(True, energy, dampGravity))
 
 class TestContact(unittest.TestCase):
     def setUp(self):
