@@ -171,12 +171,10 @@ namespace {
 	// without O.trackEnergy): Ig2_Sphere_Sphere_ScGeom's updateSpheres and the law's apply() written out in scalars,
 	// operation for operation (bit-identical results, energies included: the fast-path tests compare them with the
 	// generic path); other settings take sphereKernelGeneral.
-	YADE_ALWAYS_INLINE bool sphereKernelBody(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig,
-	                                         IPhys& ip) {
-		auto& L = static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law);
-		if (!static_cast<Ig2_Sphere_Sphere_ScGeom&>(ig2).avoidGranularRatcheting || !L.sphericalBodies || L.traceEnergy || L.neverErase)
-			return sphereKernelGeneral(ig2, law, a, id1, id2, ig, ip);
-		const bool trackEnergy = L.scene->trackEnergy;
+	// (one copy with the energies, one without: the test costs nothing in the copy without them)
+	template <bool trackEnergy>
+	YADE_ALWAYS_INLINE bool sphereKernelPlain(Law2_ScGeom_FrictPhys_CundallStrack& L, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2,
+	                                          IGeom& ig, IPhys& ip) {
 		ScGeom&                   g = static_cast<ScGeom&>(ig);
 		FrictPhys&                phys = static_cast<FrictPhys&>(ip);
 		const LawFunctor::PosRad &p1 = a.pr[id1], &p2 = a.pr[id2];
@@ -229,6 +227,13 @@ namespace {
 		addTo(a.torque[id1], (r1 - Real(0.5) * un) * c);
 		addTo(a.torque[id2], (r2 - Real(0.5) * un) * c);
 		return true;
+	}
+	YADE_ALWAYS_INLINE bool sphereKernelBody(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig,
+	                                         IPhys& ip) {
+		auto& L = static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law);
+		if (!static_cast<Ig2_Sphere_Sphere_ScGeom&>(ig2).avoidGranularRatcheting || !L.sphericalBodies || L.traceEnergy || L.neverErase)
+			return sphereKernelGeneral(ig2, law, a, id1, id2, ig, ip);
+		return L.scene->trackEnergy ? sphereKernelPlain<true>(L, a, id1, id2, ig, ip) : sphereKernelPlain<false>(L, a, id1, id2, ig, ip);
 	}
 	bool sphereKernel(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip) {
 		return sphereKernelBody(ig2, law, a, id1, id2, ig, ip);
