@@ -40,7 +40,7 @@ void EnergyTracker::endDeferred() {
 	}
 }
 void EnergyTracker::addThreadSafe(const char* name, Real val, bool reset, Slot& slot) {
-	if (slot.serial != serial || size_t(slot.id) >= energies.size()) {
+	if (slot.serial != serial.v || size_t(slot.id) >= energies.size()) {
 		int id;
 #pragma omp critical(yadeEnergyNames)
 		{
@@ -52,7 +52,7 @@ void EnergyTracker::addThreadSafe(const char* name, Real val, bool reset, Slot& 
 				id = int(names.size()) - 1;
 			}
 		}
-		slot = { serial, id };
+		slot = { serial.v, id };
 	}
 	if (deferred && omp_in_parallel()) {
 		auto& p = partial[omp_get_thread_num()];
@@ -84,7 +84,7 @@ void EnergyTracker::clear() {
 	names.clear();
 	energies.clear();
 	resetStep.clear();
-	serial = ++serials;
+	serial.renew();
 }
 void EnergyTracker::resetResettables() {
 	for (size_t i = 0; i < energies.size(); i++)

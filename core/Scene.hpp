@@ -18,7 +18,7 @@ public:
 	        ((std::vector<std::string>, names, , Attr::hidden, "Names of the energies, in order of first use."))
 	        ((std::vector<Real>, energies, , 0, "Energy values, in linear array"))
 	        ((std::vector<int>, resetStep, , Attr::hidden, "Whether an energy is reset every step (1) or accumulated (0).")));
-	EnergyTracker() { reserveSlots(), serial = ++serials; }
+	EnergyTracker() { reserveSlots(); }
 	// room for the names, so that adding one from a parallel region never moves the values of others
 	void reserveSlots() {
 		names.reserve(64);
@@ -44,7 +44,7 @@ public:
 	Real total() const;
 	void clear();
 	void resetResettables();
-	void postLoad(const std::string&) override { reserveSlots(), serial = ++serials; }
+	void postLoad(const std::string&) override { reserveSlots(), serial.renew(); }
 	// Adds from inside a parallel region opened between these two calls go to per-thread sums, folded into the
 	// energies in thread order by endDeferred (the threads do not contend for one cache line with atomic adds, and
 	// the sums do not depend on timing); threads: at least the team's size.
@@ -52,9 +52,16 @@ public:
 	void endDeferred();
 
 private:
-	std::vector<std::vector<Real>>    partial;  // [thread][energy id]
-	bool                              deferred = false;
-	unsigned long                     serial;
+	std::vector<std::vector<Real>> partial;  // [thread][energy id]
+	bool                           deferred = false;
+	// (a copy of a tracker gets a serial of its own: the two may add different names later)
+	struct Serial {
+		unsigned long v = ++serials;
+		Serial()        = default;
+		Serial(const Serial&) : v(++serials) { }
+		Serial& operator=(const Serial&) { return renew(), *this; }
+		void    renew() { v = ++serials; }
+	} serial;
 	static std::atomic<unsigned long> serials;
 };
 

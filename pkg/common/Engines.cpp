@@ -333,7 +333,8 @@ void InteractionLoop::action() {
 	// Which entries the walk visits (Schedule): each lane, a contiguous range of the table walked by one thread, keeps
 	// its sleeping potential pairs of spheres in its wheel until the approach reaches their `until`, and its other
 	// entries in `active` (ascending indices). Made again from the entries' kinds when they were reset, entries moved (a
-	// collider's run, Python) or the number of threads changed, with ranges holding equal numbers of active entries.
+	// collider's run, Python), the number of threads changed or a walk did not finish; the ranges split the table by
+	// index (as the whole-table walk did: the same sums on the fast and the generic path, whatever the entries hold).
 	Schedule& S      = sched;
 	const int nLanes = nThreads > 1 && n > 1000 ? nThreads : 1;
 	if (n > long(std::numeric_limits<int>::max())) throw std::runtime_error("InteractionLoop: more than 2^31 interactions.");
