@@ -1,12 +1,11 @@
 // The scene: all data of one simulation plus its engines.
 #pragma once
 
-#include <atomic>
-
 #include "core/Containers.hpp"
 #include "core/Engine.hpp"
 #include "core/Kinematics.hpp"
 
+#include <atomic>
 #include <map>
 #include <mutex>
 
