@@ -148,3 +148,29 @@ TEST(SleepWheel, JumpFarPastTheBuckets) {
 	EXPECT_EQ(out, std::vector<int>({ 100 }));
 	EXPECT_EQ(w.rebases(), 2);
 }
+
+TEST(SleepWheel, RefillFitsTheBucketsAtOnce) {
+	// refill: the entries of a list, the buckets fitted to them without a later rebase; what was in the wheel is gone
+	SleepWheel                       w;
+	std::vector<int>                 out;
+	std::vector<SleepWheel::Sleeper> list;
+	w.clear(0);
+	w.push(500, 0.25);
+	for (int i = 0; i < 100; i++)
+		list.push_back({ 1e-5 * (i + 1), i });
+	list.push_back({ 1.0, 100 });
+	w.refill(0, list);
+	EXPECT_TRUE(list.empty());
+	EXPECT_EQ(w.size(), 101u);
+	EXPECT_EQ(w.rebases(), 1);
+	EXPECT_EQ(w.waitingLater(), 1u);
+	w.popDue(5e-4, out);
+	EXPECT_EQ(out.size(), 50u);
+	EXPECT_EQ(w.rebases(), 1);
+	out.clear();
+	w.popDue(0.5, out);
+	EXPECT_EQ(out.size(), 50u);  // (not 500: the wheel's earlier entry went with the refill)
+	out.clear();
+	w.popDue(1.0, out);
+	EXPECT_EQ(out, std::vector<int>({ 100 }));
+}

@@ -36,6 +36,15 @@ public:
 			r.clear();
 		later.clear(), n = 0, base = 0, origin = last = a, fresh = true;
 	}
+	// clear(a) and push(entries), the buckets fitted to them at once
+	void refill(double a, std::vector<Sleeper>& entries) {
+		for (auto& r : ring)
+			r.clear();
+		later.clear(), base = 0, last = a;
+		all.swap(entries);
+		fit(a);
+		entries.clear();
+	}
 	// (until need not lie ahead: an entry already due is handed out by the next popDue)
 	void push(int ix, double until) {
 		n++;
@@ -81,12 +90,16 @@ private:
 	bool                              fresh  = true;
 
 	void rebase(double a) {
-		nRebases++;
 		all.clear();
 		for (long b = base; b < buckets; b++)
 			all.insert(all.end(), ring[b].begin(), ring[b].end()), ring[b].clear();
 		all.insert(all.end(), later.begin(), later.end());
 		later.clear();
+		fit(a);
+	}
+	// the buckets from a, fitted to the entries in `all`, which go into them
+	void fit(double a) {
+		nRebases++;
 		// a width of half the last step's advance, or finer where 9 in 10 entries wait for more than 1,024 widths (the
 		// farthest tenth may wait in `later`)
 		gaps.clear();

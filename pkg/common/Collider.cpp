@@ -93,8 +93,10 @@ void InsertionSortCollider::action() {
 	// pairs already in the container are marked as seen (in parallel: each pair is its own interaction); the others
 	// become new potential interactions, inserted in the order of `pairs` (as a serial loop would)
 	const long                     np = long(pairs.size());
-	const int                      nt = (np > 20000 && !omp_in_parallel()) ? omp_get_max_threads() : 1;
-	std::vector<std::vector<long>> missing(nt);
+	const int nt = (np > 20000 && !omp_in_parallel()) ? omp_get_max_threads() : 1;
+	missing.resize(std::max<size_t>(missing.size(), nt));
+	for (auto& m : missing)
+		m.clear();
 #pragma omp parallel num_threads(nt) if (nt > 1)
 	{
 		const auto [lo, hi] = threadPart(np);
@@ -122,14 +124,7 @@ void InsertionSortCollider::action() {
 void InsertionSortCollider::detectPairs() {
 	pairs.clear();
 	auto& bs = scene->bodies->body;
-	// what the tests read of each bounded body, contiguous (instead of Body -> Bound objects for every candidate)
-	struct Box {
-		Vector3r   min, max;
-		int        id;  // (the slot)
-		Membership m;
-	};
-	std::vector<Box> small, big;
-	std::vector<Real> ext;
+	small.clear(), big.clear(), ext.clear();
 	for (size_t i = 0; i < bs.size(); i++) {
 		const auto& b = bs[i];
 		if (!b || !b->bound || !b->isBounded()) continue;
@@ -144,11 +139,10 @@ void InsertionSortCollider::detectPairs() {
 	}
 	// bodies much larger than the typical one (facets of a box, walls) are checked against all others
 	if (!ext.empty()) {
-		std::vector<Real> sorted(ext);
-		std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-		const Real        limit = 4 * sorted[sorted.size() / 2];
-		std::vector<Box>  keep;
-		std::vector<Real> keepExt;
+		sortedExt.assign(ext.begin(), ext.end());
+		std::nth_element(sortedExt.begin(), sortedExt.begin() + sortedExt.size() / 2, sortedExt.end());
+		const Real limit = 4 * sortedExt[sortedExt.size() / 2];
+		keep.clear(), keepExt.clear();
 		for (size_t k = 0; k < small.size(); k++) {
 			if (ext[k] > limit) big.push_back(small[k]);
 			else keep.push_back(small[k]), keepExt.push_back(ext[k]);
@@ -200,7 +194,9 @@ void InsertionSortCollider::detectPairs() {
 		// order of a serial loop)
 		const long                                    ns = long(small.size());
 		const int                                     nt = (ns > 5000 && !omp_in_parallel()) ? omp_get_max_threads() : 1;
-		std::vector<std::vector<std::pair<int, int>>> part(nt);
+		part.resize(std::max<size_t>(part.size(), nt));
+		for (auto& v : part)
+			v.clear();
 #pragma omp parallel num_threads(nt) if (nt > 1)
 		{
 			const auto [lo, hi] = threadPart(ns);

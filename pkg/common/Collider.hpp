@@ -50,6 +50,18 @@ private:
 	void   detectPairs();
 	std::vector<std::pair<int, int>> pairs;          // found overlapping pairs (scratch)
 	std::vector<int>                 cellStart, cellBodies, bodyCell;  // grid scratch
+	// what the pair search reads of each bounded body, contiguous (instead of Body -> Bound objects for every candidate)
+	struct Box {
+		Vector3r   min, max;
+		int        id;  // (the slot)
+		Membership m;
+	};
+	// (scratch kept from run to run: a collider running often would otherwise allocate, and the allocator return,
+	// large blocks in every run, each costing page faults)
+	std::vector<Box>                              small, big, keep;
+	std::vector<Real>                             ext, keepExt, sortedExt;
+	std::vector<std::vector<std::pair<int, int>>> part;
+	std::vector<std::vector<long>>                missing;
 	// What isActivated needs of each body's bound, contiguous: the reference position and the squared sweep length
 	// (negative: nothing to check; NaN: run); valid for refsScene while SphereKinematics::edits equals refsStamp, i.e.
 	// no bound, shape or body can have changed but in this collider's own runs (which fill it again)

@@ -359,10 +359,11 @@ void InteractionLoop::action() {
 		const std::shared_ptr<Body>* const B      = bodies.data();
 		if (rebuild) {
 			L.active.clear();
-			L.wheel.clear(appr);
+			L.sleepers.clear();
 			for (long i = L.lo; i < L.hi; i++)
-				if (H[i].kind == HOT_POTENTIAL) L.wheel.push(int(i), H[i].until);
+				if (H[i].kind == HOT_POTENTIAL) L.sleepers.push_back({ H[i].until, int(i) });
 				else L.active.push_back(int(i));
+			L.wheel.refill(appr, L.sleepers);
 		}
 		L.due.clear();
 		L.wheel.popDue(appr, L.due);

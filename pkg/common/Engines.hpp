@@ -79,8 +79,9 @@ public:
 	struct Schedule {
 		struct Lane {
 			long             lo = 0, hi = 0;
-			std::vector<int> active, due, merged;
-			SleepWheel       wheel;
+			std::vector<int>                 active, due, merged;
+			SleepWheel                       wheel;
+			std::vector<SleepWheel::Sleeper> sleepers;  // (scratch of the rebuild)
 		};
 		const InteractionContainer* ic     = nullptr;
 		long                        serial = -1;
