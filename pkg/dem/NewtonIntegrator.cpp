@@ -92,6 +92,24 @@ namespace {
 	struct StepEnergies {
 		Real kin = 0, kinT = 0, kinR = 0, damp = 0, grav = 0;
 	};
+	// (the general code and the common case add the same terms with these)
+	// a body's kinetic energies at the start of the step, with the mid-step velocities of the previous step
+	YADE_ALWAYS_INLINE void addKinetic(const State& s, bool aspherical, bool kinSplit, StepEnergies& E) {
+		const Real et = Real(0.5) * s.mass * s.vel.squaredNorm();
+		Real       er;
+		if (aspherical) {
+			const Vector3r wl = s.ori.conjugate() * s.angVel;
+			er                = Real(0.5) * wl.dot(s.inertia.cwiseProduct(wl));
+		} else
+			er = Real(0.5) * s.angVel.dot(s.inertia.cwiseProduct(s.angVel));
+		if (kinSplit) E.kinT += et, E.kinR += er;
+		else E.kin += et + er;
+	}
+	// what Cundall's damping took from an acceleration in this step (cut: undamped - damped; m: the mass or the
+	// inertia, per component; v: the velocity before the step)
+	YADE_ALWAYS_INLINE Real dampingWork(const Vector3r& cut, const Vector3r& m, const Vector3r& v, Real dt) {
+		return (cut.cwiseProduct(m)).cwiseProduct(v).cwiseAbs().sum() * dt;
+	}
 	struct PlainResult {
 		Real   maxV2   = 0;
 		double maxDisp = 0;
@@ -129,30 +147,20 @@ namespace {
 				continue;
 			}
 			if (energy) {
-				// (as the general code: the energies at the start of the step, with the mid-step velocities of the
-				// previous step)
-				const Real et = Real(0.5) * s.mass * s.vel.squaredNorm();
-				Real       er;
-				if (b->isAspherical()) {
-					const Vector3r wl = s.ori.conjugate() * s.angVel;
-					er                = Real(0.5) * wl.dot(s.inertia.cwiseProduct(wl));
-				} else
-					er = Real(0.5) * s.angVel.dot(s.inertia.cwiseProduct(s.angVel));
-				if (kinSplit) e.kinT += et, e.kinR += er;
-				else e.kin += et + er;
+				addKinetic(s, b->isAspherical(), kinSplit, e);
 				if (gravity) e.grav += -g.dot(s.vel) * s.mass * dt;
 			}
 			Vector3r la = F[i] / s.mass;
 			if (dampG) la += g;
 			const Vector3r undampedL = la;
 			la = Vector3r(damped(la[0], s.vel[0]), damped(la[1], s.vel[1]), damped(la[2], s.vel[2]));
-			if (energy && damping) e.damp += ((undampedL - la) * s.mass).cwiseProduct(s.vel).cwiseAbs().sum() * dt;
+			if (energy && damping) e.damp += dampingWork(undampedL - la, Vector3r::Constant(s.mass), s.vel, dt);
 			if (!dampG) la += g;
 			Vector3r vel = s.vel + dt * la;
 			Vector3r aa  = T[i].cwiseQuotient(s.inertia);
 			const Vector3r undampedA = aa;
 			aa           = Vector3r(damped(aa[0], s.angVel[0]), damped(aa[1], s.angVel[1]), damped(aa[2], s.angVel[2]));
-			if (energy && damping) e.damp += ((undampedA - aa).cwiseProduct(s.inertia)).cwiseProduct(s.angVel).cwiseAbs().sum() * dt;
+			if (energy && damping) e.damp += dampingWork(undampedA - aa, s.inertia, s.angVel, dt);
 			const Vector3r angVel = s.angVel + dt * aa;
 			const Vector3r pos    = s.pos + vel * dt;
 			s.vel = vel, s.angVel = angVel, s.pos = pos;
@@ -218,7 +226,8 @@ void NewtonIntegrator::action() {
 	sc.forces.resize(bodies.size());
 	sc.forces.sync();
 	const bool usePerm = sc.forces.permForceUsed();
-	Real       maxV2 = 0, eKin = 0, eKinT = 0, eKinR = 0, eDamp = 0, eGrav = 0;
+	Real         maxV2 = 0;
+	StepEnergies En;
 	// The scene's SphereKinematics, when they are current (the InteractionLoop gathered them in this step and nothing
 	// changed a body since), are kept so as the bodies move: the next step's loop then need not read the objects.
 	SphereKinematics& K       = sc.kinematics;
@@ -226,7 +235,7 @@ void NewtonIntegrator::action() {
 	double            maxDisp = 0;      // the largest displacement of a sphere in the arrays
 	bool              badDisp = false;  // a non-finite one: the arrays are left stale (the loop then starts again)
 
-	auto integrate = [&](long i, Real& mv2, Real& kin, Real& kinT, Real& kinR, Real& damp, Real& grav, double& md, bool& bad) {
+	auto integrate = [&](long i, Real& mv2, StepEnergies& E, double& md, bool& bad) {
 		const auto& bp = bodies[i];
 		if (!bp || bp->isClumpMember()) return;  // (clump members, when clumps come, must keep the SphereKinematics too)
 		Body&    b = *bp;
@@ -234,17 +243,8 @@ void NewtonIntegrator::action() {
 		Vector3r f = sc.forces.getForce(b.id), m = sc.forces.getTorque(b.id);
 		if (usePerm) f += sc.forces.getPermForce(b.id), m += sc.forces.getPermTorque(b.id);
 		if (energy) {
-			// energies at the start of the step, with the mid-step velocities of the previous step
-			Real et = Real(0.5) * s.mass * s.vel.squaredNorm();
-			Real er;
-			if (b.isAspherical()) {
-				Vector3r wl = s.ori.conjugate() * s.angVel;
-				er          = Real(0.5) * wl.dot(s.inertia.cwiseProduct(wl));
-			} else
-				er = Real(0.5) * s.angVel.dot(s.inertia.cwiseProduct(s.angVel));
-			if (kinSplit) kinT += et, kinR += er;
-			else kin += et + er;
-			if (gravity != Vector3r::Zero() && s.blockedDOFs != State::DOF_ALL) grav += -gravity.dot(s.vel) * s.mass * dt;
+			addKinetic(s, b.isAspherical(), kinSplit, E);
+			if (gravity != Vector3r::Zero() && s.blockedDOFs != State::DOF_ALL) E.grav += -gravity.dot(s.vel) * s.mass * dt;
 		}
 		if (s.blockedDOFs != State::DOF_ALL && s.mass > 0) {
 			// translation
@@ -253,7 +253,7 @@ void NewtonIntegrator::action() {
 			if (damping != 0 && s.isDamped) {
 				Vector3r undamped = linAccel;
 				cundallDamp(dt, damping, s.vel, linAccel);
-				if (energy) damp += ((undamped - linAccel) * s.mass).cwiseProduct(s.vel).cwiseAbs().sum() * dt;
+				if (energy) E.damp += dampingWork(undamped - linAccel, Vector3r::Constant(s.mass), s.vel, dt);
 			}
 			if (!dampGravity) linAccel += gravity;
 			s.vel += dt * blockedZero(linAccel, s.blockedDOFs, 0);
@@ -266,7 +266,7 @@ void NewtonIntegrator::action() {
 				if (damping != 0 && s.isDamped) {
 					Vector3r undamped = angAccel;
 					cundallDamp(dt, damping, s.angVel, angAccel);
-					if (energy) damp += ((undamped - angAccel).cwiseProduct(s.inertia)).cwiseProduct(s.angVel).cwiseAbs().sum() * dt;
+					if (energy) E.damp += dampingWork(undamped - angAccel, s.inertia, s.angVel, dt);
 				}
 				s.angVel += dt * blockedZero(angAccel, s.blockedDOFs, 3);
 			}
@@ -305,7 +305,7 @@ void NewtonIntegrator::action() {
 			if (plain) {
 				// (in chunks taken in turn: the cores of a virtual machine can run at different speeds, and no body's
 				// motion depends on which thread moves it; faster than a static split in paired runs)
-				const General general = [&](long i) { integrate(i, mv2, E.kin, E.kinT, E.kinR, E.damp, E.grav, md, bad); };
+				const General general = [&](long i) { integrate(i, mv2, E, md, bad); };
 				const long    chunk   = std::clamp(nb / (8 * long(nThreads)), 256l, 4096l);
 #pragma omp for schedule(dynamic, 1) nowait
 				for (long c = 0; c < (nb + chunk - 1) / chunk; c++) {
@@ -316,7 +316,7 @@ void NewtonIntegrator::action() {
 #pragma omp for schedule(static)
 				for (long i = 0; i < nb; i++) {
 					prefetchBodies(bodies.data(), i, nb);
-					integrate(i, mv2, E.kin, E.kinT, E.kinR, E.damp, E.grav, md, bad);
+					integrate(i, mv2, E, md, bad);
 				}
 			}
 #pragma omp critical(yadeNewtonReduce)
@@ -324,21 +324,19 @@ void NewtonIntegrator::action() {
 				maxV2   = std::max(maxV2, mv2);
 				maxDisp = std::max(maxDisp, md);
 				badDisp = badDisp || bad;
-				eKin += E.kin, eKinT += E.kinT, eKinR += E.kinR, eDamp += E.damp, eGrav += E.grav;
+				En.kin += E.kin, En.kinT += E.kinT, En.kinR += E.kinR, En.damp += E.damp, En.grav += E.grav;
 			}
 		}
 	} else if (plain) {
 		// (the energies summed in the order of the bodies, the general code's too: the same numbers as the general
 		// code alone)
-		StepEnergies E;
-		auto         general = [&](long i) { integrate(i, maxV2, E.kin, E.kinT, E.kinR, E.damp, E.grav, maxDisp, badDisp); };
-		PlainResult  r       = integratePlainBest(P, bodies.data(), 0, nb, F, T, general, E);
+		auto        general = [&](long i) { integrate(i, maxV2, En, maxDisp, badDisp); };
+		PlainResult r       = integratePlainBest(P, bodies.data(), 0, nb, F, T, general, En);
 		maxV2 = std::max(maxV2, r.maxV2), maxDisp = std::max(maxDisp, r.maxDisp), badDisp = badDisp || r.badDisp;
-		eKin = E.kin, eKinT = E.kinT, eKinR = E.kinR, eDamp = E.damp, eGrav = E.grav;
 	} else
 		for (long i = 0; i < nb; i++) {
 			prefetchBodies(bodies.data(), i, nb);
-			integrate(i, maxV2, eKin, eKinT, eKinR, eDamp, eGrav, maxDisp, badDisp);
+			integrate(i, maxV2, En, maxDisp, badDisp);
 		}
 	maxVelocitySq = maxV2;
 	if (writeK) {
@@ -347,12 +345,12 @@ void NewtonIntegrator::action() {
 	}
 	if (energy) {
 		if (kinSplit) {
-			sc.energy->addThreadSafe("kinTrans", eKinT, true, kinTransIx);
-			sc.energy->addThreadSafe("kinRot", eKinR, true, kinRotIx);
+			sc.energy->addThreadSafe("kinTrans", En.kinT, true, kinTransIx);
+			sc.energy->addThreadSafe("kinRot", En.kinR, true, kinRotIx);
 		} else
-			sc.energy->addThreadSafe("kinetic", eKin, true, kinIx);
-		if (damping != 0) sc.energy->addThreadSafe("nonviscDamp", eDamp, false, dampIx);
-		if (gravity != Vector3r::Zero()) sc.energy->addThreadSafe("gravWork", eGrav, false, gravIx);
+			sc.energy->addThreadSafe("kinetic", En.kin, true, kinIx);
+		if (damping != 0) sc.energy->addThreadSafe("nonviscDamp", En.damp, false, dampIx);
+		if (gravity != Vector3r::Zero()) sc.energy->addThreadSafe("gravWork", En.grav, false, gravIx);
 	}
 }
 
