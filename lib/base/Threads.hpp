@@ -3,6 +3,7 @@
 
 #include <omp.h>
 #include <utility>
+#include <vector>
 
 namespace yade {
 
@@ -13,6 +14,14 @@ namespace yade {
 inline std::pair<long, long> threadPart(long n) {
 	const long t = omp_get_thread_num(), k = omp_get_num_threads();
 	return { n * t / k, n * (t + 1) / k };
+}
+
+// The per-thread lists of a parallel loop on a team of up to nt threads, kept from call to call: at least nt of them,
+// all emptied (their storage kept); joined in thread order afterwards, they give the order of a serial loop.
+template <class T> void emptyLists(std::vector<std::vector<T>>& lists, int nt) {
+	if (lists.size() < size_t(nt)) lists.resize(nt);
+	for (auto& l : lists)
+		l.clear();
 }
 
 }  // namespace yade

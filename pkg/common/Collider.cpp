@@ -92,11 +92,9 @@ void InsertionSortCollider::action() {
 	const long iter = sc.iter;
 	// pairs already in the container are marked as seen (in parallel: each pair is its own interaction); the others
 	// become new potential interactions, inserted in the order of `pairs` (as a serial loop would)
-	const long                     np = long(pairs.size());
-	const int nt = (np > 20000 && !omp_in_parallel()) ? omp_get_max_threads() : 1;
-	missing.resize(std::max<size_t>(missing.size(), nt));
-	for (auto& m : missing)
-		m.clear();
+	const long np = long(pairs.size());
+	const int  nt = (np > 20000 && !omp_in_parallel()) ? omp_get_max_threads() : 1;
+	emptyLists(missing, nt);
 #pragma omp parallel num_threads(nt) if (nt > 1)
 	{
 		const auto [lo, hi] = threadPart(np);
@@ -185,18 +183,14 @@ void InsertionSortCollider::detectPairs() {
 		for (size_t c = 0; c < nCells; c++)
 			cellStart[c + 1] += cellStart[c];
 		cellBodies.resize(small.size());  // (indices into small)
-		{
-			std::vector<int> fill(cellStart.begin(), cellStart.end() - 1);
-			for (size_t k = 0; k < small.size(); k++)
-				cellBodies[fill[bodyCell[k]]++] = int(k);
-		}
+		cellFill.assign(cellStart.begin(), cellStart.end() - 1);
+		for (size_t k = 0; k < small.size(); k++)
+			cellBodies[cellFill[bodyCell[k]]++] = int(k);
 		// in parallel over contiguous ranges of bodies, the pairs of each range in its own list, joined in order (the
 		// order of a serial loop)
-		const long                                    ns = long(small.size());
-		const int                                     nt = (ns > 5000 && !omp_in_parallel()) ? omp_get_max_threads() : 1;
-		part.resize(std::max<size_t>(part.size(), nt));
-		for (auto& v : part)
-			v.clear();
+		const long ns = long(small.size());
+		const int  nt = (ns > 5000 && !omp_in_parallel()) ? omp_get_max_threads() : 1;
+		emptyLists(part, nt);
 #pragma omp parallel num_threads(nt) if (nt > 1)
 		{
 			const auto [lo, hi] = threadPart(ns);

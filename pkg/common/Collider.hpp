@@ -49,7 +49,7 @@ private:
 	long   lastRunIter   = -1;
 	void   detectPairs();
 	std::vector<std::pair<int, int>> pairs;          // found overlapping pairs (scratch)
-	std::vector<int>                 cellStart, cellBodies, bodyCell;  // grid scratch
+	std::vector<int>                 cellStart, cellBodies, bodyCell, cellFill;  // grid scratch
 	// what the pair search reads of each bounded body, contiguous (instead of Body -> Bound objects for every candidate)
 	struct Box {
 		Vector3r   min, max;
