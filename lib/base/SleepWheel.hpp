@@ -38,9 +38,7 @@ public:
 	}
 	// clear(a) and push(entries), the buckets fitted to them at once
 	void refill(double a, std::vector<Sleeper>& entries) {
-		for (auto& r : ring)
-			r.clear();
-		later.clear(), base = 0, last = a;
+		clear(a);
 		all.swap(entries);
 		fit(a);
 		entries.clear();
