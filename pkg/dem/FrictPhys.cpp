@@ -58,6 +58,20 @@ void Ip2_FrictMat_FrictMat_FrictPhys::go(const std::shared_ptr<Material>& b1, co
 	I.phys                    = p;
 }
 
+namespace {
+	// The law's energies, for apply() and for the scalar kernel below: the work of a slip (slipDotFs:
+	// (trial - fs)·fs) and the elastic potential (fn2, fs2: the squared forces), each added under its name
+	YADE_ALWAYS_INLINE Real slipWork(Real ks, Real slipDotFs) { return ks > 0 ? (1 / ks) * slipDotFs : Real(0); }
+	YADE_ALWAYS_INLINE void addPlastDissip(Scene& sc, Real dissip) {
+		static thread_local EnergyTracker::Slot slot;
+		sc.energy->addThreadSafe("plastDissip", dissip, false, slot);
+	}
+	YADE_ALWAYS_INLINE void addElastPotential(Scene& sc, Real kn, Real ks, Real fn2, Real fs2) {
+		static thread_local EnergyTracker::Slot slot;
+		sc.energy->addThreadSafe("elastPotential", Real(0.5) * (kn > 0 ? fn2 / kn : 0) + Real(0.5) * (ks > 0 ? fs2 / ks : 0), true, slot);
+	}
+}
+
 // The law on one contact, on local values stored at the end; pos1/pos2 are the bodies' positions (read for the torques
 // only without sphericalBodies); force/torque are the buffers to add to (ids within their size).
 YADE_ALWAYS_INLINE bool Law2_ScGeom_FrictPhys_CundallStrack::apply(ScGeom& geom, FrictPhys& phys, Body::id_t id1, Body::id_t id2, const Vector3r* pos1,
@@ -85,22 +99,17 @@ YADE_ALWAYS_INLINE bool Law2_ScGeom_FrictPhys_CundallStrack::apply(ScGeom& geom,
 		Vector3r trial = fs;
 		fs *= ratio;
 		if (trackEnergy || traceEnergy) {
-			Real dissip = (phys.ks > 0 ? (1 / phys.ks) * (trial - fs).dot(fs) : Real(0));
+			Real dissip = slipWork(phys.ks, (trial - fs).dot(fs));
 			if (traceEnergy) {
 #pragma omp atomic
 				plasticDissipationValue += dissip;
 			}
-			static thread_local EnergyTracker::Slot plastIx;
-			if (trackEnergy) scene->energy->addThreadSafe("plastDissip", dissip, false, plastIx);
+			if (trackEnergy) addPlastDissip(*scene, dissip);
 		}
 	}
 	phys.normalForce = fn;
 	phys.shearForce  = fs;
-	if (trackEnergy) {
-		Real e = Real(0.5) * (phys.kn > 0 ? fn.squaredNorm() / phys.kn : 0) + Real(0.5) * (phys.ks > 0 ? fs.squaredNorm() / phys.ks : 0);
-		static thread_local EnergyTracker::Slot elastIx;
-		scene->energy->addThreadSafe("elastPotential", e, true, elastIx);
-	}
+	if (trackEnergy) addElastPotential(*scene, phys.kn, phys.ks, fn.squaredNorm(), fs.squaredNorm());
 	// force on #1; #2 gets the opposite
 	const Vector3r f = -fn - fs;
 	Vector3r       t1, t2;
@@ -209,17 +218,10 @@ namespace {
 		if (fs2 > maxFs) {
 			const S3 trial = fs;
 			fs             = fs * (std::sqrt(maxFs) / std::sqrt(fs2));
-			if (trackEnergy) {
-				static thread_local EnergyTracker::Slot plastIx;
-				L.scene->energy->addThreadSafe("plastDissip", phys.ks > 0 ? (1 / phys.ks) * dot(trial - fs, fs) : Real(0), false, plastIx);
-			}
+			if (trackEnergy) addPlastDissip(*L.scene, slipWork(phys.ks, dot(trial - fs, fs)));
 		}
 		fn.put(phys.normalForce), fs.put(phys.shearForce);
-		if (trackEnergy) {
-			static thread_local EnergyTracker::Slot elastIx;
-			const Real e = Real(0.5) * (phys.kn > 0 ? dot(fn, fn) / phys.kn : 0) + Real(0.5) * (phys.ks > 0 ? dot(fs, fs) / phys.ks : 0);
-			L.scene->energy->addThreadSafe("elastPotential", e, true, elastIx);
-		}
+		if (trackEnergy) addElastPotential(*L.scene, phys.kn, phys.ks, dot(fn, fn), dot(fs, fs));
 		const S3 f = -fn - fs;
 		const S3 c = cross(n, f);
 		addTo(a.force[id1], f);
