@@ -136,6 +136,48 @@ void InteractionContainer::eraseNonReal() {
 	eraseIf([](const Interaction& I) { return !I.isReal(); });
 }
 
+bool InteractionContainer::orderBy(const std::vector<int>& bodyKey, int slack, bool force) {
+	const size_t n = interaction.size();
+	if (n < 2) return false;
+	orderKey.resize(n);
+	auto keyOf = [&](Body::id_t id) { return size_t(id) < bodyKey.size() ? bodyKey[id] : noKey; };
+	long misplaced = 0;
+	int  top = std::numeric_limits<int>::min(), maxKey = -1;
+	for (size_t i = 0; i < n; i++) {
+		const int k = std::min(keyOf(hot[i].id1), keyOf(hot[i].id2));
+		orderKey[i] = k;
+		if (k != noKey) {
+			if (long(k) + slack < long(top)) misplaced++;
+			top = std::max(top, k), maxKey = std::max(maxKey, k);
+		} else top = noKey;
+	}
+	if (!force && misplaced * 64 <= long(n)) return false;
+	if (maxKey < 0) return false;  // (nothing has a key)
+	// a counting sort (stable), noKey as the key after the largest
+	const int K = maxKey + 1;
+	orderCount.assign(size_t(K) + 2, 0);
+	for (size_t i = 0; i < n; i++)
+		orderCount[size_t(orderKey[i] == noKey ? K : orderKey[i]) + 1]++;
+	for (int k = 0; k <= K; k++)
+		orderCount[k + 1] += orderCount[k];
+	orderPerm.resize(n);
+	for (size_t i = 0; i < n; i++)
+		orderPerm[orderCount[orderKey[i] == noKey ? K : orderKey[i]]++] = int(i);
+	std::vector<std::shared_ptr<Interaction>> I2(n);
+	std::vector<Hot>                          H2(n);
+	for (size_t j = 0; j < n; j++) {
+		if (j + 16 < n) __builtin_prefetch(interaction[orderPerm[j + 16]].get(), 1);
+		const int i = orderPerm[j];
+		I2[j]       = std::move(interaction[i]);
+		H2[j]       = hot[i];
+		I2[j]->linIx = int(j);
+	}
+	interaction.swap(I2);
+	hot.swap(H2);
+	layout++;
+	return true;
+}
+
 void InteractionContainer::postLoad(const std::string&) {
 	adj.clear();
 	hot.assign(interaction.size(), Hot {});

@@ -4,6 +4,7 @@
 #include "core/Interaction.hpp"
 #include "core/Kinematics.hpp"
 
+#include <limits>
 #include <unordered_map>
 
 namespace yade {
@@ -53,6 +54,11 @@ public:
 	// vector in the order the interactions were created, which is also their order in memory)
 	template <class Pred> size_t eraseIf(Pred pred);
 	void   postLoad(const std::string&) override;  // rebuilds the index
+	// Orders the interactions by key, the smaller of their bodies' keys (bodyKey by body id; noKey, or an id beyond
+	// it, sorts last), ties in their present order, if `force` or if more than 1/64 of them are out of that order by
+	// more than `slack` (below the largest key before them); true if it did (layout bumped)
+	static constexpr int noKey = std::numeric_limits<int>::max();
+	bool   orderBy(const std::vector<int>& bodyKey, int slack, bool force = false);
 	std::vector<std::shared_ptr<Interaction>>::iterator begin() { return interaction.begin(); }
 
 	// What the InteractionLoop keeps of each interaction, in a vector parallel to `interaction` (same index, same
@@ -97,6 +103,7 @@ private:
 	// moving interactions in the vector changes no map)
 	std::vector<std::unordered_map<Body::id_t, Interaction*>> adj;
 	void                                                link(size_t ix);
+	std::vector<int>                                    orderKey, orderCount, orderPerm;  // (orderBy's scratch)
 };
 
 // Forces and torques acting on bodies during one step, plus permanent ones that persist.

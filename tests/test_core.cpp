@@ -4,6 +4,9 @@
 #include "pkg/dem/Materials.hpp"
 
 #include <gtest/gtest.h>
+#include <map>
+#include <random>
+#include <set>
 
 using namespace yade;
 
@@ -102,6 +105,74 @@ TEST(InteractionContainer, LookupInEitherOrderAndSwapErase) {
 	EXPECT_TRUE(ic.find(4, 5));
 	EXPECT_EQ(ic.find(4, 5)->linIx, 0);
 	EXPECT_THROW(ic.insert(std::make_shared<Interaction>(3, 3)), ValueError);
+}
+
+// orderBy: the entries sorted by the smaller key of their bodies (stable, keyless last), the lookups and the
+// loop's copies (hot) moved with them; left alone while few are out of order, unless forced
+TEST(InteractionContainer, OrderByKeepsLookupsAndHotEntries) {
+	InteractionContainer ic;
+	std::mt19937         rng(7);
+	const int            nb = 400;
+	std::vector<int>     key(nb);
+	for (int i = 0; i < nb; i++)
+		key[i] = int(rng() % 50);
+	key[3] = InteractionContainer::noKey;  // (a wall, say)
+	key[4] = InteractionContainer::noKey;
+	std::set<std::pair<int, int>> made;
+	while (made.size() < 3000) {
+		int a = int(rng() % nb), b = int(rng() % nb);
+		if (a == b) continue;
+		if (made.insert({ std::min(a, b), std::max(a, b) }).second) ic.insert(std::make_shared<Interaction>(a, b));
+	}
+	ic.insert(std::make_shared<Interaction>(1000, 1001));  // (ids beyond the keys: last)
+	// tag each hot entry with its interaction's creation rank, to check they travel together and ties keep their order
+	std::map<std::pair<int, int>, int> rank;
+	for (size_t i = 0; i < ic.size(); i++) {
+		rank[{ ic.interaction[i]->id1, ic.interaction[i]->id2 }] = int(i);
+		ic.hot[i].law = int(i);
+	}
+	const unsigned long layout = ic.layout;
+	auto rankOf = [&](const Interaction& I) { return rank[std::make_pair(I.id1, I.id2)]; };
+	auto keyOf = [&](const Interaction& I) {
+		auto k = [&](int id) { return id < nb ? key[id] : InteractionContainer::noKey; };
+		return std::min(k(I.id1), k(I.id2));
+	};
+	ASSERT_TRUE(ic.orderBy(key, 0));
+	EXPECT_NE(ic.layout, layout);
+	ASSERT_EQ(ic.size(), 3001u);
+	for (size_t i = 0; i < ic.size(); i++) {
+		const Interaction& I = *ic.interaction[i];
+		EXPECT_EQ(I.linIx, int(i));
+		EXPECT_EQ(ic.hot[i].id1, I.id1);
+		EXPECT_EQ(ic.hot[i].id2, I.id2);
+		EXPECT_EQ(ic.hot[i].law, rankOf(I));
+		EXPECT_EQ(ic.find(I.id2, I.id1).get(), &I);
+		if (i > 0) {
+			const Interaction& P = *ic.interaction[i - 1];
+			EXPECT_LE(keyOf(P), keyOf(I)) << i;
+			if (keyOf(P) == keyOf(I)) EXPECT_LT(rankOf(P), rankOf(I)) << i;
+		}
+	}
+	EXPECT_EQ(ic.interaction.back()->id1, 1000);
+	// sorted now: nothing to do, unless forced; a few out of place are tolerated, many are not
+	EXPECT_FALSE(ic.orderBy(key, 0));
+	EXPECT_TRUE(ic.orderBy(key, 0, true));
+	for (int k = 0; k < 20; k++)
+		ic.insert(std::make_shared<Interaction>(5 + k, 200 + k));
+	EXPECT_FALSE(ic.orderBy(key, 0));  // (20 of 3,021 entries: below 1/64)
+	for (int k = 0; k < 60; k++)
+		ic.insert(std::make_shared<Interaction>(30 + k, 300 + k));
+	EXPECT_TRUE(ic.orderBy(key, 0));
+	for (size_t i = 1; i < ic.size(); i++)
+		EXPECT_LE(keyOf(*ic.interaction[i - 1]), keyOf(*ic.interaction[i])) << i;
+	// the slack: keys lower by at most that much than one before them do not count as out of order
+	std::vector<int> shifted(key);
+	for (int i = 0; i < nb; i++)
+		if (shifted[i] != InteractionContainer::noKey && rng() % 2) shifted[i] = std::max(0, shifted[i] - 2);
+	EXPECT_FALSE(ic.orderBy(shifted, 2));
+	EXPECT_TRUE(ic.orderBy(shifted, 0));
+	// nothing keyed: nothing to order
+	EXPECT_FALSE(ic.orderBy(std::vector<int>(), 0, true));
 }
 
 TEST(ForceContainer, OneStepAndPermanentForces) {

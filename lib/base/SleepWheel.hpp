@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace yade {
@@ -78,8 +79,31 @@ public:
 	}
 
 private:
+	// a bucket: a vector of sleepers whose append is inline (std::vector's stayed a call per push, 3 % of a step)
+	class Bucket {
+		std::unique_ptr<Sleeper[]> d;
+		size_t                     sz = 0, cap = 0;
+		__attribute__((noinline)) void grow() {
+			cap = std::max<size_t>(16, 2 * cap);
+			std::unique_ptr<Sleeper[]> e(new Sleeper[cap]);
+			std::copy(d.get(), d.get() + sz, e.get());
+			d.swap(e);
+		}
+
+	public:
+		void push_back(const Sleeper& s) {
+			if (sz == cap) [[unlikely]]
+				grow();
+			d[sz++] = s;
+		}
+		Sleeper*       begin() { return d.get(); }
+		Sleeper*       end() { return d.get() + sz; }
+		Sleeper&       operator[](size_t i) { return d[i]; }
+		void           clear() { sz = 0; }
+		void           resize(size_t w) { sz = w; }  // (shrinks only)
+	};
 	static constexpr double           inf = std::numeric_limits<double>::infinity();
-	std::vector<std::vector<Sleeper>> ring;
+	std::vector<Bucket>               ring;
 	std::vector<Sleeper>              later, all;
 	std::vector<double>               gaps;
 	size_t                            n = 0, kept = 0;

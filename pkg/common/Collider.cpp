@@ -70,8 +70,9 @@ bool InsertionSortCollider::checkObjects() {
 }
 
 void InsertionSortCollider::action() {
-	Scene& sc = *scene;
-	doSort    = false;
+	Scene&     sc        = *scene;
+	const bool forceSort = doSort;
+	doSort               = false;
 	sc.interactions->collidersMustRun = false;
 	if (lastBodyCount < 0) numReinit++;
 	// the Verlet distance: negative means relative to the smallest sphere radius
@@ -103,8 +104,10 @@ void InsertionSortCollider::action() {
 			else missing[omp_get_thread_num()].push_back(k);
 		}
 	}
+	size_t inserted = 0;
 	for (auto& m : missing)
 		for (long k : m) {
+			inserted++;
 			auto n          = std::make_shared<Interaction>(pairs[k].first, pairs[k].second);
 			n->iterLastSeen = iter;
 			n->iterBorn     = iter;
@@ -113,6 +116,9 @@ void InsertionSortCollider::action() {
 	auto& bs = *sc.bodies;
 	// potential interactions whose bounds do not overlap any more are gone (the others keep their order)
 	ic.eraseIf([iter](const Interaction& I) { return !I.isReal() && I.iterLastSeen < iter; });
+	// the interactions in space order (by the grid cell of their bodies), when enough of them are out of it: the
+	// InteractionLoop's threads then take parts of space, and each walks its contacts with their bodies' data near
+	ic.orderBy(bodyKey, keySlack, forceSort || inserted * 4 > ic.size());  // (a new table: all of it)
 	lastBodyCount = long(bs.size());
 	lastRunIter   = iter;
 	numAction++;
@@ -123,6 +129,8 @@ void InsertionSortCollider::detectPairs() {
 	pairs.clear();
 	auto& bs = scene->bodies->body;
 	small.clear(), big.clear(), ext.clear();
+	bodyKey.assign(bs.size(), InteractionContainer::noKey);
+	keySlack = 0;
 	for (size_t i = 0; i < bs.size(); i++) {
 		const auto& b = bs[i];
 		if (!b || !b->bound || !b->isBounded()) continue;
@@ -184,10 +192,14 @@ void InsertionSortCollider::detectPairs() {
 			cellStart[c + 1] += cellStart[c];
 		cellBodies.resize(small.size());  // (indices into small)
 		cellFill.assign(cellStart.begin(), cellStart.end() - 1);
-		for (size_t k = 0; k < small.size(); k++)
+		for (size_t k = 0; k < small.size(); k++) {
 			cellBodies[cellFill[bodyCell[k]]++] = int(k);
-		// in parallel over contiguous ranges of bodies, the pairs of each range in its own list, joined in order (the
-		// order of a serial loop)
+			bodyKey[small[k].id]                = bodyCell[k];
+		}
+		keySlack = 2 * dims[0] * dims[1];
+		// in parallel over contiguous ranges of the bodies in cell order (the neighbours' boxes are then near in
+		// memory, and the pairs come out in space order), the pairs of each range in its own list, joined in order
+		// (the order of a serial loop)
 		const long ns = long(small.size());
 		const int  nt = (ns > 5000 && !omp_in_parallel()) ? omp_get_max_threads() : 1;
 		emptyLists(part, nt);
@@ -195,7 +207,8 @@ void InsertionSortCollider::detectPairs() {
 		{
 			const auto [lo, hi] = threadPart(ns);
 			auto&      out      = part[omp_get_thread_num()];
-			for (long k = lo; k < hi; k++) {
+			for (long q0 = lo; q0 < hi; q0++) {
+				const int  k  = cellBodies[q0];
 				const Box& a  = small[k];
 				const int  c  = bodyCell[k];
 				const int  cx = c % dims[0], cy = (c / dims[0]) % dims[1], cz = c / (dims[0] * dims[1]);

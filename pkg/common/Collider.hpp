@@ -50,6 +50,8 @@ private:
 	void   detectPairs();
 	std::vector<std::pair<int, int>> pairs;          // found overlapping pairs (scratch)
 	std::vector<int>                 cellStart, cellBodies, bodyCell, cellFill;  // grid scratch
+	std::vector<int>                 bodyKey;  // per body slot: its grid cell (InteractionContainer::orderBy)
+	int                              keySlack = 0;
 	// what the pair search reads of each bounded body, contiguous (instead of Body -> Bound objects for every candidate)
 	struct Box {
 		Vector3r   min, max;

@@ -2,7 +2,7 @@
 import math
 import unittest
 
-from yade import O, utils
+from yade import O, pack, utils
 from yade.minieigenHP import Vector3
 from yade.wrapper import *  # noqa: F401,F403
 
@@ -590,6 +590,49 @@ class TestFastPath(unittest.TestCase):
         O.engines = standardEngines(gravity=(0, 0, 0))
         O.dt = 1e-5
         O.run(20, True)
+
+    def testColliderOrdersInteractionsInSpace(self):
+        # the collider keeps the interactions in space order (grid cells, z slowest), so that each thread of the loop
+        # takes a part of space: the ids of a cloud are random in space, the table's order must not be
+        O.reset()
+        sp = pack.SpherePack()
+        sp.makeCloud((0, 0, 0), (1, 1, 1), rMean=.03, rRelFuzz=.2, num=3000, seed=5)
+        sp.toSimulation()
+        O.bodies.append(utils.wall(0, axis=2))
+        O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]),
+                     InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
+                                     [Law2_ScGeom_FrictPhys_CundallStrack()]), NewtonIntegrator()]
+        O.dt = 1e-5
+
+        def zs():
+            # per interaction, the lower z of its spheres (the wall has none)
+            return [min(O.bodies[i].state.pos[2] for i in (I.id1, I.id2) if isinstance(O.bodies[i].shape, Sphere)) for I in O.interactions.all()]
+
+        def quarters(z):
+            n = len(z)
+            return [sum(z[n * k // 4:n * (k + 1) // 4]) / (n * (k + 1) // 4 - n * k // 4) for k in range(4)]
+
+        O.step()
+        z = zs()
+        self.assertGreater(len(z), 1000)
+        self.assertTrue(any(isinstance(O.bodies[I.id1].shape, Wall) for I in O.interactions.all()))
+        q = quarters(z)
+        self.assertTrue(all(q[k] + .15 < q[k + 1] for k in range(3)), q)
+        # the cell of a pair's sphere never decreases by more than two grid planes along the table
+        top, late = -1, 0
+        for x in z:
+            late += x < top - .25
+            top = max(top, x)
+        self.assertEqual(late, 0)
+        # spheres appended low, with new pairs: the collider sorts them into place
+        for k in range(100):
+            O.bodies.append(utils.sphere((.01 * k, .5, 0.04), .02))
+        O.step()
+        q = quarters(zs())
+        self.assertTrue(all(q[k] + .1 < q[k + 1] for k in range(3)), q)
+        # and every lookup still finds its interaction
+        for I in O.interactions.all():
+            self.assertEqual((O.interactions[I.id2, I.id1].id1, O.interactions[I.id1, I.id2].id2), (I.id1, I.id2))
 
     def testColliderSeesBodyMovedByPython(self):
         # a body moved from Python far into another one's reach must make the collider run again
