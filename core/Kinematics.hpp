@@ -33,6 +33,7 @@ struct SphereKinematics {
 	// the reach): a potential pair whose gap was g when this sum was A cannot touch before it exceeds A+g
 	// (InteractionContainer::Hot::until). Kahan-compensated: it runs for millions of steps.
 	double approach = 0, approachLost = 0;
+	long   approachRestarts = 0;  // (times the sum started again from zero, after a non-finite motion)
 	void   addMotion(double maxDisp) {
                 const double y = 2 * maxDisp - approachLost, t = approach + y;
                 approachLost = (t - approach) - y;

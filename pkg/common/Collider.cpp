@@ -25,6 +25,16 @@ bool InsertionSortCollider::isActivated() {
 	const SphereKinematics& K      = scene->kinematics;
 	if (refsStamp != SphereKinematics::edits.load() || refsScene != scene || refs.size() != size_t(nb) || !K.current(size_t(nb)))
 		return checkObjects();
+	// No sphere in the arrays can have left its sweep sphere while the approach (twice the sum of the largest motion
+	// of a sphere in each step, SphereKinematics::approach) has grown by less than twice the shortest sweep length
+	// since the run that set the bounds: then only the other bodies are looked at
+	if (sweepBound && K.approachRestarts == restartsAtRun && K.approach >= approachAtRun && (K.approach - approachAtRun) * 0.5 < minSphereSweep * (1 - 1e-9)) {
+		for (const int i : nonSpheres) {
+			const SweepRef& r = refs[i];
+			if (!((bodies[i]->state->pos - r.refPos).squaredNorm() <= r.s2)) return true;
+		}
+		return false;
+	}
 	// the positions of spheres from the scene's arrays (current: see SphereKinematics), of other bodies from their state
 	bool run = false;
 #pragma omp parallel for schedule(static) reduction(|| : run) if (nb > 5000)
@@ -66,6 +76,20 @@ bool InsertionSortCollider::checkObjects() {
 		if (!((b->state->pos - r.refPos).squaredNorm() <= r.s2)) run = true;
 	}
 	refsStamp = stamp, refsScene = scene;
+	// (the bound on the spheres' motion holds for the refs filled right after a run, the arrays current: no body
+	// changed by anything else since)
+	sweepBound = refsAfterRun && !run && scene->kinematics.current(size_t(nb));
+	refsAfterRun = false;
+	if (sweepBound) {
+		const SphereKinematics& K = scene->kinematics;
+		minSphereSweep            = std::numeric_limits<Real>::infinity();
+		nonSpheres.clear();
+		for (long i = 0; i < nb; i++) {
+			if (refs[i].s2 < 0) continue;
+			if (K.pr[i].rad >= 0) minSphereSweep = std::min(minSphereSweep, std::sqrt(refs[i].s2));
+			else nonSpheres.push_back(int(i));
+		}
+	}
 	return run;
 }
 
@@ -123,6 +147,8 @@ void InsertionSortCollider::action() {
 	lastRunIter   = iter;
 	numAction++;
 	refsStamp = ~0ul;  // (the bounds moved: isActivated reads them again)
+	refsAfterRun  = true;
+	approachAtRun = sc.kinematics.approach, restartsAtRun = sc.kinematics.approachRestarts;
 }
 
 void InsertionSortCollider::detectPairs() {

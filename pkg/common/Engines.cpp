@@ -181,7 +181,7 @@ void InteractionLoop::action() {
 			h.setKind(HOT_UNKNOWN);
 		key.serial = ++hotSerial;
 		ic.hotKey  = key;
-		if (!std::isfinite(approach)) approach = K.approachLost = 0;
+		if (!std::isfinite(approach)) approach = K.approachLost = 0, K.approachRestarts++;
 		nKernels = 0;
 	}
 	struct FunctorTime {

@@ -634,6 +634,29 @@ class TestFastPath(unittest.TestCase):
         for I in O.interactions.all():
             self.assertEqual((O.interactions[I.id2, I.id1].id1, O.interactions[I.id1, I.id2].id2), (I.id1, I.id2))
 
+    def testColliderRunsWhenABodyLeavesItsSweep(self):
+        # the per-step check skips the spheres while their summed largest motion is below the shortest sweep length:
+        # a sphere, or a wall, moving by 1e-4 per step out of a sweep of 0.01 still makes the collider run about every
+        # 100 steps, and the static spheres alone never
+        for moving in ('sphere', 'wall', None):
+            O.reset()
+            O.bodies.append([utils.sphere((x * .1, y * .1, 0), .02) for x in range(20) for y in range(20)])
+            O.bodies.append(utils.wall(-1, axis=2))
+            O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()], verletDist=.01),
+                         InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
+                                         [Law2_ScGeom_FrictPhys_CundallStrack()]), NewtonIntegrator(gravity=(0, 0, 0), damping=0)]
+            O.dt = 1e-4
+            if moving == 'sphere':
+                O.bodies[7].state.vel = (1, 0, 0)
+            elif moving == 'wall':
+                O.bodies[-1].state.vel = (0, 0, 1)
+            O.run(1000, True)
+            runs = O.engines[1].numAction
+            if moving is None:
+                self.assertEqual(runs, 1)
+            else:
+                self.assertTrue(9 <= runs <= 11, (moving, runs))
+
     def testColliderSeesBodyMovedByPython(self):
         # a body moved from Python far into another one's reach must make the collider run again
         self._apart([utils.sphere((0, 0, 0), 1), utils.sphere((10, 0, 0), 1)])
