@@ -64,6 +64,9 @@ public:
 	using SphereContactKernel = bool (*)(IGeomFunctor& ig2, LawFunctor& law, const SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& g, IPhys& p);
 	// the kernel for contacts made by this Ig2 with this geometry and physics (exact classes), or nullptr
 	virtual SphereContactKernel sphereContactKernel(const IGeomFunctor& ig2, const IGeom& g, const IPhys& p) const { return nullptr; }
+	// a kernel from sphereContactKernel specialised for the settings of this step (the functors' attributes, the
+	// scene's energy tracking: the loop asks at every step), with the same results
+	virtual SphereContactKernel stepKernel(SphereContactKernel k, const IGeomFunctor& ig2) const { return k; }
 	// may move I's geometry and physics into one allocation (when nothing else refers to them), so that the kernel
 	// finds them next to each other in memory
 	virtual void packContact(Interaction& I) const { }

@@ -317,7 +317,7 @@ void InteractionLoop::action() {
 			for (int j = 0; j < nKernels; j++)
 				if (kernels[j].ig2 == ig2 && kernels[j].law == law && kernels[j].kernel == k) ix = j;
 			if (ix < 0 && nKernels < int(kernels.size())) {
-				kernels[nKernels] = { ig2, law, k };
+				kernels[nKernels] = { ig2, law, k, law->stepKernel(k, *ig2) };
 				ix                = nKernels++;
 			}
 		}
@@ -325,6 +325,8 @@ void InteractionLoop::action() {
 		law->packContact(I);
 		h.kind = HOT_REAL, h.law = ix, h.geom = I.geom.get(), h.phys = I.phys.get();
 	};
+	for (int j = 0; j < nKernels; j++)
+		kernels[j].step = kernels[j].law->stepKernel(kernels[j].kernel, *kernels[j].ig2);
 	sc.forces.resize(nb, nThreads);
 	// one interaction: from the arrays when its entry says how, else on the objects
 	auto arrays = [&](int thread) {
@@ -402,7 +404,7 @@ void InteractionLoop::action() {
 				if (std::abs(p2.pos[w.axis] - wb.state->pos[w.axis]) > p2.rad) return;  // (the Ig2's own test)
 			} else if (h.kind == HOT_REAL) {
 				const KernelSlot& ks = kernels[h.law];
-				if (!ks.kernel(*ks.ig2, *ks.law, a, h.id1, h.id2, *h.geom, *h.phys)) {
+				if (!ks.step(*ks.ig2, *ks.law, a, h.id1, h.id2, *h.geom, *h.phys)) {
 					intrs[i]->reset();
 					// (a pair of spheres is tested from the arrays from the next step on; other pairs go by the objects)
 					if (ks.ig2 == sphereFunctor) h.kind = HOT_POTENTIAL, h.geom = nullptr, h.until = appr;

@@ -69,6 +69,7 @@ public:
 		IGeomFunctor*                   ig2    = nullptr;
 		LawFunctor*                     law    = nullptr;
 		LawFunctor::SphereContactKernel kernel = nullptr;
+		LawFunctor::SphereContactKernel step   = nullptr;  // kernel for this step's settings (LawFunctor::stepKernel)
 	};
 	std::array<KernelSlot, 8> kernels;
 	int                       nKernels = 0;

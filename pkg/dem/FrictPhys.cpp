@@ -240,6 +240,18 @@ namespace {
 	bool sphereKernel(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip) {
 		return sphereKernelBody(ig2, law, a, id1, id2, ig, ip);
 	}
+	// the common case for a step whose settings are known to allow it (stepKernel), with and without the energies
+	template <bool trackEnergy>
+	bool sphereKernelStep(IGeomFunctor&, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip) {
+		return sphereKernelPlain<trackEnergy>(static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law), a, id1, id2, ig, ip);
+	}
+#if defined(YADE_AVX2_CLONES)
+	template <bool trackEnergy>
+	YADE_TARGET_AVX2 bool sphereKernelStepAvx2(IGeomFunctor&, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2,
+	                                           IGeom& ig, IPhys& ip) {
+		return sphereKernelPlain<trackEnergy>(static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law), a, id1, id2, ig, ip);
+	}
+#endif
 #if defined(YADE_AVX2_CLONES)
 	// the same compiled for AVX2 (lib/base/Math.hpp)
 	YADE_TARGET_AVX2 bool sphereKernelAvx2(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2,
@@ -286,6 +298,22 @@ LawFunctor::SphereContactKernel Law2_ScGeom_FrictPhys_CundallStrack::sphereConta
 	}
 	if (&ig2.classInfo() == &Ig2_Wall_Sphere_ScGeom::staticClassInfo()) return &wallKernel;
 	return nullptr;
+}
+
+LawFunctor::SphereContactKernel Law2_ScGeom_FrictPhys_CundallStrack::stepKernel(SphereContactKernel k, const IGeomFunctor& ig2) const {
+	// (the tests of sphereKernelBody, made once per step instead of once per contact)
+	bool avx2 = false;
+#if defined(YADE_AVX2_CLONES)
+	avx2 = k == &sphereKernelAvx2;
+#endif
+	if (k != &sphereKernel && !avx2) return k;
+	if (!static_cast<const Ig2_Sphere_Sphere_ScGeom&>(ig2).avoidGranularRatcheting || !sphericalBodies || traceEnergy || neverErase)
+		return &sphereKernelGeneral;
+	const bool energy = scene && scene->trackEnergy;
+#if defined(YADE_AVX2_CLONES)
+	if (avx2) return energy ? &sphereKernelStepAvx2<true> : &sphereKernelStepAvx2<false>;
+#endif
+	return energy ? &sphereKernelStep<true> : &sphereKernelStep<false>;
 }
 
 Real Law2_ScGeom_FrictPhys_CundallStrack::elasticEnergy() const {

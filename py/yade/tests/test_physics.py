@@ -463,6 +463,27 @@ class TestFastPath(unittest.TestCase):
         for energy in (False, True):
             self._identicalFastSlow(energy)
 
+    def testSettingsChangedWhileRunning(self):
+        # the loop picks the kernel for each step's settings (law and Ig2 attributes, energy tracking): changed between
+        # steps, the fast path still gives the generic path's numbers
+        def run(fast):
+            loop = self._fallingCloud(sphereFastPath=fast)
+            law, ig2 = loop.lawDispatcher.functors[0], loop.geomDispatcher.functors[0]
+            O.run(3000, True)
+            real = []
+            for change in ('energy', 'neverErase', 'ratchet', 'back', 'traceEnergy', 'off'):
+                if change == 'energy': O.trackEnergy = True
+                elif change == 'neverErase': law.neverErase = True
+                elif change == 'ratchet': law.neverErase, ig2.avoidGranularRatcheting = False, False
+                elif change == 'back': ig2.avoidGranularRatcheting = True
+                elif change == 'traceEnergy': law.traceEnergy = True
+                else: law.traceEnergy, O.trackEnergy = False, False
+                O.run(60, True)
+                self.assertGreater(O.interactions.countReal(), 200)
+                real.append(O.interactions.countReal())  # (neverErase keeps separated contacts real)
+            return [(tuple(b.state.pos), tuple(b.state.vel), tuple(b.state.angVel)) for b in O.bodies], sorted(O.energy.items()), real
+        self.assertEqual(run(True), run(False))
+
     def _identicalFastSlow(self, energy):
         def run(fast):
             O.reset()
