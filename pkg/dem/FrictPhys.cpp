@@ -176,6 +176,33 @@ namespace {
 	YADE_ALWAYS_INLINE void addTo(Vector3r& v, const S3& a) { v[0] += a.x, v[1] += a.y, v[2] += a.z; }
 	YADE_ALWAYS_INLINE void subFrom(Vector3r& v, const S3& a) { v[0] -= a.x, v[1] -= a.y, v[2] -= a.z; }
 
+	// The law (Law2_ScGeom_FrictPhys_CundallStrack::apply, spherical bodies) in scalars, after a geometry update that
+	// left normal n, penetration un, the rotations orth and twist, the shear increment and the reference radii r1, r2
+	template <bool trackEnergy>
+	YADE_ALWAYS_INLINE bool lawPlain(Law2_ScGeom_FrictPhys_CundallStrack& L, FrictPhys& phys, const S3& n, Real un, const S3& orth, const S3& twist,
+	                                 const S3& shearInc, Real r1, Real r2, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2) {
+		if (un < 0) return false;
+		const S3 fn = phys.kn * std::max(un, Real(0)) * n;
+		S3       fs(phys.shearForce);
+		fs               = fs - cross(fs, orth) - cross(fs, twist);
+		fs               = fs - phys.ks * shearInc;
+		const Real maxFs = dot(fn, fn) * math::pow2(phys.tangensOfFrictionAngle);
+		const Real fs2   = dot(fs, fs);
+		if (fs2 > maxFs) {
+			const S3 trial = fs;
+			fs             = fs * (std::sqrt(maxFs) / std::sqrt(fs2));
+			if (trackEnergy) addPlastDissip(*L.scene, slipWork(phys.ks, dot(trial - fs, fs)));
+		}
+		fn.put(phys.normalForce), fs.put(phys.shearForce);
+		if (trackEnergy) addElastPotential(*L.scene, phys.kn, phys.ks, dot(fn, fn), dot(fs, fs));
+		const S3 f = -fn - fs;
+		const S3 c = cross(n, f);
+		addTo(a.force[id1], f);
+		subFrom(a.force[id2], f);
+		addTo(a.torque[id1], (r1 - Real(0.5) * un) * c);
+		addTo(a.torque[id2], (r2 - Real(0.5) * un) * c);
+		return true;
+	}
 	// The common case (McNamara's relative velocity, spherical bodies, no energy traced by the law itself; with or
 	// without O.trackEnergy): Ig2_Sphere_Sphere_ScGeom's updateSpheres and the law's apply() written out in scalars,
 	// operation for operation (bit-identical results, energies included: the fast-path tests compare them with the
@@ -207,28 +234,7 @@ namespace {
 		relVel            = relVel - dot(n, relVel) * n;
 		const S3 shearInc = relVel * dt;
 		shearInc.put(g.shearInc);
-		// the law (Law2_ScGeom_FrictPhys_CundallStrack::apply)
-		if (un < 0) return false;
-		const S3 fn = phys.kn * std::max(un, Real(0)) * n;
-		S3       fs(phys.shearForce);
-		fs               = fs - cross(fs, orth) - cross(fs, twist);
-		fs               = fs - phys.ks * shearInc;
-		const Real maxFs = dot(fn, fn) * math::pow2(phys.tangensOfFrictionAngle);
-		const Real fs2   = dot(fs, fs);
-		if (fs2 > maxFs) {
-			const S3 trial = fs;
-			fs             = fs * (std::sqrt(maxFs) / std::sqrt(fs2));
-			if (trackEnergy) addPlastDissip(*L.scene, slipWork(phys.ks, dot(trial - fs, fs)));
-		}
-		fn.put(phys.normalForce), fs.put(phys.shearForce);
-		if (trackEnergy) addElastPotential(*L.scene, phys.kn, phys.ks, dot(fn, fn), dot(fs, fs));
-		const S3 f = -fn - fs;
-		const S3 c = cross(n, f);
-		addTo(a.force[id1], f);
-		subFrom(a.force[id2], f);
-		addTo(a.torque[id1], (r1 - Real(0.5) * un) * c);
-		addTo(a.torque[id2], (r2 - Real(0.5) * un) * c);
-		return true;
+		return lawPlain<trackEnergy>(L, phys, n, un, orth, twist, shearInc, r1, r2, a, id1, id2);
 	}
 	YADE_ALWAYS_INLINE bool sphereKernelBody(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig,
 	                                         IPhys& ip) {
@@ -257,6 +263,52 @@ namespace {
 	YADE_TARGET_AVX2 bool sphereKernelAvx2(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2,
 	                                                      IGeom& ig, IPhys& ip) {
 		return sphereKernelBody(ig2, law, a, id1, id2, ig, ip);
+	}
+#endif
+	// Ig2_Wall_Sphere_ScGeom::update on a real contact (noRatch) and the law in scalars, operation for operation as
+	// the Eigen code of wallKernel (the fast-path tests compare them); the wall (#1) from its objects
+	template <bool trackEnergy>
+	YADE_ALWAYS_INLINE bool wallKernelPlain(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2,
+	                                        IGeom& ig, IPhys& ip) {
+		ScGeom&                   g    = static_cast<ScGeom&>(ig);
+		FrictPhys&                phys = static_cast<FrictPhys&>(ip);
+		const Body&               wb   = *a.bodies[id1];
+		const Wall&               w    = static_cast<const Wall&>(*wb.shape);
+		const State&              s1   = *wb.state;
+		const LawFunctor::PosRad& p2   = a.pr[id2];
+		const LawFunctor::VelAng& v2   = a.va[id2];
+		const Real                r = p2.rad, dt = a.dt;
+		const int                 ax   = w.axis;
+		const Real                dist = p2.pos[ax] - s1.pos[ax];
+		const Real                side = w.sense == 0 ? (g.normal[ax] >= 0 ? Real(1) : Real(-1)) : Real(w.sense);  // (an existing contact)
+		const S3                  n(ax == 0 ? side : Real(0), ax == 1 ? side : Real(0), ax == 2 ? side : Real(0));
+		const Real                un = r - side * dist;
+		g.penetrationDepth           = un;
+		((S3(p2.pos) + S3(0, 0, 0)) - (r - Real(0.5) * un) * n).put(g.contactPoint);
+		const Real r1 = static_cast<const Ig2_Wall_Sphere_ScGeom&>(ig2).hertzian ? Real(1e8) * r : r;
+		g.refR1 = r1, g.refR2 = r;
+		// (ScGeom::precompute)
+		const S3   w1(s1.angVel), w2(v2.angVel);
+		const S3   orth  = cross(S3(g.normal), n);
+		const Real angle = dt * Real(0.5) * dot(n, w1 + w2);
+		const S3   twist = angle * n;
+		orth.put(g.orthonormal_axis), twist.put(g.twist_axis), n.put(g.normal);
+		const Real alpha  = (r1 + r) / (r1 + r - un);
+		S3         relVel = alpha * (S3(v2.vel) - S3(s1.vel)) - cross(r * w2 + r1 * w1, n);
+		relVel            = relVel - dot(n, relVel) * n;
+		const S3 shearInc = relVel * dt;
+		shearInc.put(g.shearInc);
+		return lawPlain<trackEnergy>(static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law), phys, n, un, orth, twist, shearInc, r1, r, a, id1, id2);
+	}
+	template <bool trackEnergy>
+	bool wallKernelStep(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip) {
+		return wallKernelPlain<trackEnergy>(ig2, law, a, id1, id2, ig, ip);
+	}
+#if defined(YADE_AVX2_CLONES)
+	template <bool trackEnergy>
+	YADE_TARGET_AVX2 bool wallKernelStepAvx2(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2,
+	                                         IGeom& ig, IPhys& ip) {
+		return wallKernelPlain<trackEnergy>(ig2, law, a, id1, id2, ig, ip);
 	}
 #endif
 	// Ig2_Wall_Sphere_ScGeom on a real contact, then the law; the wall (#1) from its objects (a few bodies: in cache)
@@ -306,10 +358,17 @@ LawFunctor::SphereContactKernel Law2_ScGeom_FrictPhys_CundallStrack::stepKernel(
 #if defined(YADE_AVX2_CLONES)
 	avx2 = k == &sphereKernelAvx2;
 #endif
+	const bool energy = scene && scene->trackEnergy;
+	if (k == &wallKernel) {
+		if (!static_cast<const Ig2_Wall_Sphere_ScGeom&>(ig2).noRatch || !sphericalBodies || traceEnergy || neverErase) return k;
+#if defined(YADE_AVX2_CLONES)
+		if (useAvx2()) return energy ? &wallKernelStepAvx2<true> : &wallKernelStepAvx2<false>;
+#endif
+		return energy ? &wallKernelStep<true> : &wallKernelStep<false>;
+	}
 	if (k != &sphereKernel && !avx2) return k;
 	if (!static_cast<const Ig2_Sphere_Sphere_ScGeom&>(ig2).avoidGranularRatcheting || !sphericalBodies || traceEnergy || neverErase)
 		return &sphereKernelGeneral;
-	const bool energy = scene && scene->trackEnergy;
 #if defined(YADE_AVX2_CLONES)
 	if (avx2) return energy ? &sphereKernelStepAvx2<true> : &sphereKernelStepAvx2<false>;
 #endif

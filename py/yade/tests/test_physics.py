@@ -687,18 +687,24 @@ class TestFastPath(unittest.TestCase):
         self.assertTrue(O.interactions[0, 1].isReal)
 
     def testWallKernelGivesIdenticalResults(self):
-        # sphere-wall contacts through the fused wall kernel: the numbers of the generic path, a moving wall included
-        def setup():
-            O.bodies.append([utils.wall((0, 0, 0), axis=2, sense=0), utils.wall((-.05, 0, 0), axis=0, sense=1)])
-            O.bodies[1].state.vel = (.02, 0, 0)
-            for k in range(6):
-                O.bodies.append(utils.sphere((.9 + 2.1 * k, .1 * k, .97 - .01 * k), 1))
-                O.bodies[-1].state.vel = (0, .05 * k, 0)
-                O.bodies[-1].state.angVel = (.1 * k, 0, .2)
-            O.bodies.append(utils.sphere((13.5, 0, 1.3), 1))  # a potential pair with the floor first, falling onto it
-            O.engines = standardEngines(damping=.2)
-            O.dt = .5 * utils.PWaveTimeStep()
-        self._fastSlow(setup, 200)
+        # sphere-wall contacts through the fused wall kernel: the numbers of the generic path, a moving and spinning
+        # wall included, with energy tracking, Hertzian reference radii, and ratcheting allowed (the Eigen kernel)
+        for variant in ('plain', 'energy', 'hertzian', 'ratchet'):
+            def setup():
+                O.bodies.append([utils.wall((0, 0, 0), axis=2, sense=0), utils.wall((-.05, 0, 0), axis=0, sense=1)])
+                O.bodies[1].state.vel = (.02, 0, 0)
+                O.bodies[0].state.angVel = (0, 0, .3)
+                for k in range(6):
+                    O.bodies.append(utils.sphere((.9 + 2.1 * k, .1 * k, .97 - .01 * k), 1))
+                    O.bodies[-1].state.vel = (0, .05 * k, 0)
+                    O.bodies[-1].state.angVel = (.1 * k, 0, .2)
+                O.bodies.append(utils.sphere((13.5, 0, 1.3), 1))  # a potential pair with the floor first, falling onto it
+                O.engines = standardEngines(damping=.2)
+                O.dt = .5 * utils.PWaveTimeStep()
+                O.trackEnergy = variant == 'energy'
+                wall = [f for f in O.engines[2].geomDispatcher.functors if isinstance(f, Ig2_Wall_Sphere_ScGeom)][0]
+                wall.hertzian, wall.noRatch = variant == 'hertzian', variant != 'ratchet'
+            self._fastSlow(setup, 200)
 
     def testWallErasedOrReshaped(self):
         # a wall in contact erased, another given a sphere's shape: no stale use of what the loop knew of it
