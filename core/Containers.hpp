@@ -50,8 +50,8 @@ public:
 	void   clear();
 	size_t countReal() const;
 	void   eraseNonReal();
-	// removes every interaction for which pred(I) is true, keeping the order of the others (the hot loop walks the
-	// vector in the order the interactions were created, which is also their order in memory)
+	// removes every interaction for which pred(I) is true, keeping the order of the others (the collider keeps the
+	// order in space, see orderBy, which the contact loop's threads follow)
 	template <class Pred> size_t eraseIf(Pred pred);
 	void   postLoad(const std::string&) override;  // rebuilds the index
 	// Orders the interactions by key, the smaller of their bodies' keys (bodyKey by body id; noKey, or an id beyond
