@@ -91,7 +91,15 @@ private:
 		}
 
 	public:
-		void push_back(const Sleeper& s) {
+		Bucket() = default;
+		Bucket(Bucket&& o) noexcept : d(std::move(o.d)), sz(o.sz), cap(o.cap) { o.sz = o.cap = 0; }
+		Bucket& operator=(Bucket&& o) noexcept {
+			d = std::move(o.d), sz = o.sz, cap = o.cap, o.sz = o.cap = 0;
+			return *this;
+		}
+		Bucket(const Bucket&)            = delete;
+		Bucket& operator=(const Bucket&) = delete;
+		void    push_back(const Sleeper& s) {
 			if (sz == cap) [[unlikely]]
 				grow();
 			d[sz++] = s;

@@ -26,9 +26,10 @@ bool InsertionSortCollider::isActivated() {
 	if (refsStamp != SphereKinematics::edits.load() || refsScene != scene || refs.size() != size_t(nb) || !K.current(size_t(nb)))
 		return checkObjects();
 	// No sphere in the arrays can have left its sweep sphere while the approach (twice the sum of the largest motion
-	// of a sphere in each step, SphereKinematics::approach) has grown by less than twice the shortest sweep length
-	// since the run that set the bounds: then only the other bodies are looked at
-	if (sweepBound && K.approachRestarts == restartsAtRun && K.approach >= approachAtRun && (K.approach - approachAtRun) * 0.5 < minSphereSweep * (1 - 1e-9)) {
+	// of a sphere in each step, SphereKinematics::approach) has grown, since the check that read every position, by
+	// less than twice the smallest margin a sphere had left then: only the other bodies are looked at
+	if (sweepBound && K.approachRestarts == restartsAtCheck && K.approach >= approachAtCheck &&
+	    (K.approach - approachAtCheck) * 0.5 < minSphereMargin * (1 - 1e-9)) {
 		for (const int i : nonSpheres) {
 			const SweepRef& r = refs[i];
 			if (!((bodies[i]->state->pos - r.refPos).squaredNorm() <= r.s2)) return true;
@@ -76,17 +77,19 @@ bool InsertionSortCollider::checkObjects() {
 		if (!((b->state->pos - r.refPos).squaredNorm() <= r.s2)) run = true;
 	}
 	refsStamp = stamp, refsScene = scene;
-	// (the bound on the spheres' motion holds for the refs filled right after a run, the arrays current: no body
-	// changed by anything else since)
-	sweepBound = refsAfterRun && !run && scene->kinematics.current(size_t(nb));
-	refsAfterRun = false;
+	// The shortcut's baseline (isActivated), from the positions just read, when the arrays are current: from here on
+	// NewtonIntegrator adds every motion of a sphere in them to the approach, and anything else that changes a body
+	// makes them stale (then this check runs again first)
+	const SphereKinematics& K = scene->kinematics;
+	sweepBound                = !run && K.current(size_t(nb));
 	if (sweepBound) {
-		const SphereKinematics& K = scene->kinematics;
-		minSphereSweep            = std::numeric_limits<Real>::infinity();
+		approachAtCheck = K.approach, restartsAtCheck = K.approachRestarts;
+		minSphereMargin = std::numeric_limits<Real>::infinity();
 		nonSpheres.clear();
 		for (long i = 0; i < nb; i++) {
-			if (refs[i].s2 < 0) continue;
-			if (K.pr[i].rad >= 0) minSphereSweep = std::min(minSphereSweep, std::sqrt(refs[i].s2));
+			const SweepRef& r = refs[i];
+			if (r.s2 < 0) continue;
+			if (K.pr[i].rad >= 0) minSphereMargin = std::min(minSphereMargin, std::sqrt(r.s2) - (bodies[i]->state->pos - r.refPos).norm());
 			else nonSpheres.push_back(int(i));
 		}
 	}
@@ -147,8 +150,7 @@ void InsertionSortCollider::action() {
 	lastRunIter   = iter;
 	numAction++;
 	refsStamp = ~0ul;  // (the bounds moved: isActivated reads them again)
-	refsAfterRun  = true;
-	approachAtRun = sc.kinematics.approach, restartsAtRun = sc.kinematics.approachRestarts;
+	sweepBound = false;
 }
 
 void InsertionSortCollider::detectPairs() {

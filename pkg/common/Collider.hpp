@@ -75,12 +75,12 @@ private:
 	unsigned long         refsStamp = ~0ul;
 	const Scene*          refsScene = nullptr;  // (the same engines may run on two scenes in turn)
 	bool                  checkObjects();  // isActivated on the Body, State and Bound objects; fills refs
-	// (isActivated's shortcut: the approach at the last run, the shortest sweep length of a sphere in the arrays, the
-	// other bounded bodies; valid while sweepBound)
-	bool                  refsAfterRun = false, sweepBound = false;
-	double                approachAtRun  = 0;
-	long                  restartsAtRun  = 0;
-	Real                  minSphereSweep = 0;
+	// (isActivated's shortcut, valid while sweepBound: the approach at the last check of all bodies, the smallest
+	// margin a sphere in the arrays had left in its sweep then, the other bounded bodies)
+	bool                  sweepBound      = false;
+	double                approachAtCheck = 0;
+	long                  restartsAtCheck = 0;
+	Real                  minSphereMargin = 0;
 	std::vector<int>      nonSpheres;
 };
 

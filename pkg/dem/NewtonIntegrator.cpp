@@ -310,7 +310,7 @@ void NewtonIntegrator::action() {
 			double       md  = 0;
 			bool         bad = false;
 			if (plain) {
-				// Each thread moves its own contiguous part of the bodies (as ForceContainer::sync and reset split them:
+				// Each thread moves its own contiguous part of the bodies (as ForceContainer::sync and reset split them on the same number of threads:
 				// their State objects and array entries stay with its core from step to step), in chunks, then takes the
 				// chunks left in the other parts (the cores of a virtual machine can run at different speeds; no body's
 				// motion depends on which thread moves it). Faster than chunks all taken in turn (in-process

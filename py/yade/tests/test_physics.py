@@ -572,7 +572,7 @@ class TestFastPath(unittest.TestCase):
             for k in range(steps):
                 O.step()
             return ([(tuple(b.state.pos), tuple(b.state.vel), tuple(b.state.angVel)) for b in O.bodies],
-                    sorted((i.id1, i.id2, tuple(i.phys.normalForce), tuple(i.phys.shearForce)) for i in O.interactions))
+                    sorted((i.id1, i.id2, tuple(i.phys.normalForce), tuple(i.phys.shearForce)) for i in O.interactions), sorted(O.energy.items()))
         fast, slow = run(True), run(False)
         self.assertGreater(len(fast[1]), 0)
         self.assertEqual(fast, slow)
@@ -677,6 +677,55 @@ class TestFastPath(unittest.TestCase):
                 self.assertEqual(runs, 1)
             else:
                 self.assertTrue(9 <= runs <= 11, (moving, runs))
+
+    def testColliderShortcutSeesMotionOutsideNewton(self):
+        # a sphere moved by a PyRunner between the collider and the loop in the collider's own step, and a collider
+        # shared by two scenes: the skipped checks must still notice a sphere out of its sweep (found in review: the
+        # run's baseline missed both)
+        def engines(extra=()):
+            return [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()], verletDist=.1)] + list(extra) + [
+                InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()], [Law2_ScGeom_FrictPhys_CundallStrack()]),
+                NewtonIntegrator(gravity=(0, 0, 0), damping=0)]
+        O.reset()
+        O.bodies.append([utils.sphere((0, 0, 0), .05), utils.sphere((5, 0, 0), .05), utils.sphere((.305, 0, 0), .05)])
+        O.bodies[2].state.vel = (-1, 0, 0)
+        O.engines = engines([PyRunner(iterPeriod=1, initRun=True, nDo=1,
+                                      command='O.bodies[0].state.pos=(.09,0,0); O.bodies[0].state.vel=(1,0,0)')])
+        O.dt = 1e-3
+        O.run(70, True)
+        # they meet at about step 60: they must bounce off each other, not pass through
+        self.assertLess(O.bodies[0].state.vel[0], 0)
+        self.assertGreater(O.bodies[2].state.vel[0], 0)
+
+        def moverRunsAt(shared):
+            O.reset()
+            E = engines()
+            def bodies(v):
+                O.bodies.append([utils.sphere((0, 0, 0), .05), utils.sphere((5, 0, 0), .05), utils.sphere((0, 5, 0), .05)])
+                O.bodies[0].state.vel = (v, 0, 0)
+            bodies(9.9)
+            O.engines, O.dt = E, 1e-3
+            if shared: O.run(33, True)
+            O.switchScene()
+            O.resetThisScene()
+            bodies(1.)
+            O.engines, O.dt = E, 1e-3
+            O.run(330, True)
+            if shared:
+                O.switchScene()
+                O.step()
+                O.switchScene()
+            ref = O.bodies[0].bound.refPos[0]
+            for k in range(150):
+                n = E[1].numAction
+                O.step()
+                if E[1].numAction != n: return O.bodies[0].state.pos[0] - ref
+        a, b = moverRunsAt(False), moverRunsAt(True)
+        self.assertLess(a, .102)
+        self.assertAlmostEqual(a, b, delta=1e-12)
+        O.switchScene()
+        O.resetThisScene()
+        O.switchScene()
 
     def testColliderSeesBodyMovedByPython(self):
         # a body moved from Python far into another one's reach must make the collider run again
