@@ -54,7 +54,7 @@ void EnergyTracker::addThreadSafe(const char* name, Real val, bool reset, Slot& 
 		}
 		slot = { serial.v, id };
 	}
-	if (deferred && omp_in_parallel()) {
+	if (deferred) {
 		auto& p = partial[omp_get_thread_num()];
 		if (p.size() <= size_t(slot.id)) p.resize(slot.id + 1, Real(0));
 		p[slot.id] += val;

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <map>
 #include <mutex>
+#include <omp.h>
 
 namespace yade {
 
@@ -38,15 +39,26 @@ public:
 		Slot s;
 		addThreadSafe(name, val, reset, s);
 	}
+	// the same, inline for its common case: a deferred add (below) at a known slot from a thread whose sums have room
+	YADE_ALWAYS_INLINE void addDeferrable(const char* name, Real val, bool reset, Slot& slot) {
+		if (deferred && slot.serial == serial.v) {
+			auto& p = partial[omp_get_thread_num()];
+			if (size_t(slot.id) < p.size()) {
+				p[slot.id] += val;
+				return;
+			}
+		}
+		addThreadSafe(name, val, reset, slot);
+	}
 	int  findId(const std::string& name) const;
 	Real get(const std::string& name) const;  // KeyError if unknown
 	Real total() const;
 	void clear();
 	void resetResettables();
 	void postLoad(const std::string&) override { reserveSlots(), serial.renew(); }
-	// Adds from inside a parallel region opened between these two calls go to per-thread sums, folded into the
-	// energies in thread order by endDeferred (the threads do not contend for one cache line with atomic adds, and
-	// the sums do not depend on timing); threads: at least the team's size.
+	// Adds between these two calls (from a parallel region opened between them, or from the calling thread) go to
+	// per-thread sums, folded into the energies in thread order by endDeferred (the threads do not contend for one
+	// cache line with atomic adds, and the sums do not depend on timing); threads: at least the team's size.
 	void beginDeferred(int threads);
 	void endDeferred();
 

@@ -446,26 +446,28 @@ void InteractionLoop::action() {
 		L.active.resize(kept);
 	};
 	S.ic = nullptr;  // (until the walk is done: anything escaping it makes the next step rebuild the lanes)
-	if (nLanes > 1) {
-		// (the laws' energies summed per thread, not by atomic adds on one line; folded at the end of the region)
+	{
+		// (the laws' energies summed per thread, not by atomic adds on one line; folded at the end of the walk)
 		struct Deferral {
 			EnergyTracker* e;
 			~Deferral() {
 				if (e) e->endDeferred();
 			}
 		} deferral { sc.trackEnergy && sc.energy ? sc.energy.get() : nullptr };
-		if (deferral.e) deferral.e->beginDeferred(nThreads);
-		// (each thread the same lanes in every step: a contact's data stay with one core, and the forces are summed in
-		// the same order in every run with the same number of threads; faster than dynamic blocks in paired runs)
+		if (deferral.e) deferral.e->beginDeferred(std::max(nThreads, omp_get_max_threads()));
+		if (nLanes > 1) {
+			// (each thread the same lanes in every step: a contact's data stay with one core, and the forces are
+			// summed in the same order in every run with the same number of threads; faster than dynamic blocks)
 #pragma omp parallel num_threads(nThreads)
-		{
-			const int t = omp_get_thread_num(), k = omp_get_num_threads();
-			for (int l = t; l < nLanes; l += k)
-				runLane(S.lanes[l], arrays(t));
-		}
-		sc.forces.markUnsynced();
-	} else
-		runLane(S.lanes[0], arrays(0));
+			{
+				const int t = omp_get_thread_num(), k = omp_get_num_threads();
+				for (int l = t; l < nLanes; l += k)
+					runLane(S.lanes[l], arrays(t));
+			}
+			sc.forces.markUnsynced();
+		} else
+			runLane(S.lanes[0], arrays(0));
+	}
 	S.ic = &ic;
 	for (auto& v : times)
 		for (auto& x : v)

@@ -62,13 +62,15 @@ namespace {
 	// The law's energies, for apply() and for the scalar kernel below: the work of a slip (slipDotFs:
 	// (trial - fs)·fs) and the elastic potential (fn2, fs2: the squared forces), each added under its name
 	YADE_ALWAYS_INLINE Real slipWork(Real ks, Real slipDotFs) { return ks > 0 ? (1 / ks) * slipDotFs : Real(0); }
+	// (the slots per thread, in the initial-exec model: the library is loaded with the program, and a general-dynamic
+	// thread-local costs a call per access)
 	YADE_ALWAYS_INLINE void addPlastDissip(Scene& sc, Real dissip) {
-		static thread_local EnergyTracker::Slot slot;
-		sc.energy->addThreadSafe("plastDissip", dissip, false, slot);
+		__attribute__((tls_model("initial-exec"))) static thread_local EnergyTracker::Slot slot;
+		sc.energy->addDeferrable("plastDissip", dissip, false, slot);
 	}
 	YADE_ALWAYS_INLINE void addElastPotential(Scene& sc, Real kn, Real ks, Real fn2, Real fs2) {
-		static thread_local EnergyTracker::Slot slot;
-		sc.energy->addThreadSafe("elastPotential", Real(0.5) * (kn > 0 ? fn2 / kn : 0) + Real(0.5) * (ks > 0 ? fs2 / ks : 0), true, slot);
+		__attribute__((tls_model("initial-exec"))) static thread_local EnergyTracker::Slot slot;
+		sc.energy->addDeferrable("elastPotential", Real(0.5) * (kn > 0 ? fn2 / kn : 0) + Real(0.5) * (ks > 0 ? fs2 / ks : 0), true, slot);
 	}
 }
 
