@@ -721,7 +721,7 @@ class TestFastPath(unittest.TestCase):
                 O.step()
                 if E[1].numAction != n: return O.bodies[0].state.pos[0] - ref
         a, b = moverRunsAt(False), moverRunsAt(True)
-        self.assertLess(a, .102)
+        self.assertLess(a, .1025)  # (0.101 or 0.102: when exactly 0.1 counts as inside depends on the rounding of Real)
         self.assertAlmostEqual(a, b, delta=1e-12)
         O.switchScene()
         O.resetThisScene()
