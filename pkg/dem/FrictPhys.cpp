@@ -178,6 +178,25 @@ namespace {
 	YADE_ALWAYS_INLINE void addTo(Vector3r& v, const S3& a) { v[0] += a.x, v[1] += a.y, v[2] += a.z; }
 	YADE_ALWAYS_INLINE void subFrom(Vector3r& v, const S3& a) { v[0] -= a.x, v[1] -= a.y, v[2] -= a.z; }
 
+	// ScGeom::precompute of an existing contact with McNamara's relative velocity, in scalars: the rotations of the
+	// contact plane and the shear increment, stored in g (as its normal n); r1, r2 the reference radii, v and w the
+	// bodies' velocities and angular velocities
+	struct Increments {
+		S3 orth, twist, shearInc;
+	};
+	YADE_ALWAYS_INLINE Increments precomputePlain(ScGeom& g, const S3& n, Real un, Real r1, Real r2, const S3& v1, const S3& w1, const S3& v2, const S3& w2,
+	                                              Real dt) {
+		const S3   orth  = cross(S3(g.normal), n);
+		const Real angle = dt * Real(0.5) * dot(n, w1 + w2);
+		const S3   twist = angle * n;
+		orth.put(g.orthonormal_axis), twist.put(g.twist_axis), n.put(g.normal);
+		const Real alpha  = (r1 + r2) / (r1 + r2 - un);
+		S3         relVel = alpha * (v2 - v1) - cross(r2 * w2 + r1 * w1, n);
+		relVel            = relVel - dot(n, relVel) * n;
+		const S3 shearInc = relVel * dt;
+		shearInc.put(g.shearInc);
+		return { orth, twist, shearInc };
+	}
 	// The law (Law2_ScGeom_FrictPhys_CundallStrack::apply, spherical bodies) in scalars, after a geometry update that
 	// left normal n, penetration un, the rotations orth and twist, the shear increment and the reference radii r1, r2
 	template <bool trackEnergy>
@@ -227,26 +246,15 @@ namespace {
 		(x1 + (r1 - Real(0.5) * un) * n).put(g.contactPoint);
 		g.penetrationDepth = un;
 		g.refR1 = r1, g.refR2 = r2;
-		const S3 orth = cross(S3(g.normal), n);
-		const Real angle = dt * Real(0.5) * dot(n, w1 + w2);
-		const S3   twist = angle * n;
-		orth.put(g.orthonormal_axis), twist.put(g.twist_axis), n.put(g.normal);
-		const Real alpha  = (r1 + r2) / (r1 + r2 - un);
-		S3         relVel = alpha * (S3(v2.vel) - S3(v1.vel)) - cross(r2 * w2 + r1 * w1, n);
-		relVel            = relVel - dot(n, relVel) * n;
-		const S3 shearInc = relVel * dt;
-		shearInc.put(g.shearInc);
-		return lawPlain<trackEnergy>(L, phys, n, un, orth, twist, shearInc, r1, r2, a, id1, id2);
+		const Increments d = precomputePlain(g, n, un, r1, r2, S3(v1.vel), w1, S3(v2.vel), w2, dt);
+		return lawPlain<trackEnergy>(L, phys, n, un, d.orth, d.twist, d.shearInc, r1, r2, a, id1, id2);
 	}
-	YADE_ALWAYS_INLINE bool sphereKernelBody(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig,
-	                                         IPhys& ip) {
+	// the kernel for any settings (what sphereContactKernel names; the loop runs stepKernel's choice)
+	bool sphereKernel(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip) {
 		auto& L = static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law);
 		if (!static_cast<Ig2_Sphere_Sphere_ScGeom&>(ig2).avoidGranularRatcheting || !L.sphericalBodies || L.traceEnergy || L.neverErase)
 			return sphereKernelGeneral(ig2, law, a, id1, id2, ig, ip);
 		return L.scene->trackEnergy ? sphereKernelPlain<true>(L, a, id1, id2, ig, ip) : sphereKernelPlain<false>(L, a, id1, id2, ig, ip);
-	}
-	bool sphereKernel(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip) {
-		return sphereKernelBody(ig2, law, a, id1, id2, ig, ip);
 	}
 	// the common case for a step whose settings are known to allow it (stepKernel), with and without the energies
 	template <bool trackEnergy>
@@ -258,13 +266,6 @@ namespace {
 	YADE_TARGET_AVX2 bool sphereKernelStepAvx2(IGeomFunctor&, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2,
 	                                           IGeom& ig, IPhys& ip) {
 		return sphereKernelPlain<trackEnergy>(static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law), a, id1, id2, ig, ip);
-	}
-#endif
-#if defined(YADE_AVX2_CLONES)
-	// the same compiled for AVX2 (lib/base/Math.hpp)
-	YADE_TARGET_AVX2 bool sphereKernelAvx2(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2,
-	                                                      IGeom& ig, IPhys& ip) {
-		return sphereKernelBody(ig2, law, a, id1, id2, ig, ip);
 	}
 #endif
 	// Ig2_Wall_Sphere_ScGeom::update on a real contact (noRatch) and the law in scalars, operation for operation as
@@ -289,18 +290,8 @@ namespace {
 		((S3(p2.pos) + S3(0, 0, 0)) - (r - Real(0.5) * un) * n).put(g.contactPoint);
 		const Real r1 = static_cast<const Ig2_Wall_Sphere_ScGeom&>(ig2).hertzian ? Real(1e8) * r : r;
 		g.refR1 = r1, g.refR2 = r;
-		// (ScGeom::precompute)
-		const S3   w1(s1.angVel), w2(v2.angVel);
-		const S3   orth  = cross(S3(g.normal), n);
-		const Real angle = dt * Real(0.5) * dot(n, w1 + w2);
-		const S3   twist = angle * n;
-		orth.put(g.orthonormal_axis), twist.put(g.twist_axis), n.put(g.normal);
-		const Real alpha  = (r1 + r) / (r1 + r - un);
-		S3         relVel = alpha * (S3(v2.vel) - S3(s1.vel)) - cross(r * w2 + r1 * w1, n);
-		relVel            = relVel - dot(n, relVel) * n;
-		const S3 shearInc = relVel * dt;
-		shearInc.put(g.shearInc);
-		return lawPlain<trackEnergy>(static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law), phys, n, un, orth, twist, shearInc, r1, r, a, id1, id2);
+		const Increments d = precomputePlain(g, n, un, r1, r, S3(s1.vel), S3(s1.angVel), S3(v2.vel), S3(v2.angVel), dt);
+		return lawPlain<trackEnergy>(static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law), phys, n, un, d.orth, d.twist, d.shearInc, r1, r, a, id1, id2);
 	}
 	template <bool trackEnergy>
 	bool wallKernelStep(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip) {
@@ -344,31 +335,26 @@ void Law2_ScGeom_FrictPhys_CundallStrack::packContact(Interaction& I) const {
 
 LawFunctor::SphereContactKernel Law2_ScGeom_FrictPhys_CundallStrack::sphereContactKernel(const IGeomFunctor& ig2, const IGeom& g, const IPhys& p) const {
 	if (&g.classInfo() != &ScGeom::staticClassInfo() || &p.classInfo() != &FrictPhys::staticClassInfo()) return nullptr;
-	if (&ig2.classInfo() == &Ig2_Sphere_Sphere_ScGeom::staticClassInfo()) {
-#if defined(YADE_AVX2_CLONES)
-		if (useAvx2()) return &sphereKernelAvx2;
-#endif
-		return &sphereKernel;
-	}
+	if (&ig2.classInfo() == &Ig2_Sphere_Sphere_ScGeom::staticClassInfo()) return &sphereKernel;  // (stepKernel picks the copy to run)
 	if (&ig2.classInfo() == &Ig2_Wall_Sphere_ScGeom::staticClassInfo()) return &wallKernel;
 	return nullptr;
 }
 
 LawFunctor::SphereContactKernel Law2_ScGeom_FrictPhys_CundallStrack::stepKernel(SphereContactKernel k, const IGeomFunctor& ig2) const {
-	// (the tests of sphereKernelBody, made once per step instead of once per contact)
-	bool avx2 = false;
-#if defined(YADE_AVX2_CLONES)
-	avx2 = k == &sphereKernelAvx2;
-#endif
+	// (the tests of sphereKernel, made once per step instead of once per contact; the AVX2 copies where they run)
 	const bool energy = scene && scene->trackEnergy;
+	bool       avx2   = false;
+#if defined(YADE_AVX2_CLONES)
+	avx2 = useAvx2();
+#endif
 	if (k == &wallKernel) {
 		if (!static_cast<const Ig2_Wall_Sphere_ScGeom&>(ig2).noRatch || !sphericalBodies || traceEnergy || neverErase) return k;
 #if defined(YADE_AVX2_CLONES)
-		if (useAvx2()) return energy ? &wallKernelStepAvx2<true> : &wallKernelStepAvx2<false>;
+		if (avx2) return energy ? &wallKernelStepAvx2<true> : &wallKernelStepAvx2<false>;
 #endif
 		return energy ? &wallKernelStep<true> : &wallKernelStep<false>;
 	}
-	if (k != &sphereKernel && !avx2) return k;
+	if (k != &sphereKernel) return k;
 	if (!static_cast<const Ig2_Sphere_Sphere_ScGeom&>(ig2).avoidGranularRatcheting || !sphericalBodies || traceEnergy || neverErase)
 		return &sphereKernelGeneral;
 #if defined(YADE_AVX2_CLONES)
