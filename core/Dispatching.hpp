@@ -2,6 +2,7 @@
 // the nearest base classes, and caches the choice in a matrix indexed by the classes' dispatch indices.
 #pragma once
 
+#include "core/Containers.hpp"
 #include "core/Engine.hpp"
 #include "core/Interaction.hpp"
 #include "core/Kinematics.hpp"
@@ -67,6 +68,13 @@ public:
 	// a kernel from sphereContactKernel specialised for the settings of this step (the functors' attributes, the
 	// scene's energy tracking: the loop asks at every step), with the same results
 	virtual SphereContactKernel stepKernel(SphereContactKernel k, const IGeomFunctor& ig2) const { return k; }
+	// Several contacts at once: for the four entries c (real contacts of the slot of this step kernel, in the walk's
+	// order), what the step kernel does to each of them, one after the other (forces added in that order), with the
+	// arithmetic of the four in the lanes of vector registers: the same results; returns a bit (1 << k) for each
+	// contact that is gone (for which the step kernel would have returned false). nullptr: none for this kernel.
+	using BatchKernel = unsigned (*)(IGeomFunctor& ig2, LawFunctor& law, const SphereArrays& a, InteractionContainer::Hot* const* c);
+	static constexpr int batchSize = 4;
+	virtual BatchKernel batchKernel(SphereContactKernel step) const { return nullptr; }
 	// may move I's geometry and physics into one allocation (when nothing else refers to them), so that the kernel
 	// finds them next to each other in memory
 	virtual void packContact(Interaction& I) const { }

@@ -317,7 +317,8 @@ void InteractionLoop::action() {
 			for (int j = 0; j < nKernels; j++)
 				if (kernels[j].ig2 == ig2 && kernels[j].law == law && kernels[j].kernel == k) ix = j;
 			if (ix < 0 && nKernels < int(kernels.size())) {
-				kernels[nKernels] = { ig2, law, k, law->stepKernel(k, *ig2) };
+				const auto step   = law->stepKernel(k, *ig2);
+				kernels[nKernels] = { ig2, law, k, step, law->batchKernel(step) };
 				ix                = nKernels++;
 			}
 		}
@@ -325,8 +326,10 @@ void InteractionLoop::action() {
 		law->packContact(I);
 		h.kind = HOT_REAL, h.law = ix, h.geom = I.geom.get(), h.phys = I.phys.get();
 	};
-	for (int j = 0; j < nKernels; j++)
-		kernels[j].step = kernels[j].law->stepKernel(kernels[j].kernel, *kernels[j].ig2);
+	for (int j = 0; j < nKernels; j++) {
+		kernels[j].step  = kernels[j].law->stepKernel(kernels[j].kernel, *kernels[j].ig2);
+		kernels[j].batch = kernels[j].law->batchKernel(kernels[j].step);
+	}
 	sc.forces.resize(nb, nThreads);
 	// one interaction: from the arrays when its entry says how, else on the objects
 	auto arrays = [&](int thread) {
@@ -392,31 +395,69 @@ void InteractionLoop::action() {
 		}
 		int* const A    = L.active.data();
 		long       kept = 0;
+		// a real contact whose kernel returned false: reset (a pair of spheres is tested from the arrays from the next
+		// step on, other pairs go by the objects)
+		auto ended = [&](long i, const KernelSlot& ks) {
+			InteractionContainer::Hot& h = H[i];
+			intrs[i]->reset();
+			if (ks.ig2 == sphereFunctor) h.kind = HOT_POTENTIAL, h.geom = nullptr, h.until = appr;
+			else h.setKind(HOT_UNKNOWN);
+		};
+		// Real contacts of a slot with a batch kernel wait here until there are four, which it then runs at once; any
+		// entry that may add forces runs them first (the forces are added in the order of the entries: the same sums as
+		// the kernel one by one). They are kept in `active` when met (at queuePos); those that ended leave it then (the
+		// entries kept after them, a few, move down).
+		InteractionContainer::Hot* queue[LawFunctor::batchSize];
+		long                       queuePos[LawFunctor::batchSize];
+		int                        queued = 0, queueSlot = -1;
+		auto flush = [&]() __attribute__((noinline)) {
+			const KernelSlot& ks   = kernels[queueSlot];
+			unsigned          gone = 0;
+			if (queued == LawFunctor::batchSize) gone = ks.batch(*ks.ig2, *ks.law, a, queue);
+			else
+				for (int q = 0; q < queued; q++)
+					if (!ks.step(*ks.ig2, *ks.law, a, queue[q]->id1, queue[q]->id2, *queue[q]->geom, *queue[q]->phys)) gone |= 1u << q;
+			for (int q = queued - 1; gone && q >= 0; q--)  // (from the last: the positions of the others stay valid)
+				if (gone & (1u << q)) {
+					const long p = queuePos[q];
+					const int  i = A[p];
+					ended(i, ks);
+					if (H[i].kind == HOT_POTENTIAL) L.wheel.push(i, H[i].until), std::copy(A + p + 1, A + kept, A + p), kept--;
+				}
+			queued = 0;
+		};
+		// the entry's step; true if it is to wait in the queue instead
 		auto step = [&](long i) __attribute__((always_inline)) {
 			InteractionContainer::Hot& h = H[i];
 			if (h.kind == HOT_POTENTIAL) {
-				if (stillApart(h, PR, factor, appr)) return;
+				if (stillApart(h, PR, factor, appr)) return false;
 			} else if (h.kind == HOT_WALL_POTENTIAL) {
 				// (the first body a wall, the second a sphere in the arrays: the entry is reset when either changes)
 				const Body&               wb = *B[h.id1];
 				const Wall&               w  = static_cast<const Wall&>(*wb.shape);
 				const LawFunctor::PosRad& p2 = PR[h.id2];
-				if (std::abs(p2.pos[w.axis] - wb.state->pos[w.axis]) > p2.rad) return;  // (the Ig2's own test)
+				if (std::abs(p2.pos[w.axis] - wb.state->pos[w.axis]) > p2.rad) return false;  // (the Ig2's own test)
 			} else if (h.kind == HOT_REAL) {
 				const KernelSlot& ks = kernels[h.law];
-				if (!ks.step(*ks.ig2, *ks.law, a, h.id1, h.id2, *h.geom, *h.phys)) {
-					intrs[i]->reset();
-					// (a pair of spheres is tested from the arrays from the next step on; other pairs go by the objects)
-					if (ks.ig2 == sphereFunctor) h.kind = HOT_POTENTIAL, h.geom = nullptr, h.until = appr;
-					else h.setKind(HOT_UNKNOWN);
-				}
-				return;
+				if (ks.batch) return true;
+				if (queued) flush();
+				if (!ks.step(*ks.ig2, *ks.law, a, h.id1, h.id2, *h.geom, *h.phys)) ended(i, ks);
+				return false;
 			}
+			if (queued) flush();
 			process(*intrs[i], h);
+			return false;
 		};
 		auto visit = [&](long k) __attribute__((always_inline)) {
 			const int i = A[k];
-			step(i);
+			if (step(i)) {
+				InteractionContainer::Hot& h = H[i];
+				if (queued && queueSlot != h.law) flush();
+				queueSlot = h.law, queue[queued] = &h, queuePos[queued] = kept, queued++;
+				A[kept++] = i;
+				if (queued == LawFunctor::batchSize) flush();
+				return;
+			}
 			if (H[i].kind == HOT_POTENTIAL) L.wheel.push(i, H[i].until);
 			else A[kept++] = i;
 		};
@@ -443,6 +484,7 @@ void InteractionLoop::action() {
 		}
 		for (long k = mid; k < na; k++)
 			visit(k);
+		if (queued) flush();
 		L.active.resize(kept);
 	};
 	S.ic = nullptr;  // (until the walk is done: anything escaping it makes the next step rebuild the lanes)

@@ -70,6 +70,7 @@ public:
 		LawFunctor*                     law    = nullptr;
 		LawFunctor::SphereContactKernel kernel = nullptr;
 		LawFunctor::SphereContactKernel step   = nullptr;  // kernel for this step's settings (LawFunctor::stepKernel)
+		LawFunctor::BatchKernel         batch  = nullptr;  // step's for four contacts at once, or nullptr (LawFunctor::batchKernel)
 	};
 	std::array<KernelSlot, 8> kernels;
 	int                       nKernels = 0;

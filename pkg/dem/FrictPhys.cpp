@@ -5,6 +5,9 @@
 
 #include <omp.h>
 
+// (the batch kernel's 32-byte vectors live only in its functions compiled for AVX2, and the templates inlined there)
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace yade {
 
 YADE_PLUGIN(MatchMaker)
@@ -153,75 +156,139 @@ namespace {
 		                                                                    a.torque);
 	}
 	// Three components in scalars (the vectors of the common case below: Eigen keeps a Vector3r as a pair plus a
-	// single in SSE registers, and each cross product then costs about three times its nine operations in shuffles)
-	struct S3 {
-		Real x, y, z;
-		S3() = default;
-		S3(Real a, Real b, Real c) : x(a), y(b), z(c) { }
-		explicit S3(const Vector3r& v) : x(v[0]), y(v[1]), z(v[2]) { }
+	// single in SSE registers, and each cross product then costs about three times its nine operations in shuffles);
+	// T is Real, or a vector of four Reals for four contacts at once (the batch kernel: the same operations in each lane)
+	template <class T> struct V3 {
+		T x, y, z;
+		V3() = default;
+		V3(T a, T b, T c) : x(a), y(b), z(c) { }
+		explicit V3(const Vector3r& v) : x(v[0]), y(v[1]), z(v[2]) { }
 		void put(Vector3r& v) const { v[0] = x, v[1] = y, v[2] = z; }
 	};
-	YADE_ALWAYS_INLINE S3 operator+(const S3& a, const S3& b) { return { a.x + b.x, a.y + b.y, a.z + b.z }; }
-	YADE_ALWAYS_INLINE S3 operator-(const S3& a, const S3& b) { return { a.x - b.x, a.y - b.y, a.z - b.z }; }
-	YADE_ALWAYS_INLINE S3 operator-(const S3& a) { return { -a.x, -a.y, -a.z }; }
-	YADE_ALWAYS_INLINE S3 operator*(Real k, const S3& a) { return { k * a.x, k * a.y, k * a.z }; }
-	YADE_ALWAYS_INLINE S3 operator*(const S3& a, Real k) { return { a.x * k, a.y * k, a.z * k }; }
-	YADE_ALWAYS_INLINE S3 operator/(const S3& a, Real k) { return { a.x / k, a.y / k, a.z / k }; }
+	using S3 = V3<Real>;
+	template <class T> YADE_ALWAYS_INLINE V3<T> operator+(const V3<T>& a, const V3<T>& b) { return { a.x + b.x, a.y + b.y, a.z + b.z }; }
+	template <class T> YADE_ALWAYS_INLINE V3<T> operator-(const V3<T>& a, const V3<T>& b) { return { a.x - b.x, a.y - b.y, a.z - b.z }; }
+	template <class T> YADE_ALWAYS_INLINE V3<T> operator-(const V3<T>& a) { return { -a.x, -a.y, -a.z }; }
+	template <class T> YADE_ALWAYS_INLINE V3<T> operator*(T k, const V3<T>& a) { return { k * a.x, k * a.y, k * a.z }; }
+	template <class T> YADE_ALWAYS_INLINE V3<T> operator*(const V3<T>& a, T k) { return { a.x * k, a.y * k, a.z * k }; }
+	template <class T> YADE_ALWAYS_INLINE V3<T> operator/(const V3<T>& a, T k) { return { a.x / k, a.y / k, a.z / k }; }
 	// (Eigen's order of operations: cross products as in Eigen's cross(); a dot product of 3-vectors is summed left to
 	// right where Eigen vectorises Real (one packet of two, then the third), else as Eigen sums it unvectorised,
-	// x + (y + z): taken from Eigen itself)
-	YADE_ALWAYS_INLINE Real dot(const S3& a, const S3& b) {
-		if constexpr (Eigen::internal::packet_traits<Real>::Vectorizable) return a.x * b.x + a.y * b.y + a.z * b.z;
+	// x + (y + z): taken from Eigen itself; the batch kernel exists only where Real is vectorised)
+	template <class T> YADE_ALWAYS_INLINE T dot(const V3<T>& a, const V3<T>& b) {
+		if constexpr (!std::is_same_v<T, Real> || Eigen::internal::packet_traits<Real>::Vectorizable) return a.x * b.x + a.y * b.y + a.z * b.z;
 		else return Vector3r(a.x, a.y, a.z).dot(Vector3r(b.x, b.y, b.z));
 	}
-	YADE_ALWAYS_INLINE S3   cross(const S3& a, const S3& b) { return { a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x }; }
+	template <class T> YADE_ALWAYS_INLINE V3<T> cross(const V3<T>& a, const V3<T>& b) {
+		return { a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x };
+	}
 	YADE_ALWAYS_INLINE void addTo(Vector3r& v, const S3& a) { v[0] += a.x, v[1] += a.y, v[2] += a.z; }
 	YADE_ALWAYS_INLINE void subFrom(Vector3r& v, const S3& a) { v[0] -= a.x, v[1] -= a.y, v[2] -= a.z; }
-
-	// ScGeom::precompute of an existing contact with McNamara's relative velocity, in scalars: the rotations of the
-	// contact plane and the shear increment, stored in g (as its normal n); r1, r2 the reference radii, v and w the
-	// bodies' velocities and angular velocities
-	struct Increments {
-		S3 orth, twist, shearInc;
-	};
-	YADE_ALWAYS_INLINE Increments precomputePlain(ScGeom& g, const S3& n, Real un, Real r1, Real r2, const S3& v1, const S3& w1, const S3& v2, const S3& w2,
-	                                              Real dt) {
-		const S3   orth  = cross(S3(g.normal), n);
-		const Real angle = dt * Real(0.5) * dot(n, w1 + w2);
-		const S3   twist = angle * n;
-		orth.put(g.orthonormal_axis), twist.put(g.twist_axis), n.put(g.normal);
-		const Real alpha  = (r1 + r2) / (r1 + r2 - un);
-		S3         relVel = alpha * (v2 - v1) - cross(r2 * w2 + r1 * w1, n);
-		relVel            = relVel - dot(n, relVel) * n;
-		const S3 shearInc = relVel * dt;
-		shearInc.put(g.shearInc);
-		return { orth, twist, shearInc };
+	// lane-wise operations, for Real and for four of them (AVX2 registers: the batch kernel)
+	YADE_ALWAYS_INLINE Real laneSqrt(Real x) { return std::sqrt(x); }
+	YADE_ALWAYS_INLINE Real laneMax0(Real x) { return std::max(x, Real(0)); }
+#if defined(YADE_AVX2_CLONES)
+	using Lanes     = double __attribute__((vector_size(32)));
+	using LanesMask = decltype(Lanes() > Lanes());
+	// (generic vector code, not intrinsics: these run inlined into the kernel compiled for AVX2, from templates that
+	// are not; GCC has no generic vector square root, hence the instruction itself)
+	YADE_ALWAYS_INLINE Lanes laneSqrt(Lanes x) {
+		Lanes r;
+		asm("vsqrtpd %1, %0" : "=x"(r) : "x"(x));
+		return r;
 	}
-	// The law (Law2_ScGeom_FrictPhys_CundallStrack::apply, spherical bodies) in scalars, after a geometry update that
-	// left normal n, penetration un, the rotations orth and twist, the shear increment and the reference radii r1, r2
-	template <bool trackEnergy>
-	YADE_ALWAYS_INLINE bool lawPlain(Law2_ScGeom_FrictPhys_CundallStrack& L, FrictPhys& phys, const S3& n, Real un, const S3& orth, const S3& twist,
-	                                 const S3& shearInc, Real r1, Real r2, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2) {
-		if (un < 0) return false;
-		const S3 fn = phys.kn * std::max(un, Real(0)) * n;
-		S3       fs(phys.shearForce);
-		fs               = fs - cross(fs, orth) - cross(fs, twist);
-		fs               = fs - phys.ks * shearInc;
-		const Real maxFs = dot(fn, fn) * math::pow2(phys.tangensOfFrictionAngle);
-		const Real fs2   = dot(fs, fs);
-		if (fs2 > maxFs) {
-			const S3 trial = fs;
-			fs             = fs * (std::sqrt(maxFs) / std::sqrt(fs2));
-			if (trackEnergy) addPlastDissip(*L.scene, slipWork(phys.ks, dot(trial - fs, fs)));
+	YADE_ALWAYS_INLINE Lanes laneSelect(LanesMask m, Lanes a, Lanes b) { return m ? a : b; }
+	// (std::max(x, 0) is x < 0 ? 0 : x, NaN kept)
+	YADE_ALWAYS_INLINE Lanes laneMax0(Lanes x) { return laneSelect(x < 0, Lanes {}, x); }
+#endif
+	template <class T> YADE_ALWAYS_INLINE T splat(Real x) {
+		if constexpr (std::is_same_v<T, Real>) return x;
+		else return T {} + x;
+	}
+
+	// ScGeom::precompute of an existing contact with McNamara's relative velocity: the rotations of the contact plane
+	// and the shear increment, for the previous normal n0 and the new one n; r1, r2 the reference radii, v and w the
+	// bodies' velocities and angular velocities
+	template <class T> struct Increments {
+		V3<T> orth, twist, shearInc;
+	};
+	template <class T>
+	YADE_ALWAYS_INLINE Increments<T> increments(const V3<T>& n0, const V3<T>& n, T un, T r1, T r2, const V3<T>& v1, const V3<T>& w1, const V3<T>& v2,
+	                                            const V3<T>& w2, T dt) {
+		const V3<T> orth  = cross(n0, n);
+		const T     angle = dt * splat<T>(0.5) * dot(n, w1 + w2);
+		const V3<T> twist = angle * n;
+		const T     alpha  = (r1 + r2) / (r1 + r2 - un);
+		V3<T>       relVel = alpha * (v2 - v1) - cross(r2 * w2 + r1 * w1, n);
+		relVel             = relVel - dot(n, relVel) * n;
+		return { orth, twist, relVel * dt };
+	}
+	// The law (Law2_ScGeom_FrictPhys_CundallStrack::apply, spherical bodies) on a contact that exists (un >= 0, or
+	// discarded), after the geometry update: the normal and shear forces from the previous shear force fs0; `slide`
+	// where Coulomb's limit cut the shear force (trial: the force before), f the force on #1 and t1, t2 the torques
+	template <class T, class M> struct LawForces {
+		V3<T> fn, fs, trial, f, t1, t2;
+		M     slide;
+	};
+	template <class T, class M = decltype(T() > T())>
+	YADE_ALWAYS_INLINE LawForces<T, M> lawForces(T kn, T ks, T tanPhi, const V3<T>& fs0, const V3<T>& n, T un, const Increments<T>& d, T r1, T r2) {
+		LawForces<T, M> o;
+		o.fn     = kn * laneMax0(un) * n;
+		V3<T> fs = fs0;
+		fs       = fs - cross(fs, d.orth) - cross(fs, d.twist);
+		fs       = fs - ks * d.shearInc;
+		const T maxFs = dot(o.fn, o.fn) * (tanPhi * tanPhi);  // (math::pow2)
+		const T fs2   = dot(fs, fs);
+		o.slide       = fs2 > maxFs;
+		o.trial       = fs;
+		if constexpr (std::is_same_v<T, Real>) o.fs = o.slide ? fs * (laneSqrt(maxFs) / laneSqrt(fs2)) : fs;
+		else {
+			const T ratio = laneSqrt(maxFs) / laneSqrt(fs2);
+			o.fs = { laneSelect(o.slide, fs.x * ratio, fs.x), laneSelect(o.slide, fs.y * ratio, fs.y), laneSelect(o.slide, fs.z * ratio, fs.z) };
 		}
-		fn.put(phys.normalForce), fs.put(phys.shearForce);
-		if (trackEnergy) addElastPotential(*L.scene, phys.kn, phys.ks, dot(fn, fn), dot(fs, fs));
-		const S3 f = -fn - fs;
-		const S3 c = cross(n, f);
-		addTo(a.force[id1], f);
-		subFrom(a.force[id2], f);
-		addTo(a.torque[id1], (r1 - Real(0.5) * un) * c);
-		addTo(a.torque[id2], (r2 - Real(0.5) * un) * c);
+		o.f           = -o.fn - o.fs;
+		const V3<T> c = cross(n, o.f);
+		o.t1 = (r1 - splat<T>(0.5) * un) * c;
+		o.t2 = (r2 - splat<T>(0.5) * un) * c;
+		return o;
+	}
+	// the geometry of a contact of two spheres (Ig2_Sphere_Sphere_ScGeom::updateSpheres): normal, penetration and
+	// contact point, from the positions and radii
+	template <class T> struct SphereGeom {
+		V3<T> n, contactPoint;
+		T     un;
+	};
+	template <class T> YADE_ALWAYS_INLINE SphereGeom<T> sphereGeom(const V3<T>& x1, const V3<T>& x2, T r1, T r2) {
+		V3<T>   n    = (x2 + V3<T>(splat<T>(0), splat<T>(0), splat<T>(0))) - x1;  // (the Ig2's zero shift added too: the same sign of a zero)
+		const T dist = laneSqrt(dot(n, n));
+		n            = n / dist;
+		const T un   = r1 + r2 - dist;
+		return { n, x1 + (r1 - splat<T>(0.5) * un) * n, un };
+	}
+
+	// the increments stored in g, the law's results in phys and the force buffers, and its energies (one contact)
+	YADE_ALWAYS_INLINE Increments<Real> precomputePlain(ScGeom& g, const S3& n, Real un, Real r1, Real r2, const S3& v1, const S3& w1, const S3& v2,
+	                                                    const S3& w2, Real dt) {
+		const Increments<Real> d = increments(S3(g.normal), n, un, r1, r2, v1, w1, v2, w2, dt);
+		d.orth.put(g.orthonormal_axis), d.twist.put(g.twist_axis), n.put(g.normal), d.shearInc.put(g.shearInc);
+		return d;
+	}
+	template <bool trackEnergy>
+	YADE_ALWAYS_INLINE void lawStore(Law2_ScGeom_FrictPhys_CundallStrack& L, FrictPhys& phys, const LawForces<Real, bool>& o, const LawFunctor::SphereArrays& a,
+	                                 Body::id_t id1, Body::id_t id2) {
+		if (trackEnergy && o.slide) addPlastDissip(*L.scene, slipWork(phys.ks, dot(o.trial - o.fs, o.fs)));
+		o.fn.put(phys.normalForce), o.fs.put(phys.shearForce);
+		if (trackEnergy) addElastPotential(*L.scene, phys.kn, phys.ks, dot(o.fn, o.fn), dot(o.fs, o.fs));
+		addTo(a.force[id1], o.f);
+		subFrom(a.force[id2], o.f);
+		addTo(a.torque[id1], o.t1);
+		addTo(a.torque[id2], o.t2);
+	}
+	template <bool trackEnergy>
+	YADE_ALWAYS_INLINE bool lawPlain(Law2_ScGeom_FrictPhys_CundallStrack& L, FrictPhys& phys, const S3& n, Real un, const Increments<Real>& d, Real r1, Real r2,
+	                                 const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2) {
+		if (un < 0) return false;
+		lawStore<trackEnergy>(L, phys, lawForces(phys.kn, phys.ks, phys.tangensOfFrictionAngle, S3(phys.shearForce), n, un, d, r1, r2), a, id1, id2);
 		return true;
 	}
 	// The common case (McNamara's relative velocity, spherical bodies, no energy traced by the law itself; with or
@@ -236,18 +303,13 @@ namespace {
 		FrictPhys&                phys = static_cast<FrictPhys&>(ip);
 		const LawFunctor::PosRad &p1 = a.pr[id1], &p2 = a.pr[id2];
 		const LawFunctor::VelAng &v1 = a.va[id1], &v2 = a.va[id2];
-		const Real                r1 = p1.rad, r2 = p2.rad, dt = a.dt;
-		const S3                  x1(p1.pos), w1(v1.angVel), w2(v2.angVel);
-		// geometry (Ig2_Sphere_Sphere_ScGeom::updateSpheres and ScGeom::precompute, an existing contact)
-		S3         n    = (S3(p2.pos) + S3(0, 0, 0)) - x1;  // (the Ig2's zero shift added too: the same sign of a zero)
-		const Real dist = std::sqrt(dot(n, n));
-		n               = n / dist;
-		const Real un   = r1 + r2 - dist;
-		(x1 + (r1 - Real(0.5) * un) * n).put(g.contactPoint);
-		g.penetrationDepth = un;
+		const Real                r1 = p1.rad, r2 = p2.rad;
+		const SphereGeom<Real>    sg = sphereGeom(S3(p1.pos), S3(p2.pos), r1, r2);
+		sg.contactPoint.put(g.contactPoint);
+		g.penetrationDepth = sg.un;
 		g.refR1 = r1, g.refR2 = r2;
-		const Increments d = precomputePlain(g, n, un, r1, r2, S3(v1.vel), w1, S3(v2.vel), w2, dt);
-		return lawPlain<trackEnergy>(L, phys, n, un, d.orth, d.twist, d.shearInc, r1, r2, a, id1, id2);
+		const Increments<Real> d = precomputePlain(g, sg.n, sg.un, r1, r2, S3(v1.vel), S3(v1.angVel), S3(v2.vel), S3(v2.angVel), a.dt);
+		return lawPlain<trackEnergy>(L, phys, sg.n, sg.un, d, r1, r2, a, id1, id2);
 	}
 	// the kernel for any settings (what sphereContactKernel names; the loop runs stepKernel's choice)
 	bool sphereKernel(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip) {
@@ -266,6 +328,64 @@ namespace {
 	YADE_TARGET_AVX2 bool sphereKernelStepAvx2(IGeomFunctor&, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2,
 	                                           IGeom& ig, IPhys& ip) {
 		return sphereKernelPlain<trackEnergy>(static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law), a, id1, id2, ig, ip);
+	}
+#endif
+#if defined(YADE_AVX2_CLONES)
+	// Four contacts at once (LawFunctor::BatchKernel): sphereKernelPlain's operations with four contacts in the lanes
+	// of AVX2 registers (the same roundings in each lane as in the scalar code: bit-identical), then the law's
+	// results stored and the forces added one contact after the other, in their order
+	template <class O, class M> YADE_ALWAYS_INLINE YADE_TARGET_AVX2 Lanes lanes(O* const* o, M m) {
+		return Lanes { o[0]->*m, o[1]->*m, o[2]->*m, o[3]->*m };
+	}
+	template <class O, class M> YADE_ALWAYS_INLINE YADE_TARGET_AVX2 V3<Lanes> lanes3(O* const* o, M m) {
+		return { Lanes { (o[0]->*m)[0], (o[1]->*m)[0], (o[2]->*m)[0], (o[3]->*m)[0] }, Lanes { (o[0]->*m)[1], (o[1]->*m)[1], (o[2]->*m)[1], (o[3]->*m)[1] },
+			 Lanes { (o[0]->*m)[2], (o[1]->*m)[2], (o[2]->*m)[2], (o[3]->*m)[2] } };
+	}
+	template <class O, class M> YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void put(O* const* o, M m, Lanes v) {
+		o[0]->*m = v[0], o[1]->*m = v[1], o[2]->*m = v[2], o[3]->*m = v[3];
+	}
+	template <class O, class M> YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void put3(O* const* o, M m, const V3<Lanes>& v) {
+#pragma GCC unroll 4
+		for (int k = 0; k < 4; k++)
+			(o[k]->*m)[0] = v.x[k], (o[k]->*m)[1] = v.y[k], (o[k]->*m)[2] = v.z[k];
+	}
+	YADE_ALWAYS_INLINE YADE_TARGET_AVX2 S3 lane(const V3<Lanes>& v, int k) { return { v.x[k], v.y[k], v.z[k] }; }
+	template <bool trackEnergy>
+	YADE_TARGET_AVX2 unsigned sphereBatchAvx2(IGeomFunctor&, LawFunctor& law, const LawFunctor::SphereArrays& a, InteractionContainer::Hot* const* c) {
+		auto&                     L = static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law);
+		ScGeom*                   g[4];
+		FrictPhys*                ph[4];
+		const LawFunctor::PosRad *p1[4], *p2[4];
+		const LawFunctor::VelAng *v1[4], *v2[4];
+#pragma GCC unroll 4
+		for (int k = 0; k < 4; k++) {
+			g[k] = static_cast<ScGeom*>(c[k]->geom), ph[k] = static_cast<FrictPhys*>(c[k]->phys);
+			p1[k] = a.pr + c[k]->id1, p2[k] = a.pr + c[k]->id2, v1[k] = a.va + c[k]->id1, v2[k] = a.va + c[k]->id2;
+		}
+		using PR = LawFunctor::PosRad;
+		using VA = LawFunctor::VelAng;
+		const Lanes             r1 = lanes(p1, &PR::rad), r2 = lanes(p2, &PR::rad);
+		const SphereGeom<Lanes> sg = sphereGeom(lanes3(p1, &PR::pos), lanes3(p2, &PR::pos), r1, r2);
+		const Increments<Lanes> d  = increments(lanes3(g, &ScGeom::normal), sg.n, sg.un, r1, r2, lanes3(v1, &VA::vel), lanes3(v1, &VA::angVel),
+                                                       lanes3(v2, &VA::vel), lanes3(v2, &VA::angVel), splat<Lanes>(a.dt));
+		const LawForces<Lanes, LanesMask> o = lawForces(lanes(ph, &FrictPhys::kn), lanes(ph, &FrictPhys::ks), lanes(ph, &FrictPhys::tangensOfFrictionAngle),
+		                                                lanes3(ph, &FrictPhys::shearForce), sg.n, sg.un, d, r1, r2);
+		put3(g, &ScGeom::contactPoint, sg.contactPoint);
+		put(g, &ScGeom::penetrationDepth, sg.un);
+		put(g, &ScGeom::refR1, r1), put(g, &ScGeom::refR2, r2);
+		put3(g, &ScGeom::orthonormal_axis, d.orth), put3(g, &ScGeom::twist_axis, d.twist), put3(g, &ScGeom::normal, sg.n);
+		put3(g, &ScGeom::shearInc, d.shearInc);
+		unsigned gone = 0;
+#pragma GCC unroll 4
+		for (int k = 0; k < 4; k++) {
+			if (sg.un[k] < 0) {
+				gone |= 1u << k;
+				continue;
+			}
+			const LawForces<Real, bool> ok { lane(o.fn, k), lane(o.fs, k), lane(o.trial, k), lane(o.f, k), lane(o.t1, k), lane(o.t2, k), o.slide[k] != 0 };
+			lawStore<trackEnergy>(L, *ph[k], ok, a, c[k]->id1, c[k]->id2);
+		}
+		return gone;
 	}
 #endif
 	// Ig2_Wall_Sphere_ScGeom::update on a real contact (noRatch) and the law in scalars, operation for operation as
@@ -290,8 +410,8 @@ namespace {
 		((S3(p2.pos) + S3(0, 0, 0)) - (r - Real(0.5) * un) * n).put(g.contactPoint);
 		const Real r1 = static_cast<const Ig2_Wall_Sphere_ScGeom&>(ig2).hertzian ? Real(1e8) * r : r;
 		g.refR1 = r1, g.refR2 = r;
-		const Increments d = precomputePlain(g, n, un, r1, r, S3(s1.vel), S3(s1.angVel), S3(v2.vel), S3(v2.angVel), dt);
-		return lawPlain<trackEnergy>(static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law), phys, n, un, d.orth, d.twist, d.shearInc, r1, r, a, id1, id2);
+		const Increments<Real> d = precomputePlain(g, n, un, r1, r, S3(s1.vel), S3(s1.angVel), S3(v2.vel), S3(v2.angVel), dt);
+		return lawPlain<trackEnergy>(static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law), phys, n, un, d, r1, r, a, id1, id2);
 	}
 	template <bool trackEnergy>
 	bool wallKernelStep(IGeomFunctor& ig2, LawFunctor& law, const LawFunctor::SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip) {
@@ -361,6 +481,15 @@ LawFunctor::SphereContactKernel Law2_ScGeom_FrictPhys_CundallStrack::stepKernel(
 	if (avx2) return energy ? &sphereKernelStepAvx2<true> : &sphereKernelStepAvx2<false>;
 #endif
 	return energy ? &sphereKernelStep<true> : &sphereKernelStep<false>;
+}
+
+LawFunctor::BatchKernel Law2_ScGeom_FrictPhys_CundallStrack::batchKernel(SphereContactKernel step) const {
+#if defined(YADE_AVX2_CLONES)
+	if (step == &sphereKernelStepAvx2<false>) return &sphereBatchAvx2<false>;
+	if (step == &sphereKernelStepAvx2<true>) return &sphereBatchAvx2<true>;
+#endif
+	(void)step;
+	return nullptr;
 }
 
 Real Law2_ScGeom_FrictPhys_CundallStrack::elasticEnergy() const {

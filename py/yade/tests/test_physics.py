@@ -505,6 +505,34 @@ class TestFastPath(unittest.TestCase):
         self.assertEqual(run(True), run(False))
 
 
+    def testContactsEndingInBatches(self):
+        # established sphere contacts go through the kernel four at a time where the processor has AVX2 (a queue in the
+        # walk, run before any entry that may add forces): a packing squeezed together, then let go, sheds its
+        # contacts a few at a time, inside batches, next to wall contacts and contacts forming; the numbers are those
+        # of the generic path, on one and two threads, energies included
+        def setup(threads):
+            def make():
+                O.trackEnergy = True
+                O.bodies.append([utils.wall(0, axis=2, sense=1), utils.wall(0, axis=0, sense=1), utils.wall(1, axis=0, sense=-1)])
+                from yade import pack
+                sp = pack.SpherePack()
+                sp.makeCloud((0, 0, 0), (1, 1, .6), rMean=.025, rRelFuzz=.3, seed=3)
+                for c, r in sp:
+                    O.bodies.append(utils.sphere(c, r * 1.15))  # (overlapping: they push apart)
+                O.engines = standardEngines(damping=.1, gravity=(0, 0, -30))
+                O.engines[2].ompThreads = threads
+                O.dt = .3 * utils.PWaveTimeStep()
+            return make
+        for threads in (1, 2):
+            self._fastSlow(setup(threads), 300)
+            O.reset()
+            setup(threads)()
+            O.run(1, True)
+            first = O.interactions.countReal()
+            O.run(300, True)
+            self.assertGreater(first, 1000)  # (more than 1000 entries: two threads split the table)
+            self.assertLess(O.interactions.countReal(), first * .8)  # (many contacts ended)
+
     def _fallingCloud(self, **loopAttrs):
         # ~900 spheres falling into a box of facets: more than 1000 interactions, so that the loop splits the table
         O.reset()
