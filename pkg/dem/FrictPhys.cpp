@@ -4,6 +4,9 @@
 #include "pkg/dem/ScGeom.hpp"
 
 #include <omp.h>
+#if defined(YADE_AVX2_CLONES)
+#include <immintrin.h>
+#endif
 
 // (the batch kernel's 32-byte vectors live only in its functions compiled for AVX2, and the templates inlined there)
 #pragma GCC diagnostic ignored "-Wpsabi"
@@ -212,16 +215,18 @@ namespace {
 	template <class T> struct Increments {
 		V3<T> orth, twist, shearInc;
 	};
+	// (in parts, which the batch kernel takes in its own order: ws = w1 + w2, wr = r2 w2 + r1 w1, dv = v2 - v1)
+	template <class T> YADE_ALWAYS_INLINE V3<T> twistOf(const V3<T>& n, const V3<T>& ws, T dt) { return (dt * splat<T>(0.5) * dot(n, ws)) * n; }
+	template <class T> YADE_ALWAYS_INLINE V3<T> shearIncOf(const V3<T>& n, T un, T r1, T r2, const V3<T>& dv, const V3<T>& wr, T dt) {
+		const T alpha  = (r1 + r2) / (r1 + r2 - un);
+		V3<T>   relVel = alpha * dv - cross(wr, n);
+		relVel         = relVel - dot(n, relVel) * n;
+		return relVel * dt;
+	}
 	template <class T>
 	YADE_ALWAYS_INLINE Increments<T> increments(const V3<T>& n0, const V3<T>& n, T un, T r1, T r2, const V3<T>& v1, const V3<T>& w1, const V3<T>& v2,
 	                                            const V3<T>& w2, T dt) {
-		const V3<T> orth  = cross(n0, n);
-		const T     angle = dt * splat<T>(0.5) * dot(n, w1 + w2);
-		const V3<T> twist = angle * n;
-		const T     alpha  = (r1 + r2) / (r1 + r2 - un);
-		V3<T>       relVel = alpha * (v2 - v1) - cross(r2 * w2 + r1 * w1, n);
-		relVel             = relVel - dot(n, relVel) * n;
-		return { orth, twist, relVel * dt };
+		return { cross(n0, n), twistOf(n, w1 + w2, dt), shearIncOf(n, un, r1, r2, v2 - v1, r2 * w2 + r1 * w1, dt) };
 	}
 	// The law (Law2_ScGeom_FrictPhys_CundallStrack::apply, spherical bodies) on a contact that exists (un >= 0, or
 	// discarded), after the geometry update: the normal and shear forces from the previous shear force fs0; `slide`
@@ -230,13 +235,15 @@ namespace {
 		V3<T> fn, fs, trial, f, t1, t2;
 		M     slide;
 	};
+	// (in two parts: the previous shear force in the new contact plane, then the rest)
+	template <class T> YADE_ALWAYS_INLINE V3<T> rotatedShear(const V3<T>& fs0, const V3<T>& orth, const V3<T>& twist) {
+		return fs0 - cross(fs0, orth) - cross(fs0, twist);
+	}
 	template <class T, class M = decltype(T() > T())>
-	YADE_ALWAYS_INLINE LawForces<T, M> lawForces(T kn, T ks, T tanPhi, const V3<T>& fs0, const V3<T>& n, T un, const Increments<T>& d, T r1, T r2) {
+	YADE_ALWAYS_INLINE LawForces<T, M> lawForcesRotated(T kn, T ks, T tanPhi, const V3<T>& fsRot, const V3<T>& shearInc, const V3<T>& n, T un, T r1, T r2) {
 		LawForces<T, M> o;
 		o.fn     = kn * laneMax0(un) * n;
-		V3<T> fs = fs0;
-		fs       = fs - cross(fs, d.orth) - cross(fs, d.twist);
-		fs       = fs - ks * d.shearInc;
+		V3<T> fs = fsRot - ks * shearInc;
 		const T maxFs = dot(o.fn, o.fn) * (tanPhi * tanPhi);  // (math::pow2)
 		const T fs2   = dot(fs, fs);
 		o.slide       = fs2 > maxFs;
@@ -251,6 +258,10 @@ namespace {
 		o.t1 = (r1 - splat<T>(0.5) * un) * c;
 		o.t2 = (r2 - splat<T>(0.5) * un) * c;
 		return o;
+	}
+	template <class T, class M = decltype(T() > T())>
+	YADE_ALWAYS_INLINE LawForces<T, M> lawForces(T kn, T ks, T tanPhi, const V3<T>& fs0, const V3<T>& n, T un, const Increments<T>& d, T r1, T r2) {
+		return lawForcesRotated<T, M>(kn, ks, tanPhi, rotatedShear(fs0, d.orth, d.twist), d.shearInc, n, un, r1, r2);
 	}
 	// the geometry of a contact of two spheres (Ig2_Sphere_Sphere_ScGeom::updateSpheres): normal, penetration and
 	// contact point, from the positions and radii
@@ -333,48 +344,94 @@ namespace {
 #if defined(YADE_AVX2_CLONES)
 	// Four contacts at once (LawFunctor::BatchKernel): sphereKernelPlain's operations with four contacts in the lanes
 	// of AVX2 registers (the same roundings in each lane as in the scalar code: bit-identical), then the law's
-	// results stored and the forces added one contact after the other, in their order
-	template <class O, class M> YADE_ALWAYS_INLINE YADE_TARGET_AVX2 Lanes lanes(O* const* o, M m) {
-		return Lanes { o[0]->*m, o[1]->*m, o[2]->*m, o[3]->*m };
+	// results stored and the forces added one contact after the other, in their order. The contacts' values come in
+	// and go out by transposition: four Reals in a row of each contact make four vectors (one per field).
+	YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void transpose4(Lanes& a, Lanes& b, Lanes& c, Lanes& d) {
+		const Lanes t0 = _mm256_unpacklo_pd(a, b), t1 = _mm256_unpackhi_pd(a, b), t2 = _mm256_unpacklo_pd(c, d), t3 = _mm256_unpackhi_pd(c, d);
+		a = _mm256_permute2f128_pd(t0, t2, 0x20), b = _mm256_permute2f128_pd(t1, t3, 0x20);
+		c = _mm256_permute2f128_pd(t0, t2, 0x31), d = _mm256_permute2f128_pd(t1, t3, 0x31);
 	}
-	template <class O, class M> YADE_ALWAYS_INLINE YADE_TARGET_AVX2 V3<Lanes> lanes3(O* const* o, M m) {
-		return { Lanes { (o[0]->*m)[0], (o[1]->*m)[0], (o[2]->*m)[0], (o[3]->*m)[0] }, Lanes { (o[0]->*m)[1], (o[1]->*m)[1], (o[2]->*m)[1], (o[3]->*m)[1] },
-			 Lanes { (o[0]->*m)[2], (o[1]->*m)[2], (o[2]->*m)[2], (o[3]->*m)[2] } };
+	YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void load4(const double* const* p, int off, Lanes& a, Lanes& b, Lanes& c, Lanes& d) {
+		a = _mm256_loadu_pd(p[0] + off), b = _mm256_loadu_pd(p[1] + off), c = _mm256_loadu_pd(p[2] + off), d = _mm256_loadu_pd(p[3] + off);
+		transpose4(a, b, c, d);
 	}
-	template <class O, class M> YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void put(O* const* o, M m, Lanes v) {
-		o[0]->*m = v[0], o[1]->*m = v[1], o[2]->*m = v[2], o[3]->*m = v[3];
+	YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void load2(const double* const* p, int off, Lanes& a, Lanes& b) {
+		const Lanes u0 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p[0] + off)), _mm_loadu_pd(p[2] + off), 1);
+		const Lanes u1 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p[1] + off)), _mm_loadu_pd(p[3] + off), 1);
+		a = _mm256_unpacklo_pd(u0, u1), b = _mm256_unpackhi_pd(u0, u1);
 	}
-	template <class O, class M> YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void put3(O* const* o, M m, const V3<Lanes>& v) {
-#pragma GCC unroll 4
-		for (int k = 0; k < 4; k++)
-			(o[k]->*m)[0] = v.x[k], (o[k]->*m)[1] = v.y[k], (o[k]->*m)[2] = v.z[k];
+	YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void store4(double* const* p, int off, Lanes a, Lanes b, Lanes c, Lanes d) {
+		transpose4(a, b, c, d);
+		_mm256_storeu_pd(p[0] + off, a), _mm256_storeu_pd(p[1] + off, b), _mm256_storeu_pd(p[2] + off, c), _mm256_storeu_pd(p[3] + off, d);
+	}
+	YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void store2(double* const* p, int off, Lanes a, Lanes b) {
+		const Lanes lo = _mm256_unpacklo_pd(a, b), hi = _mm256_unpackhi_pd(a, b);
+		_mm_storeu_pd(p[0] + off, _mm256_castpd256_pd128(lo)), _mm_storeu_pd(p[1] + off, _mm256_castpd256_pd128(hi));
+		_mm_storeu_pd(p[2] + off, _mm256_extractf128_pd(lo, 1)), _mm_storeu_pd(p[3] + off, _mm256_extractf128_pd(hi, 1));
+	}
+	// v += x (sub: v -= x) for the first three lanes of x
+	template <bool sub> YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void add3(Vector3r& v, Lanes x) {
+		double* p = v.data();
+		const __m128d lo = _mm_loadu_pd(p), xl = _mm256_castpd256_pd128(x), xh = _mm256_extractf128_pd(x, 1);
+		_mm_storeu_pd(p, sub ? _mm_sub_pd(lo, xl) : _mm_add_pd(lo, xl));
+		_mm_store_sd(p + 2, sub ? _mm_sub_sd(_mm_load_sd(p + 2), xh) : _mm_add_sd(_mm_load_sd(p + 2), xh));
 	}
 	YADE_ALWAYS_INLINE YADE_TARGET_AVX2 S3 lane(const V3<Lanes>& v, int k) { return { v.x[k], v.y[k], v.z[k] }; }
+	// whether the fields the batch kernel moves as rows of Reals are contiguous (checked once, in batchKernel)
+	bool batchLayoutHolds() {
+		ScGeom    g;
+		FrictPhys p;
+		const double* n = g.normal.data();
+		const double* k = &p.kn;
+		return g.contactPoint.data() == n + 3 && &g.refR1 == n + 6 && &g.refR2 == n + 7 && &g.penetrationDepth == n + 8 && g.shearInc.data() == n + 9 &&
+		       g.twist_axis.data() == n + 12 && g.orthonormal_axis.data() == n + 15 && p.normalForce.data() == k + 1 && &p.ks == k + 4 &&
+		       p.shearForce.data() == k + 5 && &p.tangensOfFrictionAngle == k + 8 && sizeof(LawFunctor::PosRad) == 4 * sizeof(double) &&
+		       sizeof(Vector3r) == 3 * sizeof(double);
+	}
 	template <bool trackEnergy>
 	YADE_TARGET_AVX2 unsigned sphereBatchAvx2(IGeomFunctor&, LawFunctor& law, const LawFunctor::SphereArrays& a, InteractionContainer::Hot* const* c) {
-		auto&                     L = static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law);
-		ScGeom*                   g[4];
-		FrictPhys*                ph[4];
-		const LawFunctor::PosRad *p1[4], *p2[4];
-		const LawFunctor::VelAng *v1[4], *v2[4];
+		auto&   L = static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law);
+		double *G[4], *P[4];  // each contact's geometry from its normal on, physics from kn on
+		const double *X1[4], *X2[4], *V1[4], *V2[4];  // the bodies' positions (then radius), velocities (then angular)
 #pragma GCC unroll 4
 		for (int k = 0; k < 4; k++) {
-			g[k] = static_cast<ScGeom*>(c[k]->geom), ph[k] = static_cast<FrictPhys*>(c[k]->phys);
-			p1[k] = a.pr + c[k]->id1, p2[k] = a.pr + c[k]->id2, v1[k] = a.va + c[k]->id1, v2[k] = a.va + c[k]->id2;
+			G[k] = static_cast<ScGeom*>(c[k]->geom)->normal.data(), P[k] = &static_cast<FrictPhys*>(c[k]->phys)->kn;
+			X1[k] = a.pr[c[k]->id1].pos.data(), X2[k] = a.pr[c[k]->id2].pos.data();
+			V1[k] = a.va[c[k]->id1].vel.data(), V2[k] = a.va[c[k]->id2].vel.data();
 		}
-		using PR = LawFunctor::PosRad;
-		using VA = LawFunctor::VelAng;
-		const Lanes             r1 = lanes(p1, &PR::rad), r2 = lanes(p2, &PR::rad);
-		const SphereGeom<Lanes> sg = sphereGeom(lanes3(p1, &PR::pos), lanes3(p2, &PR::pos), r1, r2);
-		const Increments<Lanes> d  = increments(lanes3(g, &ScGeom::normal), sg.n, sg.un, r1, r2, lanes3(v1, &VA::vel), lanes3(v1, &VA::angVel),
-                                                       lanes3(v2, &VA::vel), lanes3(v2, &VA::angVel), splat<Lanes>(a.dt));
-		const LawForces<Lanes, LanesMask> o = lawForces(lanes(ph, &FrictPhys::kn), lanes(ph, &FrictPhys::ks), lanes(ph, &FrictPhys::tangensOfFrictionAngle),
-		                                                lanes3(ph, &FrictPhys::shearForce), sg.n, sg.un, d, r1, r2);
-		put3(g, &ScGeom::contactPoint, sg.contactPoint);
-		put(g, &ScGeom::penetrationDepth, sg.un);
-		put(g, &ScGeom::refR1, r1), put(g, &ScGeom::refR2, r2);
-		put3(g, &ScGeom::orthonormal_axis, d.orth), put3(g, &ScGeom::twist_axis, d.twist), put3(g, &ScGeom::normal, sg.n);
-		put3(g, &ScGeom::shearInc, d.shearInc);
+		// (in an order that keeps few values alive at a time: 16 registers; the geometry is stored as soon as known:
+		// normal, contactPoint, refR1, refR2, penetrationDepth, shearInc, twist_axis, orthonormal_axis)
+		const double* const* Gc = const_cast<const double* const*>(G);
+		const double* const* Pc = const_cast<const double* const*>(P);
+		const Lanes          dt = splat<Lanes>(a.dt);
+		Lanes                r1, r2, unused;
+		V3<Lanes>            x1, x2, n0;
+		load4(X1, 0, x1.x, x1.y, x1.z, r1), load4(X2, 0, x2.x, x2.y, x2.z, r2);
+		const SphereGeom<Lanes> sg = sphereGeom(x1, x2, r1, r2);
+		load4(Gc, 0, n0.x, n0.y, n0.z, unused);
+		const V3<Lanes> orth = cross(n0, sg.n);
+		store4(G, 0, sg.n.x, sg.n.y, sg.n.z, sg.contactPoint.x);
+		store4(G, 4, sg.contactPoint.y, sg.contactPoint.z, r1, r2);
+		V3<Lanes> w1, w2;
+		load4(V1, 2, unused, w1.x, w1.y, w1.z), load4(V2, 2, unused, w2.x, w2.y, w2.z);
+		const V3<Lanes> twist = twistOf(sg.n, w1 + w2, dt), wr = r2 * w2 + r1 * w1;
+		V3<Lanes>       fs0;
+		Lanes           ks;
+		load4(Pc, 4, ks, fs0.x, fs0.y, fs0.z);
+		const V3<Lanes> fsRot = rotatedShear(fs0, orth, twist);
+		store4(G, 12, twist.x, twist.y, twist.z, orth.x);
+		store2(G, 16, orth.y, orth.z);
+		V3<Lanes> v1, v2;
+		load4(V1, 0, v1.x, v1.y, v1.z, unused), load4(V2, 0, v2.x, v2.y, v2.z, unused);
+		const V3<Lanes> shearInc = shearIncOf(sg.n, sg.un, r1, r2, v2 - v1, wr, dt);
+		store4(G, 8, sg.un, shearInc.x, shearInc.y, shearInc.z);
+		const Lanes kn { P[0][0], P[1][0], P[2][0], P[3][0] }, tanPhi { P[0][8], P[1][8], P[2][8], P[3][8] };
+		const LawForces<Lanes, LanesMask> o = lawForcesRotated<Lanes, LanesMask>(kn, ks, tanPhi, fsRot, shearInc, sg.n, sg.un, r1, r2);
+		// the law's results (normalForce, ks again, shearForce, tangensOfFrictionAngle again) and the forces, per contact
+		Lanes nf[4] = { o.fn.x, o.fn.y, o.fn.z, ks }, sf[4] = { o.fs.x, o.fs.y, o.fs.z, tanPhi }, f[4] = { o.f.x, o.f.y, o.f.z, unused };
+		Lanes t1[4] = { o.t1.x, o.t1.y, o.t1.z, unused }, t2[4] = { o.t2.x, o.t2.y, o.t2.z, unused };
+		transpose4(nf[0], nf[1], nf[2], nf[3]), transpose4(sf[0], sf[1], sf[2], sf[3]), transpose4(f[0], f[1], f[2], f[3]);
+		transpose4(t1[0], t1[1], t1[2], t1[3]), transpose4(t2[0], t2[1], t2[2], t2[3]);
 		unsigned gone = 0;
 #pragma GCC unroll 4
 		for (int k = 0; k < 4; k++) {
@@ -382,8 +439,15 @@ namespace {
 				gone |= 1u << k;
 				continue;
 			}
-			const LawForces<Real, bool> ok { lane(o.fn, k), lane(o.fs, k), lane(o.trial, k), lane(o.f, k), lane(o.t1, k), lane(o.t2, k), o.slide[k] != 0 };
-			lawStore<trackEnergy>(L, *ph[k], ok, a, c[k]->id1, c[k]->id2);
+			if (trackEnergy) {
+				FrictPhys& phys = *static_cast<FrictPhys*>(c[k]->phys);
+				const S3   fn = lane(o.fn, k), fs = lane(o.fs, k);
+				if (o.slide[k]) addPlastDissip(*L.scene, slipWork(phys.ks, dot(lane(o.trial, k) - fs, fs)));
+				addElastPotential(*L.scene, phys.kn, phys.ks, dot(fn, fn), dot(fs, fs));
+			}
+			_mm256_storeu_pd(P[k] + 1, nf[k]), _mm256_storeu_pd(P[k] + 5, sf[k]);
+			add3<false>(a.force[c[k]->id1], f[k]), add3<true>(a.force[c[k]->id2], f[k]);
+			add3<false>(a.torque[c[k]->id1], t1[k]), add3<false>(a.torque[c[k]->id2], t2[k]);
 		}
 		return gone;
 	}
@@ -485,6 +549,8 @@ LawFunctor::SphereContactKernel Law2_ScGeom_FrictPhys_CundallStrack::stepKernel(
 
 LawFunctor::BatchKernel Law2_ScGeom_FrictPhys_CundallStrack::batchKernel(SphereContactKernel step) const {
 #if defined(YADE_AVX2_CLONES)
+	static const bool layout = batchLayoutHolds();
+	if (!layout) return nullptr;
 	if (step == &sphereKernelStepAvx2<false>) return &sphereBatchAvx2<false>;
 	if (step == &sphereKernelStepAvx2<true>) return &sphereBatchAvx2<true>;
 #endif
