@@ -1,15 +1,10 @@
 #include "pkg/dem/FrictPhys.hpp"
 #include "core/Scene.hpp"
+#include "lib/base/Lanes.hpp"
 #include "pkg/dem/Materials.hpp"
 #include "pkg/dem/ScGeom.hpp"
 
 #include <omp.h>
-#if defined(YADE_AVX2_CLONES)
-#include <immintrin.h>
-#endif
-
-// (the batch kernel's 32-byte vectors live only in its functions compiled for AVX2, and the templates inlined there)
-#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace yade {
 
@@ -187,28 +182,6 @@ namespace {
 	}
 	YADE_ALWAYS_INLINE void addTo(Vector3r& v, const S3& a) { v[0] += a.x, v[1] += a.y, v[2] += a.z; }
 	YADE_ALWAYS_INLINE void subFrom(Vector3r& v, const S3& a) { v[0] -= a.x, v[1] -= a.y, v[2] -= a.z; }
-	// lane-wise operations, for Real and for four of them (AVX2 registers: the batch kernel)
-	YADE_ALWAYS_INLINE Real laneSqrt(Real x) { return std::sqrt(x); }
-	YADE_ALWAYS_INLINE Real laneMax0(Real x) { return std::max(x, Real(0)); }
-#if defined(YADE_AVX2_CLONES)
-	using Lanes     = double __attribute__((vector_size(32)));
-	using LanesMask = decltype(Lanes() > Lanes());
-	// (generic vector code, not intrinsics: these run inlined into the kernel compiled for AVX2, from templates that
-	// are not; GCC has no generic vector square root, hence the instruction itself)
-	YADE_ALWAYS_INLINE Lanes laneSqrt(Lanes x) {
-		Lanes r;
-		asm("vsqrtpd %1, %0" : "=x"(r) : "x"(x));
-		return r;
-	}
-	YADE_ALWAYS_INLINE Lanes laneSelect(LanesMask m, Lanes a, Lanes b) { return m ? a : b; }
-	// (std::max(x, 0) is x < 0 ? 0 : x, NaN kept)
-	YADE_ALWAYS_INLINE Lanes laneMax0(Lanes x) { return laneSelect(x < 0, Lanes {}, x); }
-#endif
-	template <class T> YADE_ALWAYS_INLINE T splat(Real x) {
-		if constexpr (std::is_same_v<T, Real>) return x;
-		else return T {} + x;
-	}
-
 	// ScGeom::precompute of an existing contact with McNamara's relative velocity: the rotations of the contact plane
 	// and the shear increment, for the previous normal n0 and the new one n; r1, r2 the reference radii, v and w the
 	// bodies' velocities and angular velocities
@@ -345,30 +318,7 @@ namespace {
 	// Four contacts at once (LawFunctor::BatchKernel): sphereKernelPlain's operations with four contacts in the lanes
 	// of AVX2 registers (the same roundings in each lane as in the scalar code: bit-identical), then the law's
 	// results stored and the forces added one contact after the other, in their order. The contacts' values come in
-	// and go out by transposition: four Reals in a row of each contact make four vectors (one per field).
-	YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void transpose4(Lanes& a, Lanes& b, Lanes& c, Lanes& d) {
-		const Lanes t0 = _mm256_unpacklo_pd(a, b), t1 = _mm256_unpackhi_pd(a, b), t2 = _mm256_unpacklo_pd(c, d), t3 = _mm256_unpackhi_pd(c, d);
-		a = _mm256_permute2f128_pd(t0, t2, 0x20), b = _mm256_permute2f128_pd(t1, t3, 0x20);
-		c = _mm256_permute2f128_pd(t0, t2, 0x31), d = _mm256_permute2f128_pd(t1, t3, 0x31);
-	}
-	YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void load4(const double* const* p, int off, Lanes& a, Lanes& b, Lanes& c, Lanes& d) {
-		a = _mm256_loadu_pd(p[0] + off), b = _mm256_loadu_pd(p[1] + off), c = _mm256_loadu_pd(p[2] + off), d = _mm256_loadu_pd(p[3] + off);
-		transpose4(a, b, c, d);
-	}
-	YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void load2(const double* const* p, int off, Lanes& a, Lanes& b) {
-		const Lanes u0 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p[0] + off)), _mm_loadu_pd(p[2] + off), 1);
-		const Lanes u1 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p[1] + off)), _mm_loadu_pd(p[3] + off), 1);
-		a = _mm256_unpacklo_pd(u0, u1), b = _mm256_unpackhi_pd(u0, u1);
-	}
-	YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void store4(double* const* p, int off, Lanes a, Lanes b, Lanes c, Lanes d) {
-		transpose4(a, b, c, d);
-		_mm256_storeu_pd(p[0] + off, a), _mm256_storeu_pd(p[1] + off, b), _mm256_storeu_pd(p[2] + off, c), _mm256_storeu_pd(p[3] + off, d);
-	}
-	YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void store2(double* const* p, int off, Lanes a, Lanes b) {
-		const Lanes lo = _mm256_unpacklo_pd(a, b), hi = _mm256_unpackhi_pd(a, b);
-		_mm_storeu_pd(p[0] + off, _mm256_castpd256_pd128(lo)), _mm_storeu_pd(p[1] + off, _mm256_castpd256_pd128(hi));
-		_mm_storeu_pd(p[2] + off, _mm256_extractf128_pd(lo, 1)), _mm_storeu_pd(p[3] + off, _mm256_extractf128_pd(hi, 1));
-	}
+	// and go out by transposition (lib/base/Lanes.hpp): four Reals in a row of each contact make four vectors.
 	// v += x (sub: v -= x) for the first three lanes of x
 	template <bool sub> YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void add3(Vector3r& v, Lanes x) {
 		double* p = v.data();
