@@ -1,4 +1,5 @@
 #include "pkg/dem/NewtonIntegrator.hpp"
+#include "lib/base/Lanes.hpp"
 
 #include <atomic>
 #include <functional>
@@ -20,6 +21,14 @@ namespace {
 		c            = x < 0 ? dp : c;
 		return a * c;
 	}
+#if defined(YADE_AVX2_CLONES)
+	YADE_ALWAYS_INLINE Lanes cundallDamped(Lanes a, Lanes v, Lanes hdt, Lanes dm, Lanes dp) {
+		const Lanes x = a * (v + hdt * a);
+		Lanes       c = laneSelect(x > 0, dm, splat<Lanes>(1));
+		c             = laneSelect(x < 0, dp, c);
+		return a * c;
+	}
+#endif
 	inline void cundallDamp(Real dt, Real damping, const Vector3r& vel, Vector3r& accel) {
 		const Real hdt = Real(0.5) * dt, dm = 1 - damping, dp = 1 + damping;
 		for (int i = 0; i < 3; i++)
@@ -125,57 +134,186 @@ namespace {
 	// local (the general code, a lambda capturing by reference, reloads them after each store into a State); the
 	// others by general(i), which adds its energies to E (so that all are summed in the order of the bodies).
 	using General = std::function<void(long)>;
+	// What a loop over the common case keeps: the largest squared velocity and displacement, a non-finite motion, and
+	// the energies (e: summed in the order of the bodies; E: the caller's, which general() adds to)
+	struct PlainSums {
+		Real         maxV2   = 0;
+		double       maxDisp = 0;
+		bool         bad     = false;
+		StepEnergies e;
+	};
+	// whether body b (at index i) is one of the common case
+	YADE_ALWAYS_INLINE bool plainBody(const Body* b, long i, bool exact) {
+		const State& s = *b->state;
+		return s.blockedDOFs == 0 && s.isDamped && s.mass > 0 && s.inertia[0] > 0 && s.inertia[1] > 0 && s.inertia[2] > 0 && b->id == i &&
+		       !b->isClumpMember() && !(exact && b->isAspherical());
+	}
+	// one body i of the loop: by the general code if it is not of the common case
 	template <bool energy>
-	YADE_ALWAYS_INLINE PlainResult integratePlainBody(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end, const Vector3r* F,
-	                                                  const Vector3r* T, const General& general, StepEnergies& E) {
+	YADE_ALWAYS_INLINE void plainStepOne(const PlainStep& P, const std::shared_ptr<Body>* bodies, long i, const Vector3r* F, const Vector3r* T,
+	                                     const General& general, StepEnergies& E, PlainSums& S) {
 		const Real     dt = P.dt, hdt = Real(0.5) * P.dt, dm = P.dm, dp = P.dp;
 		const Vector3r g     = P.gravity;
 		const bool     dampG = P.dampGravity, exact = P.exactAsphericalRot, kinSplit = P.kinSplit, damping = P.damped;
 		const bool     gravity = g != Vector3r::Zero();
-		SphereKinematics::PosRad* const pr = P.pr;
-		SphereKinematics::VelAng* const va = P.va;
-		Real                            maxV2   = 0;
-		double                          maxDisp = 0;
-		bool                            bad     = false;
-		StepEnergies                    e       = E;
-		auto damped = [hdt, dm, dp](Real a, Real v) { return cundallDamped(a, v, hdt, dm, dp); };
+		auto           damped  = [hdt, dm, dp](Real a, Real v) { return cundallDamped(a, v, hdt, dm, dp); };
+		StepEnergies&  e       = S.e;
+		const Body*    b       = bodies[i].get();
+		if (!b) return;
+		State& s = *b->state;
+		if (!plainBody(b, i, exact)) {
+			if (energy) E = e;
+			general(i);
+			if (energy) e = E;
+			return;
+		}
+		if (energy) {
+			addKinetic(s, b->isAspherical(), kinSplit, e);
+			if (gravity) e.grav += -g.dot(s.vel) * s.mass * dt;
+		}
+		Vector3r la = F[i] / s.mass;
+		if (dampG) la += g;
+		const Vector3r undampedL = la;
+		la = Vector3r(damped(la[0], s.vel[0]), damped(la[1], s.vel[1]), damped(la[2], s.vel[2]));
+		if (energy && damping) e.damp += dampingWork(undampedL - la, Vector3r::Constant(s.mass), s.vel, dt);
+		if (!dampG) la += g;
+		Vector3r       vel       = s.vel + dt * la;
+		Vector3r       aa        = T[i].cwiseQuotient(s.inertia);
+		const Vector3r undampedA = aa;
+		aa                       = Vector3r(damped(aa[0], s.angVel[0]), damped(aa[1], s.angVel[1]), damped(aa[2], s.angVel[2]));
+		if (energy && damping) e.damp += dampingWork(undampedA - aa, s.inertia, s.angVel, dt);
+		const Vector3r angVel = s.angVel + dt * aa;
+		const Vector3r pos    = s.pos + vel * dt;
+		s.vel = vel, s.angVel = angVel, s.pos = pos;
+		rotateByAngVel(s.ori, angVel, dt);
+		S.maxV2 = std::max(S.maxV2, vel.squaredNorm());
+		if (P.pr) keepKinematics(P.pr[i], P.va[i], pos, vel, angVel, S.maxDisp, S.bad);
+	}
+	template <bool energy>
+	YADE_ALWAYS_INLINE PlainResult integratePlainBody(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end, const Vector3r* F,
+	                                                  const Vector3r* T, const General& general, StepEnergies& E) {
+		PlainSums S;
+		S.e = E;
 		for (long i = begin; i < end; i++) {
 			prefetchBodies(bodies, i, end);
-			const Body* b = bodies[i].get();
-			if (!b) continue;
-			State& s = *b->state;
-			if (!(s.blockedDOFs == 0 && s.isDamped && s.mass > 0 && s.inertia[0] > 0 && s.inertia[1] > 0 && s.inertia[2] > 0 && b->id == i &&
-			      !b->isClumpMember() && !(exact && b->isAspherical()))) {
-				if (energy) E = e;
-				general(i);
-				if (energy) e = E;
-				continue;
-			}
-			if (energy) {
-				addKinetic(s, b->isAspherical(), kinSplit, e);
-				if (gravity) e.grav += -g.dot(s.vel) * s.mass * dt;
-			}
-			Vector3r la = F[i] / s.mass;
-			if (dampG) la += g;
-			const Vector3r undampedL = la;
-			la = Vector3r(damped(la[0], s.vel[0]), damped(la[1], s.vel[1]), damped(la[2], s.vel[2]));
-			if (energy && damping) e.damp += dampingWork(undampedL - la, Vector3r::Constant(s.mass), s.vel, dt);
-			if (!dampG) la += g;
-			Vector3r vel = s.vel + dt * la;
-			Vector3r aa  = T[i].cwiseQuotient(s.inertia);
-			const Vector3r undampedA = aa;
-			aa           = Vector3r(damped(aa[0], s.angVel[0]), damped(aa[1], s.angVel[1]), damped(aa[2], s.angVel[2]));
-			if (energy && damping) e.damp += dampingWork(undampedA - aa, s.inertia, s.angVel, dt);
-			const Vector3r angVel = s.angVel + dt * aa;
-			const Vector3r pos    = s.pos + vel * dt;
-			s.vel = vel, s.angVel = angVel, s.pos = pos;
-			rotateByAngVel(s.ori, angVel, dt);
-			maxV2 = std::max(maxV2, vel.squaredNorm());
-			if (pr) keepKinematics(pr[i], va[i], pos, vel, angVel, maxDisp, bad);
+			plainStepOne<energy>(P, bodies, i, F, T, general, E, S);
 		}
-		if (energy) E = e;
-		return { maxV2, maxDisp, bad };
+		if (energy) E = S.e;
+		return { S.maxV2, S.maxDisp, S.bad };
 	}
+#if defined(YADE_AVX2_CLONES)
+	// whether the fields plainFour moves as rows of Reals are where it expects them (checked once)
+	bool fourLayoutHolds() {
+		State         s;
+		const double* m = &s.mass;
+		return s.pos.data() == m + 1 && s.vel.data() == m + 4 && s.angVel.data() == m + 7 && s.inertia.data() == m + 10 && s.ori.coeffs().data() == m + 14 &&
+		       &s.ori.x() == m + 14 && &s.ori.w() == m + 17 && sizeof(Vector3r) == 3 * sizeof(double) && sizeof(SphereKinematics::PosRad) == 4 * sizeof(double) &&
+		       sizeof(SphereKinematics::VelAng) == 8 * sizeof(double);
+	}
+	// rows v[0..3] of three Reals (contiguous) as three vectors (without reading past v[3])
+	YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void loadRows3(const Vector3r* v, Lanes& x, Lanes& y, Lanes& z) {
+		Lanes a = _mm256_loadu_pd(v[0].data()), b = _mm256_loadu_pd(v[1].data()), c = _mm256_loadu_pd(v[2].data());
+		Lanes d = _mm256_permute4x64_pd(_mm256_loadu_pd(v[3].data() - 1), 0x39);  // (v[2].z, v[3] rotated to v[3], v[2].z)
+		transpose4(a, b, c, d);
+		x = a, y = b, z = c;
+	}
+	// Four bodies of the common case at once, without energies: plainStepOne's operations on each of them in the lanes
+	// of AVX2 registers, to the bit (Eigen's quaternion product and norm in the order of its SSE code). A lane whose
+	// rotation needs sine and cosine (a half-angle beyond the Taylor series' cutoff) is rotated by rotateByAngVel; a
+	// lane not kept in the arrays, or moved by a non-finite amount, by keepKinematics.
+	YADE_TARGET_AVX2 void plainFour(const PlainStep& P, State* const* st, long i, const Vector3r* F, const Vector3r* T, Lanes& maxV2, Lanes& maxDisp, bool& bad) {
+		double* S[4] = { &st[0]->mass, &st[1]->mass, &st[2]->mass, &st[3]->mass };
+		const double* const* Sc = const_cast<const double* const*>(S);
+		const Lanes          dt = splat<Lanes>(P.dt), hdt = splat<Lanes>(Real(0.5) * P.dt), dm = splat<Lanes>(P.dm), dp = splat<Lanes>(P.dp);
+		const Lanes          gx = splat<Lanes>(P.gravity[0]), gy = splat<Lanes>(P.gravity[1]), gz = splat<Lanes>(P.gravity[2]);
+		Lanes                mass, px, py, pz, vx, vy, vz, wx, wy, wz, ix, iy;
+		load4(Sc, 0, mass, px, py, pz), load4(Sc, 4, vx, vy, vz, wx), load4(Sc, 8, wy, wz, ix, iy);
+		const Lanes iz { S[0][12], S[1][12], S[2][12], S[3][12] };
+		Lanes       fx, fy, fz, tx, ty, tz;
+		loadRows3(F + i, fx, fy, fz), loadRows3(T + i, tx, ty, tz);
+		// translation, then rotation (velocities mid-step), positions
+		Lanes lx = fx / mass, ly = fy / mass, lz = fz / mass;
+		if (P.dampGravity) lx = lx + gx, ly = ly + gy, lz = lz + gz;
+		lx = cundallDamped(lx, vx, hdt, dm, dp), ly = cundallDamped(ly, vy, hdt, dm, dp), lz = cundallDamped(lz, vz, hdt, dm, dp);
+		if (!P.dampGravity) lx = lx + gx, ly = ly + gy, lz = lz + gz;
+		const Lanes nvx = vx + dt * lx, nvy = vy + dt * ly, nvz = vz + dt * lz;
+		Lanes       ax = tx / ix, ay = ty / iy, az = tz / iz;
+		ax = cundallDamped(ax, wx, hdt, dm, dp), ay = cundallDamped(ay, wy, hdt, dm, dp), az = cundallDamped(az, wz, hdt, dm, dp);
+		const Lanes nwx = wx + dt * ax, nwy = wy + dt * ay, nwz = wz + dt * az;
+		const Lanes npx = px + nvx * dt, npy = py + nvy * dt, npz = pz + nvz * dt;
+		store4(S, 1, npx, npy, npz, nvx), store4(S, 5, nvy, nvz, nwx, nwy);
+#pragma GCC unroll 4
+		for (int k = 0; k < 4; k++)
+			S[k][9] = nwz[k];
+		// rotateByAngVel
+		const Real      h = Real(0.5) * P.dt;
+		constexpr double cutoff = 0.01;  // (rotateByAngVel's for double)
+		const Lanes     w2 = nwx * nwx + nwy * nwy + nwz * nwz, x2 = w2 * h * h;
+		const Real      s3 = Real(1) / 6, s5 = Real(1) / 120, s7 = Real(1) / 5040;
+		const Real      c2 = Real(1) / 2, c4 = Real(1) / 24, c6 = Real(1) / 720, c8 = Real(1) / 40320;
+		const Lanes     kk = h * (Real(1) - x2 * (s3 - x2 * (s5 - x2 * s7)));
+		const Lanes     c  = Real(1) - x2 * (c2 - x2 * (c4 - x2 * (c6 - x2 * c8)));
+		const Lanes     qx = kk * nwx, qy = kk * nwy, qz = kk * nwz;
+		Lanes           ox, oy, oz, ow;
+		load4(Sc, 14, ox, oy, oz, ow);
+		Lanes       rx = (c * ox + qy * oz) - (qz * oy - qx * ow), ry = (c * oy + qy * ow) + (qz * ox - qx * oz);
+		Lanes       rz = (c * oz - qy * ox) + (qz * ow + qx * oy), rw = (c * ow - qy * oy) - (qz * oz + qx * ox);
+		const Lanes n = laneSqrt((rx * rx + rz * rz) + (ry * ry + rw * rw)), inv = Real(1) / n;
+		const LanesMask pos = n > 0, still = w2 == 0;
+		rx = laneSelect(still, ox, laneSelect(pos, rx * inv, rx)), ry = laneSelect(still, oy, laneSelect(pos, ry * inv, ry));
+		rz = laneSelect(still, oz, laneSelect(pos, rz * inv, rz)), rw = laneSelect(still, ow, laneSelect(pos, rw * inv, rw));
+		store4(S, 14, rx, ry, rz, rw);
+		const LanesMask taylor = x2 < Real(cutoff * cutoff);
+		if (_mm256_movemask_pd(Lanes(taylor | still)) != 15)
+			for (int k = 0; k < 4; k++)
+				if (!taylor[k] && !still[k]) {
+					Quaternionr q(ow[k], ox[k], oy[k], oz[k]);
+					rotateByAngVel(q, Vector3r(nwx[k], nwy[k], nwz[k]), P.dt);
+					st[k]->ori = q;
+				}
+		const Lanes v2 = nvx * nvx + nvy * nvy + nvz * nvz;
+		maxV2          = laneSelect(maxV2 < v2, v2, maxV2);
+		if (!P.pr) return;
+		// keepKinematics
+		double* R[4] = { P.pr[i].pos.data(), P.pr[i + 1].pos.data(), P.pr[i + 2].pos.data(), P.pr[i + 3].pos.data() };
+		Lanes   qx0, qy0, qz0, rad;
+		load4(const_cast<const double* const*>(R), 0, qx0, qy0, qz0, rad);
+		const Lanes dx = npx - qx0, dy = npy - qy0, dz = npz - qz0, d = laneSqrt(dx * dx + dy * dy + dz * dz);
+		if (_mm256_movemask_pd(Lanes((rad >= 0) & ((d - d) == 0))) == 15) {
+			maxDisp    = laneSelect(maxDisp < d, d, maxDisp);
+			double* V[4] = { P.va[i].vel.data(), P.va[i + 1].vel.data(), P.va[i + 2].vel.data(), P.va[i + 3].vel.data() };
+			store4(R, 0, npx, npy, npz, rad), store4(V, 0, nvx, nvy, nvz, nwx), store2(V, 4, nwy, nwz);
+			return;
+		}
+		double md = 0;
+		for (int k = 0; k < 4; k++)
+			keepKinematics(P.pr[i + k], P.va[i + k], Vector3r(npx[k], npy[k], npz[k]), Vector3r(nvx[k], nvy[k], nvz[k]), Vector3r(nwx[k], nwy[k], nwz[k]), md, bad);
+		maxDisp = laneSelect(maxDisp < md, splat<Lanes>(md), maxDisp);
+	}
+	YADE_ALWAYS_INLINE YADE_TARGET_AVX2 Real laneMax(Lanes x) { return std::max(std::max(std::max(x[0], x[1]), x[2]), x[3]); }
+	// the common case without energies, four bodies at a time where all four are of it
+	YADE_TARGET_AVX2 PlainResult integrateFoursAvx2(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end, const Vector3r* F,
+	                                                const Vector3r* T, const General& general, StepEnergies& E) {
+		PlainSums S;
+		Lanes     maxV2 {}, maxDisp {};
+		long      i = begin;
+		for (; i + 4 <= end; i += 4) {
+			for (int k = 0; k < 4; k++)
+				prefetchBodies(bodies, i + k, end);
+			const Body* b[4] = { bodies[i].get(), bodies[i + 1].get(), bodies[i + 2].get(), bodies[i + 3].get() };
+			if (b[0] && b[1] && b[2] && b[3] && plainBody(b[0], i, P.exactAsphericalRot) && plainBody(b[1], i + 1, P.exactAsphericalRot) &&
+			    plainBody(b[2], i + 2, P.exactAsphericalRot) && plainBody(b[3], i + 3, P.exactAsphericalRot)) {
+				State* st[4] = { b[0]->state.get(), b[1]->state.get(), b[2]->state.get(), b[3]->state.get() };
+				plainFour(P, st, i, F, T, maxV2, maxDisp, S.bad);
+			} else
+				for (int k = 0; k < 4; k++)
+					plainStepOne<false>(P, bodies, i + k, F, T, general, E, S);
+		}
+		for (; i < end; i++)
+			plainStepOne<false>(P, bodies, i, F, T, general, E, S);
+		return { std::max(S.maxV2, laneMax(maxV2)), std::max(S.maxDisp, double(laneMax(maxDisp))), S.bad };
+	}
+#endif
 	PlainResult integratePlain(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end, const Vector3r* F, const Vector3r* T,
 	                           const General& general, StepEnergies& E) {
 		return P.energy ? integratePlainBody<true>(P, bodies, begin, end, F, T, general, E)
@@ -185,8 +323,9 @@ namespace {
 	// the same compiled for AVX2 (lib/base/Math.hpp)
 	YADE_TARGET_AVX2 PlainResult integratePlainAvx2(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end,
 	                                                               const Vector3r* F, const Vector3r* T, const General& general, StepEnergies& E) {
-		return P.energy ? integratePlainBody<true>(P, bodies, begin, end, F, T, general, E)
-		                : integratePlainBody<false>(P, bodies, begin, end, F, T, general, E);
+		static const bool four = fourLayoutHolds();
+		if (P.energy) return integratePlainBody<true>(P, bodies, begin, end, F, T, general, E);
+		return four ? integrateFoursAvx2(P, bodies, begin, end, F, T, general, E) : integratePlainBody<false>(P, bodies, begin, end, F, T, general, E);
 	}
 #endif
 	PlainResult integratePlainBest(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end, const Vector3r* F, const Vector3r* T,

@@ -69,9 +69,11 @@ class TestFreeFall(unittest.TestCase):
 
 
     def testCommonCaseGivesTheGeneralNumbers(self):
-        # NewtonIntegrator integrates free damped spheres in a loop of its own; with a group mask every body takes the
-        # general code: trajectories and energies identical to the bit, damped, with and without dampGravity, with and
-        # without energy tracking, and alongside bodies the general code handles (blocked DOFs, not damped)
+        # NewtonIntegrator integrates free damped spheres in a loop of its own (four at a time where the processor has
+        # AVX2); with a group mask every body takes the general code: trajectories and energies identical to the bit,
+        # damped, with and without dampGravity, with and without energy tracking, alongside bodies the general code
+        # handles (blocked DOFs, not damped), with spheres not rotating and spinning so fast that the rotation takes
+        # sine and cosine instead of their series
         def run(general, energy, dampGravity):
             O.reset()
             from yade import pack
@@ -83,12 +85,17 @@ class TestFreeFall(unittest.TestCase):
             O.bodies[4].state.isDamped = False
             for b in O.bodies:
                 b.state.angVel = (b.id % 3, -1, .5)
+            O.dt = .5 * utils.PWaveTimeStep()
+            for i in (6, 9, 10):
+                O.bodies[i].state.angVel = (0, 0, 0)
+                O.bodies[i].state.ori = Quaternion(.6, .9, .3, .1 * i)  # (not rotating: not normalised either)
+            for i in (7, 13, 14, 15, 16):
+                O.bodies[i].state.angVel = (0, .03 / O.dt, 0)  # (a half-angle of 0.015 per step, beyond the series' 0.01)
             O.engines = standardEngines(damping=.4, gravity=(1, 0, -300))
             O.engines[-1].dampGravity = dampGravity
             if general:
                 self.assertTrue(all(b.groupMask & 1 for b in O.bodies))
                 O.engines[-1].mask = 1  # (every body moves, by the general code)
-            O.dt = .5 * utils.PWaveTimeStep()
             O.trackEnergy = energy
             O.run(400, True)
             self.assertGreater(O.interactions.countReal(), 10)
