@@ -477,7 +477,7 @@ LawFunctor::SphereContactKernel Law2_ScGeom_FrictPhys_CundallStrack::sphereConta
 LawFunctor::SphereContactKernel Law2_ScGeom_FrictPhys_CundallStrack::stepKernel(SphereContactKernel k, const IGeomFunctor& ig2) const {
 	// (the tests of sphereKernel, made once per step instead of once per contact; the AVX2 copies where they run)
 	const bool energy = scene && scene->trackEnergy;
-	bool       avx2   = false;
+	[[maybe_unused]] bool avx2 = false;
 #if defined(YADE_AVX2_CLONES)
 	avx2 = useAvx2();
 #endif

@@ -442,6 +442,9 @@ void NewtonIntegrator::action() {
 	if (nThreads > 1 && nb > 2000) {
 		constexpr long            chunk = 256;
 		std::unique_ptr<Cursor[]> cursors(new Cursor[nThreads]);  // (per part: the next chunk's offset in it)
+		// The energies are summed per chunk (plain) or per thread (static parts), then in the order of the chunks or
+		// threads: the same numbers in every run with this number of threads, whichever thread took which chunk.
+		std::vector<StepEnergies> partE(energy ? (plain ? nb / chunk + nThreads + 1 : nThreads) : 0);
 #pragma omp parallel num_threads(nThreads)
 		{
 			Real         mv2 = 0;
@@ -454,13 +457,18 @@ void NewtonIntegrator::action() {
 				// chunks left in the other parts (the cores of a virtual machine can run at different speeds; no body's
 				// motion depends on which thread moves it). Faster than chunks all taken in turn (in-process
 				// alternation, +4-7 %), which was faster than a static split.
-				const General general = [&](long i) { integrate(i, mv2, E, md, bad); };
+				StepEnergies* sums    = &E;  // (the chunk's, where the energies are tracked)
+				const General general = [&](long i) { integrate(i, mv2, *sums, md, bad); };
 				const int     t = omp_get_thread_num(), k = omp_get_num_threads();
 				for (int d = 0; d < k; d++) {
 					const int  l  = (t + d) % k;
 					const long lo = nb * l / k, hi = nb * (l + 1) / k;
+					long       first = 0;  // (the index of the part's first chunk)
+					for (int j = 0; energy && j < l; j++)
+						first += (nb * (j + 1) / k - nb * j / k + chunk - 1) / chunk;
 					for (long c; (c = lo + cursors[l].next.fetch_add(chunk, std::memory_order_relaxed)) < hi;) {
-						PlainResult r = integratePlainBest(P, bodies.data(), c, std::min(hi, c + chunk), F, T, general, E);
+						if (energy) sums = &partE[first + (c - lo) / chunk];
+						PlainResult r = integratePlainBest(P, bodies.data(), c, std::min(hi, c + chunk), F, T, general, *sums);
 						mv2 = std::max(mv2, r.maxV2), md = std::max(md, r.maxDisp), bad = bad || r.badDisp;
 					}
 				}
@@ -470,15 +478,17 @@ void NewtonIntegrator::action() {
 					prefetchBodies(bodies.data(), i, nb);
 					integrate(i, mv2, E, md, bad);
 				}
+				if (energy) partE[omp_get_thread_num()] = E;
 			}
 #pragma omp critical(yadeNewtonReduce)
 			{
 				maxV2   = std::max(maxV2, mv2);
 				maxDisp = std::max(maxDisp, md);
 				badDisp = badDisp || bad;
-				En.kin += E.kin, En.kinT += E.kinT, En.kinR += E.kinR, En.damp += E.damp, En.grav += E.grav;
 			}
 		}
+		for (const StepEnergies& E : partE)
+			En.kin += E.kin, En.kinT += E.kinT, En.kinR += E.kinR, En.damp += E.damp, En.grav += E.grav;
 	} else if (plain) {
 		// (the energies summed in the order of the bodies, the general code's too: the same numbers as the general
 		// code alone)

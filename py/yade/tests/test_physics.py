@@ -247,6 +247,30 @@ class TestEnergies(unittest.TestCase):
     def setUp(self):
         O.reset()
 
+    def testEnergiesRepeatOnThreeThreads(self):
+        # NewtonIntegrator on several threads (more than 2000 bodies) sums the energies per chunk of bodies, whichever
+        # thread took it, then in the order of the chunks: a run repeated gives the same energies to the bit (the
+        # threads' sums in the order they finished did not), with the common case and with the general code (mask)
+        def run(mask):
+            O.reset()
+            O.trackEnergy = True
+            O.bodies.append(utils.wall(0, axis=2, sense=1))
+            from yade import pack
+            sp = pack.SpherePack()
+            sp.makeCloud((0, 0, 0), (1, 1, 1), rMean=.025, rRelFuzz=.3, seed=4)
+            sp.toSimulation()
+            O.engines = standardEngines(damping=.3, gravity=(0, 0, -30))
+            O.engines[-1].ompThreads, O.engines[-1].mask = 3, mask
+            O.dt = .5 * utils.PWaveTimeStep()
+            O.run(200, True)
+            self.assertGreater(len(O.bodies), 2000)
+            return sorted(O.energy.items())
+        for mask in (0, 1):
+            first = run(mask)
+            self.assertGreater(dict(first)['kinetic'], 0)
+            for k in range(2):
+                self.assertEqual(run(mask), first)
+
     def testDocumentedEnergyValues(self):
         # the documentation's addAutoData example: a ball r=1, GravityEngine (g=10), damping .4, two steps
         O.bodies.append(utils.sphere((0, 0, 0), 1))
