@@ -60,8 +60,8 @@ public:
 	};
 	// A fused kernel updates the geometry of a real contact (what `ig2` would do) and applies this law to it, reading
 	// the bodies from the arrays (the second body is a sphere in them; the first is one too, or, for a wall, read from
-	// its objects); it returns false when the contact is gone (the loop then resets the interaction). The results are
-	// those of ig2.go followed by go, to the bit.
+	// its objects), and adds forces and torques to these two bodies only; it returns false when the contact is gone
+	// (the loop then resets the interaction). The results are those of ig2.go followed by go, to the bit.
 	using SphereContactKernel = bool (*)(IGeomFunctor& ig2, LawFunctor& law, const SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& g, IPhys& p);
 	// the kernel for contacts made by this Ig2 with this geometry and physics (exact classes), or nullptr
 	virtual SphereContactKernel sphereContactKernel(const IGeomFunctor& ig2, const IGeom& g, const IPhys& p) const { return nullptr; }

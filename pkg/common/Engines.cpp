@@ -426,6 +426,11 @@ void InteractionLoop::action() {
 				}
 			queued = 0;
 		};
+		auto inQueue = [&](Body::id_t x, Body::id_t y) {
+			for (int q = 0; q < queued; q++)
+				if (queue[q]->id1 == x || queue[q]->id2 == x || queue[q]->id1 == y || queue[q]->id2 == y) return true;
+			return false;
+		};
 		// the entry's step; true if it is to wait in the queue instead
 		auto step = [&](long i) __attribute__((always_inline)) {
 			InteractionContainer::Hot& h = H[i];
@@ -440,7 +445,9 @@ void InteractionLoop::action() {
 			} else if (h.kind == HOT_REAL) {
 				const KernelSlot& ks = kernels[h.law];
 				if (ks.batch) return true;
-				if (queued) flush();
+				// (a kernel adds forces to its two bodies only: the queue runs first if it holds either of them, the
+				// sums of every body then stay in the order of the table; a wall's contacts are not in the queue)
+				if (queued && inQueue(h.id1, h.id2)) flush();
 				if (!ks.step(*ks.ig2, *ks.law, a, h.id1, h.id2, *h.geom, *h.phys)) ended(i, ks);
 				return false;
 			}
