@@ -426,7 +426,8 @@ void InteractionLoop::action() {
 				}
 			queued = 0;
 		};
-		auto inQueue = [&](Body::id_t x, Body::id_t y) {
+		const bool energyOrder = sc.trackEnergy;
+		auto       inQueue     = [&](Body::id_t x, Body::id_t y) {
 			for (int q = 0; q < queued; q++)
 				if (queue[q]->id1 == x || queue[q]->id2 == x || queue[q]->id1 == y || queue[q]->id2 == y) return true;
 			return false;
@@ -446,8 +447,9 @@ void InteractionLoop::action() {
 				const KernelSlot& ks = kernels[h.law];
 				if (ks.batch) return true;
 				// (a kernel adds forces to its two bodies only: the queue runs first if it holds either of them, the
-				// sums of every body then stay in the order of the table; a wall's contacts are not in the queue)
-				if (queued && inQueue(h.id1, h.id2)) flush();
+				// sums of every body then stay in the order of the table; a wall's contacts are not in the queue. With
+				// the energies, always: they are summed in the order of the table too.)
+				if (queued && (energyOrder || inQueue(h.id1, h.id2))) flush();
 				if (!ks.step(*ks.ig2, *ks.law, a, h.id1, h.id2, *h.geom, *h.phys)) ended(i, ks);
 				return false;
 			}
