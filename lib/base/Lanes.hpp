@@ -11,7 +11,9 @@
 
 #if defined(YADE_AVX2_CLONES)
 #include <immintrin.h>
-// (the 32-byte vectors live only in functions compiled for AVX2 and in the templates inlined there)
+// (the 32-byte vectors live only in functions compiled for AVX2 and in the templates inlined there; the warning is
+// off for the rest of the files including this header, the two per-step sources, since they instantiate the
+// templates after it)
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 
@@ -50,11 +52,6 @@ YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void transpose4(Lanes& a, Lanes& b, Lanes& c
 YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void load4(const double* const* p, int off, Lanes& a, Lanes& b, Lanes& c, Lanes& d) {
 	a = _mm256_loadu_pd(p[0] + off), b = _mm256_loadu_pd(p[1] + off), c = _mm256_loadu_pd(p[2] + off), d = _mm256_loadu_pd(p[3] + off);
 	transpose4(a, b, c, d);
-}
-YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void load2(const double* const* p, int off, Lanes& a, Lanes& b) {
-	const Lanes u0 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p[0] + off)), _mm_loadu_pd(p[2] + off), 1);
-	const Lanes u1 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p[1] + off)), _mm_loadu_pd(p[3] + off), 1);
-	a = _mm256_unpacklo_pd(u0, u1), b = _mm256_unpackhi_pd(u0, u1);
 }
 // the reverse: field j of object k from lane k of vector j
 YADE_ALWAYS_INLINE YADE_TARGET_AVX2 void store4(double* const* p, int off, Lanes a, Lanes b, Lanes c, Lanes d) {

@@ -404,9 +404,9 @@ void InteractionLoop::action() {
 			else h.setKind(HOT_UNKNOWN);
 		};
 		// Real contacts of a slot with a batch kernel wait here until there are four, which it then runs at once; any
-		// entry that may add forces runs them first (the forces are added in the order of the entries: the same sums as
-		// the kernel one by one). They are kept in `active` when met (at queuePos); those that ended leave it then (the
-		// entries kept after them, a few, move down).
+		// entry that may add forces to their bodies runs them first (each body's forces are added in the order of the
+		// entries: the same sums as the kernel one by one; see the shortcut in `step`). They are kept in `active` when
+		// met (at queuePos); those that ended leave it then (the entries kept after them, a few, move down).
 		InteractionContainer::Hot* queue[LawFunctor::batchSize];
 		long                       queuePos[LawFunctor::batchSize];
 		int                        queued = 0, queueSlot = -1;

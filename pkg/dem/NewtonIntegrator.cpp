@@ -219,8 +219,8 @@ namespace {
 	}
 	// Four bodies of the common case at once, without energies: plainStepOne's operations on each of them in the lanes
 	// of AVX2 registers, to the bit (Eigen's quaternion product and norm in the order of its SSE code). A lane whose
-	// rotation needs sine and cosine (a half-angle beyond the Taylor series' cutoff) is rotated by rotateByAngVel; a
-	// lane not kept in the arrays, or moved by a non-finite amount, by keepKinematics.
+	// rotation needs sine and cosine (a half-angle beyond the Taylor series' cutoff) is rotated by rotateByAngVel; if
+	// a lane is not kept in the arrays, or moved by a non-finite amount, keepKinematics takes the four one by one.
 	YADE_TARGET_AVX2 void plainFour(const PlainStep& P, State* const* st, long i, const Vector3r* F, const Vector3r* T, Lanes& maxV2, Lanes& maxDisp, bool& bad) {
 		double* S[4] = { &st[0]->mass, &st[1]->mass, &st[2]->mass, &st[3]->mass };
 		const double* const* Sc = const_cast<const double* const*>(S);

@@ -73,7 +73,7 @@ class TestFreeFall(unittest.TestCase):
         # AVX2); with a group mask every body takes the general code: trajectories and energies identical to the bit,
         # damped, with and without dampGravity, with and without energy tracking, alongside bodies the general code
         # handles (blocked DOFs, not damped), with spheres not rotating and spinning so fast that the rotation takes
-        # sine and cosine instead of their series
+        # sine and cosine instead of their series, and a box (moved like a sphere, but not kept in the spheres' arrays)
         def run(general, energy, dampGravity):
             O.reset()
             from yade import pack
@@ -83,6 +83,9 @@ class TestFreeFall(unittest.TestCase):
             sp.toSimulation()
             O.bodies[3].state.blockedDOFs = 'xZ'
             O.bodies[4].state.isDamped = False
+            O.bodies.append(utils.box((.3, .3, .8), (.04, .05, .06)))  # (free, of the common case, not in the spheres' arrays)
+            O.bodies[-1].aspherical = False
+            self.assertTrue(O.bodies[-1].dynamic)
             for b in O.bodies:
                 b.state.angVel = (b.id % 3, -1, .5)
             O.dt = .5 * utils.PWaveTimeStep()
@@ -246,6 +249,27 @@ class TestBoxAndWallSupport(unittest.TestCase):
 class TestEnergies(unittest.TestCase):
     def setUp(self):
         O.reset()
+
+    def testCommonCaseOnThreeThreadsGivesTheGeneralNumbers(self):
+        # more than 2000 bodies: NewtonIntegrator's threads take chunks of its common case (four bodies at a time with
+        # AVX2); with a group mask the general code moves them all: the same trajectories, to the bit
+        def run(mask):
+            O.reset()
+            O.bodies.append(utils.wall(0, axis=2, sense=1))
+            from yade import pack
+            sp = pack.SpherePack()
+            sp.makeCloud((0, 0, 0), (1, 1, 1), rMean=.025, rRelFuzz=.3, seed=4)
+            sp.toSimulation()
+            for b in O.bodies:
+                b.state.angVel = (b.id % 5, -2, 1)
+            O.engines = standardEngines(damping=.3, gravity=(0, 0, -300))
+            O.engines[-1].ompThreads, O.engines[-1].mask = 3, mask
+            O.dt = .5 * utils.PWaveTimeStep()
+            O.run(300, True)
+            self.assertGreater(len(O.bodies), 2000)
+            self.assertGreater(O.interactions.countReal(), 100)
+            return [(tuple(b.state.pos), tuple(b.state.vel), tuple(b.state.angVel), tuple(b.state.ori)) for b in O.bodies]
+        self.assertEqual(run(0), run(1))
 
     def testEnergiesRepeatOnThreeThreads(self):
         # NewtonIntegrator on several threads (more than 2000 bodies) sums the energies per chunk of bodies, whichever
@@ -538,12 +562,13 @@ class TestFastPath(unittest.TestCase):
 
     def testContactsEndingInBatches(self):
         # established sphere contacts go through the kernel four at a time where the processor has AVX2 (a queue in the
-        # walk, run before any entry that may add forces): a packing squeezed together, then let go, sheds its
-        # contacts a few at a time, inside batches, next to wall contacts and contacts forming; the numbers are those
-        # of the generic path, on one and two threads, energies included
-        def setup(threads):
+        # walk, run before any entry that may add forces to the same bodies, before any with energy tracking): a
+        # packing squeezed together, then let go, sheds its contacts a few at a time, inside batches, next to wall
+        # contacts and contacts forming; the numbers are those of the generic path, on one and two threads, with and
+        # without energies
+        def setup(threads, energy):
             def make():
-                O.trackEnergy = True
+                O.trackEnergy = energy
                 O.bodies.append([utils.wall(0, axis=2, sense=1), utils.wall(0, axis=0, sense=1), utils.wall(1, axis=0, sense=-1)])
                 from yade import pack
                 sp = pack.SpherePack()
@@ -554,10 +579,10 @@ class TestFastPath(unittest.TestCase):
                 O.engines[2].ompThreads = threads
                 O.dt = .3 * utils.PWaveTimeStep()
             return make
-        for threads in (1, 2):
-            self._fastSlow(setup(threads), 300)
+        for threads, energy in ((1, True), (2, True), (1, False), (2, False)):
+            self._fastSlow(setup(threads, energy), 300)
             O.reset()
-            setup(threads)()
+            setup(threads, energy)()
             O.run(1, True)
             first = O.interactions.countReal()
             O.run(300, True)
