@@ -50,6 +50,13 @@ public:
 		}
 		addThreadSafe(name, val, reset, slot);
 	}
+	// this thread's deferred sum of a known energy (slot), or nullptr (then add by addDeferrable); valid until the
+	// thread adds an energy new to its sums
+	YADE_ALWAYS_INLINE Real* deferredSum(const Slot& slot) {
+		if (!deferred || slot.serial != serial.v) return nullptr;
+		auto& p = partial[omp_get_thread_num()];
+		return size_t(slot.id) < p.size() ? &p[slot.id] : nullptr;
+	}
 	int  findId(const std::string& name) const;
 	Real get(const std::string& name) const;  // KeyError if unknown
 	Real total() const;

@@ -63,16 +63,13 @@ namespace {
 	// The law's energies, for apply() and for the scalar kernel below: the work of a slip (slipDotFs:
 	// (trial - fs)·fs) and the elastic potential (fn2, fs2: the squared forces), each added under its name
 	YADE_ALWAYS_INLINE Real slipWork(Real ks, Real slipDotFs) { return ks > 0 ? (1 / ks) * slipDotFs : Real(0); }
+	YADE_ALWAYS_INLINE Real elasticOf(Real kn, Real ks, Real fn2, Real fs2) { return Real(0.5) * (kn > 0 ? fn2 / kn : 0) + Real(0.5) * (ks > 0 ? fs2 / ks : 0); }
 	// (the slots per thread, in the initial-exec model: the library is loaded with the program, and a general-dynamic
 	// thread-local costs a call per access)
-	YADE_ALWAYS_INLINE void addPlastDissip(Scene& sc, Real dissip) {
-		__attribute__((tls_model("initial-exec"))) static thread_local EnergyTracker::Slot slot;
-		sc.energy->addDeferrable("plastDissip", dissip, false, slot);
-	}
-	YADE_ALWAYS_INLINE void addElastPotential(Scene& sc, Real kn, Real ks, Real fn2, Real fs2) {
-		__attribute__((tls_model("initial-exec"))) static thread_local EnergyTracker::Slot slot;
-		sc.energy->addDeferrable("elastPotential", Real(0.5) * (kn > 0 ? fn2 / kn : 0) + Real(0.5) * (ks > 0 ? fs2 / ks : 0), true, slot);
-	}
+	__attribute__((tls_model("initial-exec"))) thread_local EnergyTracker::Slot plastSlot, elastSlot;
+	YADE_ALWAYS_INLINE void addPlastDissip(Scene& sc, Real dissip) { sc.energy->addDeferrable("plastDissip", dissip, false, plastSlot); }
+	YADE_ALWAYS_INLINE void addElastic(Scene& sc, Real e) { sc.energy->addDeferrable("elastPotential", e, true, elastSlot); }
+	YADE_ALWAYS_INLINE void addElastPotential(Scene& sc, Real kn, Real ks, Real fn2, Real fs2) { addElastic(sc, elasticOf(kn, ks, fn2, fs2)); }
 }
 
 // The law on one contact, on local values stored at the end; pos1/pos2 are the bodies' positions (read for the torques
@@ -383,6 +380,15 @@ namespace {
 		transpose4(nf[0], nf[1], nf[2], nf[3]), transpose4(sf[0], sf[1], sf[2], sf[3]), transpose4(f[0], f[1], f[2], f[3]);
 		transpose4(t1[0], t1[1], t1[2], t1[3]), transpose4(t2[0], t2[1], t2[2], t2[3]);
 		unsigned gone = 0;
+		Lanes    dissip {}, elastic {};
+		Real *   plast = nullptr, *elast = nullptr;
+		EnergyTracker* E = trackEnergy ? L.scene->energy.get() : nullptr;
+		if (trackEnergy) {
+			const Lanes half = splat<Lanes>(0.5), zero {};
+			dissip  = laneSelect(ks > 0, (Real(1) / ks) * dot(o.trial - o.fs, o.fs), zero);
+			elastic = half * laneSelect(kn > 0, dot(o.fn, o.fn) / kn, zero) + half * laneSelect(ks > 0, dot(o.fs, o.fs) / ks, zero);
+			plast = E->deferredSum(plastSlot), elast = E->deferredSum(elastSlot);
+		}
 #pragma GCC unroll 4
 		for (int k = 0; k < 4; k++) {
 			if (sg.un[k] < 0) {
@@ -390,10 +396,14 @@ namespace {
 				continue;
 			}
 			if (trackEnergy) {
-				FrictPhys& phys = *static_cast<FrictPhys*>(c[k]->phys);
-				const S3   fn = lane(o.fn, k), fs = lane(o.fs, k);
-				if (o.slide[k]) addPlastDissip(*L.scene, slipWork(phys.ks, dot(lane(o.trial, k) - fs, fs)));
-				addElastPotential(*L.scene, phys.kn, phys.ks, dot(fn, fn), dot(fs, fs));
+				// (slipWork and elasticOf in lanes; added one contact after the other, into this thread's deferred
+				// sums directly where they exist: a new energy's first add may move them)
+				if (o.slide[k]) {
+					if (plast) *plast += dissip[k];
+					else addPlastDissip(*L.scene, dissip[k]), plast = E->deferredSum(plastSlot), elast = E->deferredSum(elastSlot);
+				}
+				if (elast) *elast += elastic[k];
+				else addElastic(*L.scene, elastic[k]), plast = E->deferredSum(plastSlot), elast = E->deferredSum(elastSlot);
 			}
 			_mm256_storeu_pd(P[k] + 1, nf[k]), _mm256_storeu_pd(P[k] + 5, sf[k]);
 			add3<false>(a.force[c[k]->id1], f[k]), add3<true>(a.force[c[k]->id2], f[k]);
