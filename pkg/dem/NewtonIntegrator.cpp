@@ -221,7 +221,11 @@ namespace {
 	// of AVX2 registers, to the bit (Eigen's quaternion product and norm in the order of its SSE code). A lane whose
 	// rotation needs sine and cosine (a half-angle beyond the Taylor series' cutoff) is rotated by rotateByAngVel; if
 	// a lane is not kept in the arrays, or moved by a non-finite amount, keepKinematics takes the four one by one.
-	YADE_TARGET_AVX2 void plainFour(const PlainStep& P, State* const* st, long i, const Vector3r* F, const Vector3r* T, Lanes& maxV2, Lanes& maxDisp, bool& bad) {
+	// (lane-wise |a| for the energies' sums of absolute values)
+	YADE_ALWAYS_INLINE Lanes laneAbs(Lanes x) { return laneSelect(x < 0, -x, x); }
+	template <bool energy>
+	YADE_TARGET_AVX2 void plainFour(const PlainStep& P, State* const* st, long i, const Vector3r* F, const Vector3r* T, Lanes& maxV2, Lanes& maxDisp, bool& bad,
+	                                StepEnergies& e) {
 		double* S[4] = { &st[0]->mass, &st[1]->mass, &st[2]->mass, &st[3]->mass };
 		const double* const* Sc = const_cast<const double* const*>(S);
 		const Lanes          dt = splat<Lanes>(P.dt), hdt = splat<Lanes>(Real(0.5) * P.dt), dm = splat<Lanes>(P.dm), dp = splat<Lanes>(P.dp);
@@ -234,11 +238,31 @@ namespace {
 		// translation, then rotation (velocities mid-step), positions
 		Lanes lx = fx / mass, ly = fy / mass, lz = fz / mass;
 		if (P.dampGravity) lx = lx + gx, ly = ly + gy, lz = lz + gz;
+		const Lanes ulx = lx, uly = ly, ulz = lz;
 		lx = cundallDamped(lx, vx, hdt, dm, dp), ly = cundallDamped(ly, vy, hdt, dm, dp), lz = cundallDamped(lz, vz, hdt, dm, dp);
+		const Lanes cx = ulx - lx, cy = uly - ly, cz = ulz - lz;  // (what the damping took, for the energies)
 		if (!P.dampGravity) lx = lx + gx, ly = ly + gy, lz = lz + gz;
 		const Lanes nvx = vx + dt * lx, nvy = vy + dt * ly, nvz = vz + dt * lz;
 		Lanes       ax = tx / ix, ay = ty / iy, az = tz / iz;
+		const Lanes uax = ax, uay = ay, uaz = az;
 		ax = cundallDamped(ax, wx, hdt, dm, dp), ay = cundallDamped(ay, wy, hdt, dm, dp), az = cundallDamped(az, wz, hdt, dm, dp);
+		if (energy) {
+			// plainStepOne's energies (addKinetic of a body rotating as a sphere, the gravity's work, dampingWork),
+			// then added body after body
+			const Lanes half = splat<Lanes>(0.5);
+			const Lanes et   = half * mass * (vx * vx + vy * vy + vz * vz);
+			const Lanes er   = half * (wx * (ix * wx) + wy * (iy * wy) + wz * (iz * wz));
+			const Lanes gw   = -(gx * vx + gy * vy + gz * vz) * mass * dt;
+			const Lanes dl   = ((laneAbs((cx * mass) * vx) + laneAbs((cy * mass) * vy)) + laneAbs((cz * mass) * vz)) * dt;
+			const Lanes da   = ((laneAbs(((uax - ax) * ix) * wx) + laneAbs(((uay - ay) * iy) * wy)) + laneAbs(((uaz - az) * iz) * wz)) * dt;
+			const bool  gravity = P.gravity != Vector3r::Zero();
+			for (int k = 0; k < 4; k++) {
+				if (P.kinSplit) e.kinT += et[k], e.kinR += er[k];
+				else e.kin += et[k] + er[k];
+				if (gravity) e.grav += gw[k];
+				if (P.damped) e.damp += dl[k], e.damp += da[k];
+			}
+		}
 		const Lanes nwx = wx + dt * ax, nwy = wy + dt * ay, nwz = wz + dt * az;
 		const Lanes npx = px + nvx * dt, npy = py + nvy * dt, npz = pz + nvz * dt;
 		store4(S, 1, npx, npy, npz, nvx), store4(S, 5, nvy, nvz, nwx, nwy);
@@ -291,10 +315,12 @@ namespace {
 		maxDisp = laneSelect(maxDisp < md, splat<Lanes>(md), maxDisp);
 	}
 	YADE_ALWAYS_INLINE YADE_TARGET_AVX2 Real laneMax(Lanes x) { return std::max(std::max(std::max(x[0], x[1]), x[2]), x[3]); }
-	// the common case without energies, four bodies at a time where all four are of it
+	// the common case, four bodies at a time where all four are of it (with the energies: and not aspherical)
+	template <bool energy>
 	YADE_TARGET_AVX2 PlainResult integrateFoursAvx2(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end, const Vector3r* F,
 	                                                const Vector3r* T, const General& general, StepEnergies& E) {
 		PlainSums S;
+		S.e = E;
 		Lanes     maxV2 {}, maxDisp {};
 		long      i = begin;
 		for (; i + 4 <= end; i += 4) {
@@ -302,15 +328,17 @@ namespace {
 				prefetchBodies(bodies, i + k, end);
 			const Body* b[4] = { bodies[i].get(), bodies[i + 1].get(), bodies[i + 2].get(), bodies[i + 3].get() };
 			if (b[0] && b[1] && b[2] && b[3] && plainBody(b[0], i, P.exactAsphericalRot) && plainBody(b[1], i + 1, P.exactAsphericalRot) &&
-			    plainBody(b[2], i + 2, P.exactAsphericalRot) && plainBody(b[3], i + 3, P.exactAsphericalRot)) {
+			    plainBody(b[2], i + 2, P.exactAsphericalRot) && plainBody(b[3], i + 3, P.exactAsphericalRot) &&
+			    !(energy && (b[0]->isAspherical() || b[1]->isAspherical() || b[2]->isAspherical() || b[3]->isAspherical()))) {
 				State* st[4] = { b[0]->state.get(), b[1]->state.get(), b[2]->state.get(), b[3]->state.get() };
-				plainFour(P, st, i, F, T, maxV2, maxDisp, S.bad);
+				plainFour<energy>(P, st, i, F, T, maxV2, maxDisp, S.bad, S.e);
 			} else
 				for (int k = 0; k < 4; k++)
-					plainStepOne<false>(P, bodies, i + k, F, T, general, E, S);
+					plainStepOne<energy>(P, bodies, i + k, F, T, general, E, S);
 		}
 		for (; i < end; i++)
-			plainStepOne<false>(P, bodies, i, F, T, general, E, S);
+			plainStepOne<energy>(P, bodies, i, F, T, general, E, S);
+		if (energy) E = S.e;
 		return { std::max(S.maxV2, laneMax(maxV2)), std::max(S.maxDisp, double(laneMax(maxDisp))), S.bad };
 	}
 #endif
@@ -324,8 +352,9 @@ namespace {
 	YADE_TARGET_AVX2 PlainResult integratePlainAvx2(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end,
 	                                                               const Vector3r* F, const Vector3r* T, const General& general, StepEnergies& E) {
 		static const bool four = fourLayoutHolds();
-		if (P.energy) return integratePlainBody<true>(P, bodies, begin, end, F, T, general, E);
-		return four ? integrateFoursAvx2(P, bodies, begin, end, F, T, general, E) : integratePlainBody<false>(P, bodies, begin, end, F, T, general, E);
+		if (P.energy)
+			return four ? integrateFoursAvx2<true>(P, bodies, begin, end, F, T, general, E) : integratePlainBody<true>(P, bodies, begin, end, F, T, general, E);
+		return four ? integrateFoursAvx2<false>(P, bodies, begin, end, F, T, general, E) : integratePlainBody<false>(P, bodies, begin, end, F, T, general, E);
 	}
 #endif
 	PlainResult integratePlainBest(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end, const Vector3r* F, const Vector3r* T,
