@@ -39,23 +39,17 @@ public:
 		Slot s;
 		addThreadSafe(name, val, reset, s);
 	}
-	// the same, inline for its common case: a deferred add (below) at a known slot from a thread whose sums have room
-	YADE_ALWAYS_INLINE void addDeferrable(const char* name, Real val, bool reset, Slot& slot) {
-		if (deferred && slot.serial == serial.v) {
-			auto& p = partial[omp_get_thread_num()];
-			if (size_t(slot.id) < p.size()) {
-				p[slot.id] += val;
-				return;
-			}
-		}
-		addThreadSafe(name, val, reset, slot);
-	}
 	// this thread's deferred sum of a known energy (slot), or nullptr (then add by addDeferrable); valid until the
 	// thread adds an energy new to its sums
 	YADE_ALWAYS_INLINE Real* deferredSum(const Slot& slot) {
 		if (!deferred || slot.serial != serial.v) return nullptr;
 		auto& p = partial[omp_get_thread_num()];
 		return size_t(slot.id) < p.size() ? &p[slot.id] : nullptr;
+	}
+	// addThreadSafe, inline for its common case: a deferred add (below) at a known slot from a thread whose sums have room
+	YADE_ALWAYS_INLINE void addDeferrable(const char* name, Real val, bool reset, Slot& slot) {
+		if (Real* p = deferredSum(slot)) *p += val;
+		else addThreadSafe(name, val, reset, slot);
 	}
 	int  findId(const std::string& name) const;
 	Real get(const std::string& name) const;  // KeyError if unknown

@@ -22,6 +22,8 @@ namespace yade {
 // lane-wise operations for Real (and Lanes below)
 YADE_ALWAYS_INLINE Real laneSqrt(Real x) { return std::sqrt(x); }
 YADE_ALWAYS_INLINE Real laneMax0(Real x) { return std::max(x, Real(0)); }
+// m ? a : b (both evaluated, as in the lanes)
+YADE_ALWAYS_INLINE Real laneSelect(bool m, Real a, Real b) { return m ? a : b; }
 // x broadcast to every lane (T = Real: x)
 template <class T> YADE_ALWAYS_INLINE T splat(Real x) {
 	if constexpr (std::is_same_v<T, Real>) return x;

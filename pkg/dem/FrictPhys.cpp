@@ -62,8 +62,11 @@ void Ip2_FrictMat_FrictMat_FrictPhys::go(const std::shared_ptr<Material>& b1, co
 namespace {
 	// The law's energies, for apply() and for the scalar kernel below: the work of a slip (slipDotFs:
 	// (trial - fs)·fs) and the elastic potential (fn2, fs2: the squared forces), each added under its name
-	YADE_ALWAYS_INLINE Real slipWork(Real ks, Real slipDotFs) { return ks > 0 ? (1 / ks) * slipDotFs : Real(0); }
-	YADE_ALWAYS_INLINE Real elasticOf(Real kn, Real ks, Real fn2, Real fs2) { return Real(0.5) * (kn > 0 ? fn2 / kn : 0) + Real(0.5) * (ks > 0 ? fs2 / ks : 0); }
+	// (T: Real, or Lanes for the batch kernel)
+	template <class T> YADE_ALWAYS_INLINE T slipWork(T ks, T slipDotFs) { return laneSelect(ks > 0, (Real(1) / ks) * slipDotFs, T {}); }
+	template <class T> YADE_ALWAYS_INLINE T elasticOf(T kn, T ks, T fn2, T fs2) {
+		return splat<T>(0.5) * laneSelect(kn > 0, fn2 / kn, T {}) + splat<T>(0.5) * laneSelect(ks > 0, fs2 / ks, T {});
+	}
 	// (the slots per thread, in the initial-exec model: the library is loaded with the program, and a general-dynamic
 	// thread-local costs a call per access)
 	__attribute__((tls_model("initial-exec"))) thread_local EnergyTracker::Slot plastSlot, elastSlot;
@@ -310,8 +313,6 @@ namespace {
 	                                           IGeom& ig, IPhys& ip) {
 		return sphereKernelPlain<trackEnergy>(static_cast<Law2_ScGeom_FrictPhys_CundallStrack&>(law), a, id1, id2, ig, ip);
 	}
-#endif
-#if defined(YADE_AVX2_CLONES)
 	// Four contacts at once (LawFunctor::BatchKernel): sphereKernelPlain's operations with four contacts in the lanes
 	// of AVX2 registers (the same roundings in each lane as in the scalar code: bit-identical), then the law's
 	// results stored and the forces added one contact after the other, in their order. The contacts' values come in
@@ -384,9 +385,8 @@ namespace {
 		Real *   plast = nullptr, *elast = nullptr;
 		EnergyTracker* E = trackEnergy ? L.scene->energy.get() : nullptr;
 		if (trackEnergy) {
-			const Lanes half = splat<Lanes>(0.5), zero {};
-			dissip  = laneSelect(ks > 0, (Real(1) / ks) * dot(o.trial - o.fs, o.fs), zero);
-			elastic = half * laneSelect(kn > 0, dot(o.fn, o.fn) / kn, zero) + half * laneSelect(ks > 0, dot(o.fs, o.fs) / ks, zero);
+			dissip  = slipWork(ks, dot(o.trial - o.fs, o.fs));
+			elastic = elasticOf(kn, ks, dot(o.fn, o.fn), dot(o.fs, o.fs));
 			plast = E->deferredSum(plastSlot), elast = E->deferredSum(elastSlot);
 		}
 #pragma GCC unroll 4
@@ -396,7 +396,7 @@ namespace {
 				continue;
 			}
 			if (trackEnergy) {
-				// (slipWork and elasticOf in lanes; added one contact after the other, into this thread's deferred
+				// (added one contact after the other, into this thread's deferred
 				// sums directly where they exist: a new energy's first add may move them)
 				if (o.slide[k]) {
 					if (plast) *plast += dissip[k];

@@ -15,20 +15,13 @@ namespace {
 	// Cundall's damping (2.9) on one component a of an acceleration (velocity v, hdt = Δt/2): a (1 - λ sgn(a (v + a Δt/2))),
 	// the factor 1 - λ (dm), 1 + λ (dp) or exactly 1 (selects, not branches: the sign is random from body to body, and
 	// mispredicted branches cost more than the rest)
-	inline Real cundallDamped(Real a, Real v, Real hdt, Real dm, Real dp) {
-		const Real x = a * (v + hdt * a);
-		Real       c = x > 0 ? dm : Real(1);
-		c            = x < 0 ? dp : c;
+	// (T: Real, or Lanes for four bodies at once)
+	template <class T> YADE_ALWAYS_INLINE T cundallDamped(T a, T v, T hdt, T dm, T dp) {
+		const T x = a * (v + hdt * a);
+		T       c = laneSelect(x > 0, dm, splat<T>(1));
+		c         = laneSelect(x < 0, dp, c);
 		return a * c;
 	}
-#if defined(YADE_AVX2_CLONES)
-	YADE_ALWAYS_INLINE Lanes cundallDamped(Lanes a, Lanes v, Lanes hdt, Lanes dm, Lanes dp) {
-		const Lanes x = a * (v + hdt * a);
-		Lanes       c = laneSelect(x > 0, dm, splat<Lanes>(1));
-		c             = laneSelect(x < 0, dp, c);
-		return a * c;
-	}
-#endif
 	inline void cundallDamp(Real dt, Real damping, const Vector3r& vel, Vector3r& accel) {
 		const Real hdt = Real(0.5) * dt, dm = 1 - damping, dp = 1 + damping;
 		for (int i = 0; i < 3; i++)
