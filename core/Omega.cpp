@@ -42,10 +42,70 @@ void Omega::setNumThreads(int n) {
 	omp_set_num_threads(numThreads);
 }
 
-void Omega::step() {
+void Omega::step(int ownInside) {
 	if (running && !inLoopThread()) throw std::runtime_error("O.step(): the simulation is running; call O.pause() first.");
-	std::lock_guard<std::recursive_mutex> lock(stepMutex);
+	if (inLoopThread() || stepThreadId.load() == std::this_thread::get_id()) {  // a PyRunner calling O.step(): part of this step
+		std::lock_guard<std::recursive_mutex> lock(stepMutex);
+		scene()->moveToNextTimeStep();
+		return;
+	}
+	std::lock_guard<std::recursive_mutex> lock(stepMutex);  // (one step() at a time)
+	stepThreadId = std::this_thread::get_id();
+	struct Done {
+		Omega* o;
+		~Done() { o->stepThreadId = std::thread::id(), o->wakeAccesses(); }
+	} done { this };
+	if (accessesInside.load() > ownInside || accessRequests.load()) park(false, ownInside);
 	scene()->moveToNextTimeStep();
+}
+
+void Omega::wakeAccesses() {
+	{ std::lock_guard<std::mutex> l(parkMutex); }  // (an access between its test and its wait sees the change)
+	parkCv.notify_all();
+}
+
+void Omega::accessEnded() {
+	if (parkState.load() == notParked) return;
+	wakeAccesses();
+}
+
+void Omega::waitParked() {
+	std::unique_lock<std::mutex> l(parkMutex);
+	parkCv.wait(l, [this] { return parkState.load() == isParked || !active(); });
+}
+
+bool Omega::park(bool stopOnRequest, int ownInside) {
+	using clock              = std::chrono::steady_clock;
+	const auto t0            = clock::now();
+	const auto slice         = std::max<clock::duration>(std::chrono::milliseconds(1), lastStep);
+	const auto linger        = std::chrono::microseconds(100);
+	auto       busy          = [&] { return accessesInside.load() > ownInside || accessRequests.load() > 0; };
+	auto       mustStop      = [&] { return stopOnRequest && stopRequested.load(); };
+	{
+		std::lock_guard<std::mutex> l(parkMutex);
+		parkState = isParked;
+		parks++;
+	}
+	parkCv.notify_all();
+	std::unique_lock<std::mutex> l(parkMutex);
+	// serve: while accesses are in progress or asking, for at most the slice; lingering a little after the last one
+	while (!mustStop()) {
+		auto elapsed = clock::now() - t0;
+		if (elapsed >= slice) break;
+		if (busy()) {
+			parkCv.wait_for(l, std::min<clock::duration>(slice - elapsed, std::chrono::milliseconds(1)));
+			continue;
+		}
+		long seen = accessCount.load();
+		parkCv.wait_for(l, linger);
+		if (accessCount.load() == seen && !busy()) break;
+	}
+	// close: new accesses wait for the next park; those in progress end first
+	parkState = closing;
+	while (!mustStop() && accessesInside.load() > ownInside)
+		parkCv.wait_for(l, std::chrono::milliseconds(20));
+	parkState = notParked;
+	return !mustStop();
 }
 
 void Omega::run(long nSteps) {
@@ -66,13 +126,18 @@ void Omega::loop() {
 	speedIter0   = scene()->iter;
 	try {
 		while (!stopRequested) {
+			// accesses from Python waiting, or in progress (one that began before the loop started): park for them
+			if (accessPending() && !park(true)) break;
+			if (stopRequested) break;
 			std::shared_ptr<Scene> s;
+			auto                   t0 = std::chrono::steady_clock::now();
 			{
 				std::lock_guard<std::recursive_mutex> lock(stepMutex);
 				s = scene();
 				s->moveToNextTimeStep();
 			}
 			auto   now = std::chrono::steady_clock::now();
+			lastStep   = now - t0;
 			double dtR = std::chrono::duration<double>(now - speedT0).count();
 			if (dtR > .5) {
 				s->speed   = (s->iter - speedIter0) / dtR;
@@ -96,6 +161,7 @@ void Omega::loop() {
 		running = false;
 	}
 	stoppedCv.notify_all();
+	wakeAccesses();
 }
 
 void Omega::pause() {

@@ -11,18 +11,8 @@
 namespace yade { namespace py {
 
 namespace {
-	Scene& scene() { return *Omega::instance().scene(); }
-
-	// Releases the GIL while waiting for the step in progress, then holds the step lock (with the GIL back).
-	// In the loop thread itself (a PyRunner) the recursive lock is already held.
-	struct StepLock {
-		std::unique_lock<std::recursive_mutex> lock;
-		StepLock() : lock(Omega::instance().stepMutex, std::defer_lock) {
-			PyThreadState* st = PyEval_SaveThread();
-			lock.lock();
-			PyEval_RestoreThread(st);
-		}
-	};
+	// (every entry point below is an access: YADE_ACCESS in exposeOmega, or a SceneAccess of its own)
+	Scene& scene() { return accessedScene(); }
 	struct GilRelease {
 		PyThreadState* st;
 		GilRelease() : st(PyEval_SaveThread()) { }
@@ -70,7 +60,7 @@ namespace {
 	struct pyBodyContainer {
 		long appendOne(const std::shared_ptr<Body>& b) {
 			if (!b) throw TypeError("Cannot append None to O.bodies.");
-			StepLock l;
+			SceneAccess l;
 			Scene&   s = scene();
 			return s.bodies->insert(b, s.iter, s.time);
 		}
@@ -94,7 +84,7 @@ namespace {
 				if (!seen.insert(bs[i].get()).second) throw IndexError("The same body is twice in the list appended to O.bodies.");
 			}
 			bp::list ids;
-			StepLock l;
+			SceneAccess l;
 			Scene&   s = scene();
 			for (auto& b : bs)
 				ids.append(s.bodies->insert(b, s.iter, s.time));
@@ -110,7 +100,7 @@ namespace {
 		}
 		bool erase(long id, bool eraseClumpMembers) {
 			(void)eraseClumpMembers;  // clumps come later
-			StepLock l;
+			SceneAccess l;
 			Scene&   s = scene();
 			if (!s.bodies->exists(Body::id_t(id))) return false;
 			// interactions of the erased body go with it
@@ -119,7 +109,7 @@ namespace {
 			return s.bodies->erase(Body::id_t(id));
 		}
 		void clear() {
-			StepLock l;
+			SceneAccess l;
 			for (auto& b : *scene().bodies)
 				if (b) b->id = Body::ID_NONE;
 			scene().bodies->clear();
@@ -130,7 +120,7 @@ namespace {
 			return append(o);
 		}
 		long insertAtId(const std::shared_ptr<Body>& b, long id) {
-			StepLock l;
+			SceneAccess l;
 			return scene().bodies->insertAtId(b, Body::id_t(id));
 		}
 	};
@@ -178,15 +168,15 @@ namespace {
 			return I && (!onlyReal || I->isReal());
 		}
 		void erase(long id1, long id2) {
-			StepLock l;
+			SceneAccess l;
 			if (!scene().interactions->erase(Body::id_t(id1), Body::id_t(id2))) throw IndexError("No such interaction");
 		}
 		void eraseNonReal() {
-			StepLock l;
+			SceneAccess l;
 			scene().interactions->eraseNonReal();
 		}
 		void clear() {
-			StepLock l;
+			SceneAccess l;
 			scene().interactions->clear();
 		}
 		bool getSerializeSorted() { return scene().interactions->serializeSorted; }
@@ -221,7 +211,7 @@ namespace {
 		Vector3r permT(long id) { return scene().forces.getPermTorque(checked(id)); }
 		bool     getPermForceUsed() { return scene().forces.permForceUsed(); }
 		void     reset(bool resetAll) {
-                        StepLock l;
+                        SceneAccess l;
                         scene().forces.reset(resetAll);
 		}
 		long syncCount() { return scene().forces.syncCount; }
@@ -316,6 +306,19 @@ namespace {
 		}
 	};
 
+	// ---------------- O.hold(): the simulation kept between two steps for a with-block ----------------
+	struct pyHold {
+		std::shared_ptr<SceneAccess> access;
+		void enter() {
+			if (access) throw std::runtime_error("This O.hold() is already entered.");
+			access = std::make_shared<SceneAccess>();
+		}
+		bool exit(bp::object, bp::object, bp::object) {
+			access.reset();
+			return false;
+		}
+	};
+
 	// ---------------- Omega ----------------
 	struct pyOmega {
 		Omega& o() { return Omega::instance(); }
@@ -391,7 +394,7 @@ namespace {
 				scene().nextEngines    = es;
 				scene().nextEnginesSet = true;
 			} else {
-				StepLock l;
+				SceneAccess l;
 				scene().engines        = es;
 				scene().nextEnginesSet = false;
 				scene().nextEngines.clear();
@@ -416,6 +419,8 @@ namespace {
 		pyForceContainer               forces() { return {}; }
 		pyMaterialContainer            materials() { return {}; }
 		pyTags                         tags() { return {}; }
+		pyHold                         hold() { return {}; }
+		long                           parks() { return o().parks; }
 
 		void run(long n, bool wait) {
 			o().run(n);
@@ -426,11 +431,15 @@ namespace {
 			o().pause();
 		}
 		void step() {
+			// (an access of this thread in progress, O.hold(), is no reason for the step to wait)
+			int own = accessCounted ? 1 : 0;
 			GilRelease g;
-			o().step();
+			o().step(own);
 		}
 		// waits in slices so that Ctrl-C (KeyboardInterrupt) pauses the simulation and returns to the prompt
 		void wait() {
+			if (accessCounted && o().isRunning() && !o().inLoopThread())
+				throw std::runtime_error("O.wait() inside O.hold() would never return: the simulation cannot take a step while it is held.");
 			for (;;) {
 				bool stopped;
 				{
@@ -449,7 +458,7 @@ namespace {
 		}
 		void reset() {
 			pause();
-			StepLock l;
+			SceneAccess l;
 			o().scenes.clear();
 			o().scenes.push_back(o().newScene());
 			o().currentScene = 0;
@@ -458,14 +467,14 @@ namespace {
 		}
 		void resetThisScene() {
 			pause();
-			StepLock l;
+			SceneAccess l;
 			o().setScene(o().newScene());
 		}
 		void resetTime() { o().resetTime(); }
 		// in-memory snapshots (a deep copy through the attributes; files come with the saving issue)
 		static inline std::map<std::string, std::shared_ptr<Scene>> tmpScenes;
 		std::shared_ptr<Scene> snapshot() {
-			StepLock l;
+			SceneAccess l;
 			scene().storePermForces();
 			auto c = std::dynamic_pointer_cast<Scene>(scene().clone());
 			if (!c) throw std::runtime_error("Could not copy the scene.");
@@ -491,7 +500,7 @@ namespace {
 			if (file.empty()) throw IOError("O.save needs a file name.");
 			std::shared_ptr<Scene> s;
 			{
-				StepLock l;  // between two steps, also while running
+				SceneAccess l;  // between two steps, also while running
 				scene().storePermForces();
 				s = Omega::instance().scene();
 				GilRelease g;
@@ -544,14 +553,14 @@ namespace {
 			return l;
 		}
 		int  addScene() {
-                        StepLock l;
+                        SceneAccess l;
                         o().scenes.push_back(o().newScene());
                         return int(o().scenes.size()) - 1;
 		}
 		void switchToScene(int i) {
 			if (i < 0 || size_t(i) >= o().scenes.size()) throw IndexError("Scene number out of range.");
 			pause();
-			StepLock l;
+			SceneAccess l;
 			o().currentScene = i;
 		}
 		void switchScene() {
@@ -561,13 +570,13 @@ namespace {
 		int  thisScene() { return o().currentScene; }
 		void resetAllScenes() {
 			pause();
-			StepLock l;
+			SceneAccess l;
 			for (auto& s : o().scenes)
 				s = o().newScene();
 		}
 		void runEngine(const std::shared_ptr<Engine>& e) {
 			if (!e) throw TypeError("O.runEngine needs an Engine.");
-			StepLock l;
+			SceneAccess l;
 			e->scene = &scene();
 			if (!e->keepsKinematics()) SphereKinematics::bump();
 			e->action();
@@ -676,35 +685,35 @@ namespace {
 
 	void addCoreMethods() {
 		using bp::make_function;
-		addProperty("Body", "dynamic", make_function(bodyDynamic), make_function(bodySetDynamic), "Whether this body will be moved by forces. (In c++, use ``Body::isDynamic``/``Body::setDynamic``) :ydefault:`true`");
-		addProperty("Body", "bounded", make_function(bodyBounded), make_function(bodySetBounded), "Whether this body should have :yref:`Body.bound` created. Note that bodies without a :yref:`bound <Body.bound>` do not participate in collision detection. (In c++, use ``Body::isBounded``/``Body::setBounded``) :ydefault:`true`");
-		addProperty("Body", "aspherical", make_function(bodyAspherical), make_function(bodySetAspherical), "Whether this body has different inertia along principal axes; :yref:`NewtonIntegrator` makes use of this flag to call rotation integration routine for aspherical bodies, which is more expensive. :ydefault:`false`");
-		addProperty("Body", "mask", make_function(bodyMask), make_function(bodySetMask), "Shorthand for :yref:`Body::groupMask`");
-		addProperty("Body", "mat", make_function(bodyMat), make_function(bodySetMat), "Shorthand for :yref:`Body::material`");
-		addProperty("Body", "isClump", make_function(bodyIsClump), bp::object(), "True if this body is clump itself, false otherwise.");
-		addProperty("Body", "isClumpMember", make_function(bodyIsClumpMember), bp::object(), "True if this body is clump member, false otherwise.");
-		addProperty("Body", "isStandalone", make_function(bodyIsStandalone), bp::object(), "True if this body is neither clump, nor clump member; false otherwise.");
-		addMethod("Body", "intrs", make_function(bodyIntrs));
-		addMethod("State", "displ", make_function(stateDispl));
-		addMethod("State", "rot", make_function(stateRot));
-		addProperty("State", "se3", make_function(stateSe3), make_function(stateSetSe3), "Position and orientation as one object.");
-		addMethod("Facet", "setVertices", make_function(facetSetVertices));
-		addProperty("Interaction", "isReal", make_function(interactionIsReal), bp::object(), "True if this interaction has both geom and phys; False otherwise.");
-		addMethod("Material", "newAssocState", make_function(materialNewAssocState));
+		addProperty("Body", "dynamic", make_function(YADE_ACCESS(&bodyDynamic)), make_function(YADE_ACCESS(&bodySetDynamic)), "Whether this body will be moved by forces. (In c++, use ``Body::isDynamic``/``Body::setDynamic``) :ydefault:`true`");
+		addProperty("Body", "bounded", make_function(YADE_ACCESS(&bodyBounded)), make_function(YADE_ACCESS(&bodySetBounded)), "Whether this body should have :yref:`Body.bound` created. Note that bodies without a :yref:`bound <Body.bound>` do not participate in collision detection. (In c++, use ``Body::isBounded``/``Body::setBounded``) :ydefault:`true`");
+		addProperty("Body", "aspherical", make_function(YADE_ACCESS(&bodyAspherical)), make_function(YADE_ACCESS(&bodySetAspherical)), "Whether this body has different inertia along principal axes; :yref:`NewtonIntegrator` makes use of this flag to call rotation integration routine for aspherical bodies, which is more expensive. :ydefault:`false`");
+		addProperty("Body", "mask", make_function(YADE_ACCESS(&bodyMask)), make_function(YADE_ACCESS(&bodySetMask)), "Shorthand for :yref:`Body::groupMask`");
+		addProperty("Body", "mat", make_function(YADE_ACCESS(&bodyMat)), make_function(YADE_ACCESS(&bodySetMat)), "Shorthand for :yref:`Body::material`");
+		addProperty("Body", "isClump", make_function(YADE_ACCESS(&bodyIsClump)), bp::object(), "True if this body is clump itself, false otherwise.");
+		addProperty("Body", "isClumpMember", make_function(YADE_ACCESS(&bodyIsClumpMember)), bp::object(), "True if this body is clump member, false otherwise.");
+		addProperty("Body", "isStandalone", make_function(YADE_ACCESS(&bodyIsStandalone)), bp::object(), "True if this body is neither clump, nor clump member; false otherwise.");
+		addMethod("Body", "intrs", make_function(YADE_ACCESS(&bodyIntrs)));
+		addMethod("State", "displ", make_function(YADE_ACCESS(&stateDispl)));
+		addMethod("State", "rot", make_function(YADE_ACCESS(&stateRot)));
+		addProperty("State", "se3", make_function(YADE_ACCESS(&stateSe3)), make_function(YADE_ACCESS(&stateSetSe3)), "Position and orientation as one object.");
+		addMethod("Facet", "setVertices", make_function(YADE_ACCESS(&facetSetVertices)));
+		addProperty("Interaction", "isReal", make_function(YADE_ACCESS(&interactionIsReal)), bp::object(), "True if this interaction has both geom and phys; False otherwise.");
+		addMethod("Material", "newAssocState", make_function(YADE_ACCESS(&materialNewAssocState)));
 		for (const char* c : { "Shape", "State", "Material", "Bound", "IGeom", "IPhys" }) {
-			addProperty(c, "dispIndex", make_function(dispIndex), bp::object(), "Return class index of this instance.");
-			addMethod(c, "dispHierarchy", make_function(dispHierarchy, bp::default_call_policies(), (bp::arg("self"), bp::arg("names") = true)));
+			addProperty(c, "dispIndex", make_function(YADE_ACCESS(&dispIndex)), bp::object(), "Return class index of this instance.");
+			addMethod(c, "dispHierarchy", make_function(YADE_ACCESS(&dispHierarchy), bp::default_call_policies(), (bp::arg("self"), bp::arg("names") = true)));
 		}
-		addMethod("EnergyTracker", "__getitem__", make_function(energyGet));
-		addMethod("EnergyTracker", "__setitem__", make_function(energySet));
-		addMethod("EnergyTracker", "__contains__", make_function(energyHas));
-		addMethod("EnergyTracker", "has_key", make_function(energyHas));
-		addMethod("EnergyTracker", "keys", make_function(energyKeys));
-		addMethod("EnergyTracker", "items", make_function(energyItems));
-		addMethod("EnergyTracker", "total", make_function(energyTotal));
-		addMethod("EnergyTracker", "clear", make_function(energyClear));
-		addMethod("EnergyTracker", "__len__", make_function(energyLen));
-		addMethod("EnergyTracker", "__iter__", make_function(energyIter));
+		addMethod("EnergyTracker", "__getitem__", make_function(YADE_ACCESS(&energyGet)));
+		addMethod("EnergyTracker", "__setitem__", make_function(YADE_ACCESS(&energySet)));
+		addMethod("EnergyTracker", "__contains__", make_function(YADE_ACCESS(&energyHas)));
+		addMethod("EnergyTracker", "has_key", make_function(YADE_ACCESS(&energyHas)));
+		addMethod("EnergyTracker", "keys", make_function(YADE_ACCESS(&energyKeys)));
+		addMethod("EnergyTracker", "items", make_function(YADE_ACCESS(&energyItems)));
+		addMethod("EnergyTracker", "total", make_function(YADE_ACCESS(&energyTotal)));
+		addMethod("EnergyTracker", "clear", make_function(YADE_ACCESS(&energyClear)));
+		addMethod("EnergyTracker", "__len__", make_function(YADE_ACCESS(&energyLen)));
+		addMethod("EnergyTracker", "__iter__", make_function(YADE_ACCESS(&energyIter)));
 	}
 
 	template <class E> void registerTranslator() {
@@ -724,7 +733,7 @@ namespace {
 	std::string realType() { return realTypeName(); }
 	// for tests of the container before there are functors to make contacts: adds an interaction directly
 	std::shared_ptr<Interaction> insertInteraction(long id1, long id2, const std::shared_ptr<IGeom>& g, const std::shared_ptr<IPhys>& p) {
-		StepLock l;
+		SceneAccess l;
 		if (!scene().bodies->exists(Body::id_t(id1)) || !scene().bodies->exists(Body::id_t(id2))) throw IndexError("Body id out of range.");
 		auto I  = std::make_shared<Interaction>(Body::id_t(id1), Body::id_t(id2));
 		I->geom = g;
@@ -764,121 +773,128 @@ void exposeOmega() {
 	exposePkg();
 
 	class_<pyBodyContainer>("BodyContainer", "Access to the bodies of the simulation: ``O.bodies[id]``, ``len(O.bodies)``, iteration.", no_init)
-	        .def("__getitem__", &pyBodyContainer::get)
-	        .def("__len__", &pyBodyContainer::len)
-	        .def("__iter__", &pyBodyContainer::iter)
-	        .def("append", &pyBodyContainer::append, (arg("self"), arg("b")), "Append one Body instance (returns its id) or a list of them (returns the list of ids).")
-	        .def("erase", &pyBodyContainer::erase, (arg("self"), arg("id"), arg("eraseClumpMembers") = false), "Erase body with the given id; all interaction will be deleted by InteractionLoop in the next step.")
-	        .def("clear", &pyBodyContainer::clear, "Remove all bodies (interactions not checked)")
-	        .def("replace", &pyBodyContainer::replace, (arg("self"), arg("b")), "Replace all bodies by the given list.")
-	        .def("insertAtId", &pyBodyContainer::insertAtId, (arg("self"), arg("b"), arg("insertatid")), "Insert a body at the given id (which must be free).");
+	        .def("__getitem__", YADE_ACCESS(&pyBodyContainer::get))
+	        .def("__len__", YADE_ACCESS(&pyBodyContainer::len))
+	        .def("__iter__", YADE_ACCESS(&pyBodyContainer::iter))
+	        .def("append", YADE_ACCESS(&pyBodyContainer::append), (arg("self"), arg("b")), "Append one Body instance (returns its id) or a list of them (returns the list of ids).")
+	        .def("erase", YADE_ACCESS(&pyBodyContainer::erase), (arg("self"), arg("id"), arg("eraseClumpMembers") = false), "Erase body with the given id; all interaction will be deleted by InteractionLoop in the next step.")
+	        .def("clear", YADE_ACCESS(&pyBodyContainer::clear), "Remove all bodies (interactions not checked)")
+	        .def("replace", YADE_ACCESS(&pyBodyContainer::replace), (arg("self"), arg("b")), "Replace all bodies by the given list.")
+	        .def("insertAtId", YADE_ACCESS(&pyBodyContainer::insertAtId), (arg("self"), arg("b"), arg("insertatid")), "Insert a body at the given id (which must be free).");
 	class_<pyInteractionContainer>("InteractionContainer", "Access to interactions of simulation, by using ``O.interactions[id1,id2]`` or iteration (which skips non-real interactions).", no_init)
-	        .def("__getitem__", &pyInteractionContainer::get)
-	        .def("__len__", &pyInteractionContainer::len)
-	        .def("__iter__", &pyInteractionContainer::iter)
-	        .def("countReal", &pyInteractionContainer::countReal, "Return number of interactions that are \"real\", i.e. they have phys and geom.")
-	        .def("nth", &pyInteractionContainer::nth, (arg("self"), arg("n")), "Return n-th interaction from the container (usable for picking random interaction).")
-	        .def("withBody", &pyInteractionContainer::withBodyReal, (arg("self"), arg("id")), "Return list of real interactions of given body.")
-	        .def("withBodyAll", &pyInteractionContainer::withBodyAll, (arg("self"), arg("id")), "Return list of all (real as well as non-real) interactions of given body.")
-	        .def("all", &pyInteractionContainer::all, (arg("self"), arg("onlyReal") = false), "Return list of all interactions. Virtual interaction are filtered out if onlyReal=True.")
-	        .def("has", &pyInteractionContainer::has, (arg("self"), arg("id1"), arg("id2"), arg("onlyReal") = false), "Tell if a pair of ids id1, id2 corresponds to an existing interaction (real or not depending on onlyReal)")
-	        .def("erase", &pyInteractionContainer::erase, (arg("self"), arg("id1"), arg("id2")), "Erase one interaction, given by id1, id2 (internally, ``requestErase`` is called -- the interaction might still exist as potential, if the :yref:`Collider` decides so).")
-	        .def("eraseNonReal", &pyInteractionContainer::eraseNonReal, "Erase all interactions that are not :yref:`real <InteractionContainer.countReal>`.")
-	        .def("clear", &pyInteractionContainer::clear, "Remove all interactions, and invalidate persistent collider data (if the collider supports it).")
-	        .add_property("serializeSorted", &pyInteractionContainer::getSerializeSorted, &pyInteractionContainer::setSerializeSorted);
+	        .def("__getitem__", YADE_ACCESS(&pyInteractionContainer::get))
+	        .def("__len__", YADE_ACCESS(&pyInteractionContainer::len))
+	        .def("__iter__", YADE_ACCESS(&pyInteractionContainer::iter))
+	        .def("countReal", YADE_ACCESS(&pyInteractionContainer::countReal), "Return number of interactions that are \"real\", i.e. they have phys and geom.")
+	        .def("nth", YADE_ACCESS(&pyInteractionContainer::nth), (arg("self"), arg("n")), "Return n-th interaction from the container (usable for picking random interaction).")
+	        .def("withBody", YADE_ACCESS(&pyInteractionContainer::withBodyReal), (arg("self"), arg("id")), "Return list of real interactions of given body.")
+	        .def("withBodyAll", YADE_ACCESS(&pyInteractionContainer::withBodyAll), (arg("self"), arg("id")), "Return list of all (real as well as non-real) interactions of given body.")
+	        .def("all", YADE_ACCESS(&pyInteractionContainer::all), (arg("self"), arg("onlyReal") = false), "Return list of all interactions. Virtual interaction are filtered out if onlyReal=True.")
+	        .def("has", YADE_ACCESS(&pyInteractionContainer::has), (arg("self"), arg("id1"), arg("id2"), arg("onlyReal") = false), "Tell if a pair of ids id1, id2 corresponds to an existing interaction (real or not depending on onlyReal)")
+	        .def("erase", YADE_ACCESS(&pyInteractionContainer::erase), (arg("self"), arg("id1"), arg("id2")), "Erase one interaction, given by id1, id2 (internally, ``requestErase`` is called -- the interaction might still exist as potential, if the :yref:`Collider` decides so).")
+	        .def("eraseNonReal", YADE_ACCESS(&pyInteractionContainer::eraseNonReal), "Erase all interactions that are not :yref:`real <InteractionContainer.countReal>`.")
+	        .def("clear", YADE_ACCESS(&pyInteractionContainer::clear), "Remove all interactions, and invalidate persistent collider data (if the collider supports it).")
+	        .add_property("serializeSorted", YADE_ACCESS(&pyInteractionContainer::getSerializeSorted), YADE_ACCESS(&pyInteractionContainer::setSerializeSorted));
 	class_<pyForceContainer>("ForceContainer", "Access to the forces and torques acting on bodies.", no_init)
-	        .def("f", &pyForceContainer::f, (arg("self"), arg("id"), arg("sync") = false), "Resultant force on body, excluding gravity. For clumps in openMP, synchronize the force container with sync=True, else the value will be wrong.")
-	        .def("t", &pyForceContainer::t, (arg("self"), arg("id"), arg("sync") = false), "Torque applied on body. For clumps in openMP, synchronize the force container with sync=True, else the value will be wrong.")
-	        .def("m", &pyForceContainer::t, (arg("self"), arg("id"), arg("sync") = false), "Deprecated alias for t (torque).")
-	        .def("addF", &pyForceContainer::addF, (arg("self"), arg("id"), arg("f"), arg("permanent") = false), "Apply force on body (accumulates). The force applies for one iteration, then it is reset by ForceResetter. \n # permanent parameter is deprecated, instead of addF(...,permanent=True) use setPermF(...).")
-	        .def("addT", &pyForceContainer::addT, (arg("self"), arg("id"), arg("t"), arg("permanent") = false), "Apply torque on body (accumulates). The torque applies for one iteration, then it is reset by ForceResetter. \n # permanent parameter is deprecated, instead of addT(...,permanent=True) use setPermT(...).")
-	        .def("setPermF", &pyForceContainer::setPermF, (arg("self"), arg("id"), arg("f")), "Set force on body (replaces value). The force applies until it is overwritten by another setPermF or reset.")
-	        .def("setPermT", &pyForceContainer::setPermT, (arg("self"), arg("id"), arg("t")), "Set torque on body (replaces value). The torque applies until it is overwritten by another setPermT or reset.")
-	        .def("permF", &pyForceContainer::permF, (arg("self"), arg("id")), "Permanent force on body.")
-	        .def("permT", &pyForceContainer::permT, (arg("self"), arg("id")), "Permanent torque on body.")
-	        .def("getPermForceUsed", &pyForceContainer::getPermForceUsed, "Check wether permanent forces are present.")
-	        .def("reset", &pyForceContainer::reset, (arg("self"), arg("resetAll") = true), "Reset the force container, including user defined permanent forces/torques. resetAll=False will keep permanent forces/torques unchanged.")
-	        .add_property("syncCount", &pyForceContainer::syncCount, "Number of synchronizations  of ForceContainer (cummulative); if significantly higher than number of steps, there might be unnecessary syncs hurting performance.");
+	        .def("f", YADE_ACCESS(&pyForceContainer::f), (arg("self"), arg("id"), arg("sync") = false), "Resultant force on body, excluding gravity. For clumps in openMP, synchronize the force container with sync=True, else the value will be wrong.")
+	        .def("t", YADE_ACCESS(&pyForceContainer::t), (arg("self"), arg("id"), arg("sync") = false), "Torque applied on body. For clumps in openMP, synchronize the force container with sync=True, else the value will be wrong.")
+	        .def("m", YADE_ACCESS(&pyForceContainer::t), (arg("self"), arg("id"), arg("sync") = false), "Deprecated alias for t (torque).")
+	        .def("addF", YADE_ACCESS(&pyForceContainer::addF), (arg("self"), arg("id"), arg("f"), arg("permanent") = false), "Apply force on body (accumulates). The force applies for one iteration, then it is reset by ForceResetter. \n # permanent parameter is deprecated, instead of addF(...,permanent=True) use setPermF(...).")
+	        .def("addT", YADE_ACCESS(&pyForceContainer::addT), (arg("self"), arg("id"), arg("t"), arg("permanent") = false), "Apply torque on body (accumulates). The torque applies for one iteration, then it is reset by ForceResetter. \n # permanent parameter is deprecated, instead of addT(...,permanent=True) use setPermT(...).")
+	        .def("setPermF", YADE_ACCESS(&pyForceContainer::setPermF), (arg("self"), arg("id"), arg("f")), "Set force on body (replaces value). The force applies until it is overwritten by another setPermF or reset.")
+	        .def("setPermT", YADE_ACCESS(&pyForceContainer::setPermT), (arg("self"), arg("id"), arg("t")), "Set torque on body (replaces value). The torque applies until it is overwritten by another setPermT or reset.")
+	        .def("permF", YADE_ACCESS(&pyForceContainer::permF), (arg("self"), arg("id")), "Permanent force on body.")
+	        .def("permT", YADE_ACCESS(&pyForceContainer::permT), (arg("self"), arg("id")), "Permanent torque on body.")
+	        .def("getPermForceUsed", YADE_ACCESS(&pyForceContainer::getPermForceUsed), "Check wether permanent forces are present.")
+	        .def("reset", YADE_ACCESS(&pyForceContainer::reset), (arg("self"), arg("resetAll") = true), "Reset the force container, including user defined permanent forces/torques. resetAll=False will keep permanent forces/torques unchanged.")
+	        .add_property("syncCount", YADE_ACCESS(&pyForceContainer::syncCount), "Number of synchronizations  of ForceContainer (cummulative); if significantly higher than number of steps, there might be unnecessary syncs hurting performance.");
 	class_<pyMaterialContainer>("MaterialContainer", "Container for :yref:`Materials<Material>`. A material can be accessed using \n\n #. numerical index in range(0,len(cont)), like cont[2]; \n #. textual label that was given to the material, like cont['steel']. This etails traversing all materials and should not be used frequently.", no_init)
-	        .def("append", &pyMaterialContainer::append, (arg("self"), arg("m")), "Add new shared :yref:`Material`; changes its id and return it, or a list of ids for a list of materials.")
-	        .def("index", &pyMaterialContainer::index, (arg("self"), arg("label")), "Return id of material, given its label.")
-	        .def("__getitem__", &pyMaterialContainer::get)
-	        .def("__len__", &pyMaterialContainer::len)
-	        .def("__iter__", &pyMaterialContainer::iter);
+	        .def("append", YADE_ACCESS(&pyMaterialContainer::append), (arg("self"), arg("m")), "Add new shared :yref:`Material`; changes its id and return it, or a list of ids for a list of materials.")
+	        .def("index", YADE_ACCESS(&pyMaterialContainer::index), (arg("self"), arg("label")), "Return id of material, given its label.")
+	        .def("__getitem__", YADE_ACCESS(&pyMaterialContainer::get))
+	        .def("__len__", YADE_ACCESS(&pyMaterialContainer::len))
+	        .def("__iter__", YADE_ACCESS(&pyMaterialContainer::iter));
 	class_<pyTags>("TagsWrapper", "Container emulating dictionary semantics for some simulation tags (string=string). Keys must not contain '='.", no_init)
-	        .def("__getitem__", &pyTags::get)
-	        .def("__setitem__", &pyTags::set)
-	        .def("__delitem__", &pyTags::del)
-	        .def("__contains__", &pyTags::has)
-	        .def("has_key", &pyTags::has)
-	        .def("keys", &pyTags::keys)
-	        .def("values", &pyTags::values)
-	        .def("items", &pyTags::items)
-	        .def("__len__", &pyTags::len)
-	        .def("__iter__", &pyTags::iter)
-	        .def("update", &pyTags::update);
+	        .def("__getitem__", YADE_ACCESS(&pyTags::get))
+	        .def("__setitem__", YADE_ACCESS(&pyTags::set))
+	        .def("__delitem__", YADE_ACCESS(&pyTags::del))
+	        .def("__contains__", YADE_ACCESS(&pyTags::has))
+	        .def("has_key", YADE_ACCESS(&pyTags::has))
+	        .def("keys", YADE_ACCESS(&pyTags::keys))
+	        .def("values", YADE_ACCESS(&pyTags::values))
+	        .def("items", YADE_ACCESS(&pyTags::items))
+	        .def("__len__", YADE_ACCESS(&pyTags::len))
+	        .def("__iter__", YADE_ACCESS(&pyTags::iter))
+	        .def("update", YADE_ACCESS(&pyTags::update));
+	class_<pyHold>("SceneHold", "Context manager returned by :yref:`O.hold()<Omega.hold>`.", no_init)
+	        .def("__enter__", &pyHold::enter)
+	        .def("__exit__", &pyHold::exit);
 	class_<pyOmega>("Omega")
-	        .add_property("iter", &pyOmega::iter, "Get current step number")
-	        .add_property("time", &pyOmega::time, "Return virtual (model world) time of the simulation.")
-	        .add_property("dt", &pyOmega::dt, &pyOmega::setDt, "Current timestep (Δt) value.")
-	        .add_property("dynDt", &pyOmega::dynDt, &pyOmega::setDynDt, "Whether a :yref:`TimeStepper` is used for dynamic Δt control. See :yref:`dt<Omega.dt>` on how to enable/disable :yref:`TimeStepper`.")
-	        .add_property("dynDtAvailable", &pyOmega::dynDtAvailable, "Whether a :yref:`TimeStepper` is amongst :yref:`O.engines<Omega.engines>`, activated or not.")
-	        .add_property("stopAtIter", &pyOmega::stopAtIter, &pyOmega::setStopAtIter, "Get/set number of iteration after which the simulation will stop.")
-	        .add_property("stopAtTime", &pyOmega::stopAtTime, &pyOmega::setStopAtTime, "Get/set time after which the simulation will stop.")
-	        .add_property("running", &pyOmega::running, "Whether background thread is currently running a simulation.")
-	        .add_property("realtime", &pyOmega::realtime, "Return clock (human world) time the simulation has been running.")
-	        .add_property("speed", &pyOmega::speed, "Return current calculation speed [iter/sec].")
-	        .add_property("trackEnergy", &pyOmega::trackEnergy, &pyOmega::setTrackEnergy, "When energy tracking is enabled or disabled in this simulation.")
-	        .add_property("periodic", &pyOmega::periodic, &pyOmega::setPeriodic, "Get/set whether the scene is periodic or not (True/False).")
-	        .add_property("cell", &pyOmega::cell, "Periodic cell of the current scene (None if the scene is aperiodic).")
-	        .add_property("subStep", &pyOmega::subStep, "Get the current subStep number (only meaningful if O.subStepping==True); -1 when outside the loop, otherwise either 0 (O.subStepping==False) or number of engine to be run (O.subStepping==True)")
-	        .add_property("subStepping", &pyOmega::subStepping, &pyOmega::setSubStepping, "Get/set whether subStepping is active.")
-	        .add_property("numThreads", &pyOmega::numThreads, "Get maximum number of threads openMP can use.")
-	        .add_property("timingEnabled", &pyOmega::timingEnabled, &pyOmega::setTimingEnabled, "Globally enable/disable timing services (see documentation of the :yref:`timing module<yade.timing>`).")
-	        .add_property("forceSyncCount", &pyOmega::forceSyncCount, &pyOmega::setForceSyncCount, "Counts number of resets of the force container, for profiling.")
-	        .add_property("filename", &pyOmega::filename, "Filename under which the current simulation was saved (None if never saved).")
-	        .add_property("engines", &pyOmega::engines, &pyOmega::setEngines, "List of engines in the simulation (corresponds to Scene::engines in C++ code).")
-	        .add_property("miscParams", &pyOmega::miscParams, &pyOmega::setMiscParams, "MiscParams in the simulation (Scene::mistParams), usually used to save serializables that don't fit anywhere else, like GL functors")
-	        .add_property("energy", &pyOmega::energy, ":yref:`EnergyTracker` of the current simulation. (meaningful only with :yref:`O.trackEnergy<Omega.trackEnergy>`)")
-	        .add_property("bodies", &pyOmega::bodies, "Bodies in the current simulation (container supporting index access by id and iteration)")
-	        .add_property("interactions", &pyOmega::interactions, "Access to :yref:`interactions<Interaction>` of simulation, by using \n\n#. id's of both :yref:`Bodies<Body>` of the interactions, e.g. ``O.interactions[23,65]``\n#. iteraction over the whole container::\n\n\tfor i in O.interactions: print(i.id1,i.id2)\n\n.. note::\n\tIteration silently skips interactions that are not :yref:`real<Interaction.isReal>`.")
-	        .add_property("forces", &pyOmega::forces, ":yref:`ForceContainer` (forces, torques, displacements) in the current simulation.")
-	        .add_property("materials", &pyOmega::materials, "Shared materials; they can be accessed by id or by label")
-	        .add_property("tags", &pyOmega::tags, "Tags (string=string dictionary) of the current simulation (container supporting string-index access/assignment)")
-	        .add_property("thisScene", &pyOmega::thisScene, "Return current scene's id.")
+	        .add_property("iter", YADE_ACCESS(&pyOmega::iter), "Get current step number")
+	        .add_property("time", YADE_ACCESS(&pyOmega::time), "Return virtual (model world) time of the simulation.")
+	        .add_property("dt", YADE_ACCESS(&pyOmega::dt), YADE_ACCESS(&pyOmega::setDt), "Current timestep (Δt) value.")
+	        .add_property("dynDt", YADE_ACCESS(&pyOmega::dynDt), YADE_ACCESS(&pyOmega::setDynDt), "Whether a :yref:`TimeStepper` is used for dynamic Δt control. See :yref:`dt<Omega.dt>` on how to enable/disable :yref:`TimeStepper`.")
+	        .add_property("dynDtAvailable", YADE_ACCESS(&pyOmega::dynDtAvailable), "Whether a :yref:`TimeStepper` is amongst :yref:`O.engines<Omega.engines>`, activated or not.")
+	        .add_property("stopAtIter", YADE_ACCESS(&pyOmega::stopAtIter), YADE_ACCESS(&pyOmega::setStopAtIter), "Get/set number of iteration after which the simulation will stop.")
+	        .add_property("stopAtTime", YADE_ACCESS(&pyOmega::stopAtTime), YADE_ACCESS(&pyOmega::setStopAtTime), "Get/set time after which the simulation will stop.")
+	        .add_property("running", YADE_ACCESS(&pyOmega::running), "Whether background thread is currently running a simulation.")
+	        .add_property("realtime", YADE_ACCESS(&pyOmega::realtime), "Return clock (human world) time the simulation has been running.")
+	        .add_property("speed", YADE_ACCESS(&pyOmega::speed), "Return current calculation speed [iter/sec].")
+	        .add_property("trackEnergy", YADE_ACCESS(&pyOmega::trackEnergy), YADE_ACCESS(&pyOmega::setTrackEnergy), "When energy tracking is enabled or disabled in this simulation.")
+	        .add_property("periodic", YADE_ACCESS(&pyOmega::periodic), YADE_ACCESS(&pyOmega::setPeriodic), "Get/set whether the scene is periodic or not (True/False).")
+	        .add_property("cell", YADE_ACCESS(&pyOmega::cell), "Periodic cell of the current scene (None if the scene is aperiodic).")
+	        .add_property("subStep", YADE_ACCESS(&pyOmega::subStep), "Get the current subStep number (only meaningful if O.subStepping==True); -1 when outside the loop, otherwise either 0 (O.subStepping==False) or number of engine to be run (O.subStepping==True)")
+	        .add_property("subStepping", YADE_ACCESS(&pyOmega::subStepping), YADE_ACCESS(&pyOmega::setSubStepping), "Get/set whether subStepping is active.")
+	        .add_property("numThreads", YADE_ACCESS(&pyOmega::numThreads), "Get maximum number of threads openMP can use.")
+	        .add_property("timingEnabled", YADE_ACCESS(&pyOmega::timingEnabled), YADE_ACCESS(&pyOmega::setTimingEnabled), "Globally enable/disable timing services (see documentation of the :yref:`timing module<yade.timing>`).")
+	        .add_property("forceSyncCount", YADE_ACCESS(&pyOmega::forceSyncCount), YADE_ACCESS(&pyOmega::setForceSyncCount), "Counts number of resets of the force container, for profiling.")
+	        .add_property("filename", YADE_ACCESS(&pyOmega::filename), "Filename under which the current simulation was saved (None if never saved).")
+	        .add_property("engines", YADE_ACCESS(&pyOmega::engines), YADE_ACCESS(&pyOmega::setEngines), "List of engines in the simulation (corresponds to Scene::engines in C++ code).")
+	        .add_property("miscParams", YADE_ACCESS(&pyOmega::miscParams), YADE_ACCESS(&pyOmega::setMiscParams), "MiscParams in the simulation (Scene::mistParams), usually used to save serializables that don't fit anywhere else, like GL functors")
+	        .add_property("energy", YADE_ACCESS(&pyOmega::energy), ":yref:`EnergyTracker` of the current simulation. (meaningful only with :yref:`O.trackEnergy<Omega.trackEnergy>`)")
+	        .add_property("bodies", YADE_ACCESS(&pyOmega::bodies), "Bodies in the current simulation (container supporting index access by id and iteration)")
+	        .add_property("interactions", YADE_ACCESS(&pyOmega::interactions), "Access to :yref:`interactions<Interaction>` of simulation, by using \n\n#. id's of both :yref:`Bodies<Body>` of the interactions, e.g. ``O.interactions[23,65]``\n#. iteraction over the whole container::\n\n\tfor i in O.interactions: print(i.id1,i.id2)\n\n.. note::\n\tIteration silently skips interactions that are not :yref:`real<Interaction.isReal>`.")
+	        .add_property("forces", YADE_ACCESS(&pyOmega::forces), ":yref:`ForceContainer` (forces, torques, displacements) in the current simulation.")
+	        .add_property("materials", YADE_ACCESS(&pyOmega::materials), "Shared materials; they can be accessed by id or by label")
+	        .add_property("tags", YADE_ACCESS(&pyOmega::tags), "Tags (string=string dictionary) of the current simulation (container supporting string-index access/assignment)")
+	        .add_property("thisScene", YADE_ACCESS(&pyOmega::thisScene), "Return current scene's id.")
 	        .def("run", &pyOmega::run, (arg("self"), arg("nSteps") = -1, arg("wait") = false), "Run the simulation. *nSteps* how many steps to run, then stop (if positive); *wait* will cause not returning to python until simulation will have stopped.")
+	        .def("hold", &pyOmega::hold, "Return a context manager that keeps the simulation between two steps while its with-block runs: ``with O.hold(): ...`` sees and changes the scene as one consistent state, also while the simulation runs in the background (each single access from Python waits for the end of the current step by itself; the block makes several of them one). The loop continues when the block ends; ``O.pause()`` inside it stops the loop without another step, ``O.wait()`` inside it raises.")
+	        .add_property("_parks", &pyOmega::parks, "How many times the loop paused between two steps for accesses from Python (for tests).")
 	        .def("pause", &pyOmega::pause, "Stop simulation execution. (May be called from within the loop, and it will stop after the current step).")
 	        .def("step", &pyOmega::step, "Advance the simulation by one step. Returns after the step will have finished.")
 	        .def("wait", &pyOmega::wait, "Don't return until the simulation will have been paused. (Returns immediately if not running).")
-	        .def("reset", &pyOmega::reset, "Reset simulations completely (including another scene!).")
-	        .def("resetThisScene", &pyOmega::resetThisScene, "Reset current scene.")
-	        .def("resetCurrentScene", &pyOmega::resetThisScene, "Reset current scene.")
-	        .def("resetAllScenes", &pyOmega::resetAllScenes, "Reset all scenes.")
-	        .def("saveTmp", &pyOmega::saveTmp, (arg("self"), arg("mark") = "", arg("quiet") = false), "Save simulation to memory (disappears at shutdown), can be loaded later with loadTmp. *mark* optionally distinguishes different memory-saved simulations.")
-	        .def("loadTmp", &pyOmega::loadTmp, (arg("self"), arg("mark") = "", arg("quiet") = false), "Load simulation previously stored in memory by saveTmp. *mark* optionally distinguishes multiple saved simulations")
-	        .def("save", &pyOmega::save, (arg("self"), arg("file"), arg("quiet") = false), "Save current simulation to file (should be .xml or .xml.bz2 or .yade or .yade.gz). .xml files are bigger than .yade, but can be more or less easily (due to their size) opened and edited, e.g. with text editors. .bz2 and .gz correspond both to compressed versions. All saved files should be *loaded in the same version of Yade*, otherwise bad things may happen.")
-	        .def("load", &pyOmega::load, (arg("self"), arg("file"), arg("quiet") = false), "Load simulation from file. The file should be :yref:`saved<Omega.save>` in the same version of Yade, otherwise compatibility is not guaranteed.")
-	        .def("reload", &pyOmega::reload, (arg("self"), arg("quiet") = false), "Reload current simulation")
-	        .def("tmpToString", &pyOmega::tmpToString, (arg("self"), arg("mark") = ""), "Return XML of :yref:`saveTmp<Omega.saveTmp>` 'd simulation as string.")
-	        .def("tmpToFile", &pyOmega::tmpToFile, (arg("self"), arg("fileName"), arg("mark") = ""), "Save XML of :yref:`saveTmp<Omega.saveTmp>` 'd simulation into *fileName*.")
-	        .def("sceneToString", &pyOmega::sceneToString, "Return the entire scene as a string. Equivalent to using O.save(...) except that the scene goes to a string instead of a file. (see also stringToScene())")
-	        .def("stringToScene", &pyOmega::stringToScene, (arg("self"), arg("arg2"), arg("mark") = ""), "Load simulation from a string passed as argument (see also sceneToString).")
-	        .def("lsTmp", &pyOmega::lsTmp, "Return list of all memory-saved simulations.")
-	        .def("resetTime", &pyOmega::resetTime, "Reset simulation time: step number, virtual and real time. (Doesn't touch anything else, including timings).")
-	        .def("addScene", &pyOmega::addScene, "Add new scene to Omega, returns its number")
-	        .def("switchScene", &pyOmega::switchScene, "Switch to alternative simulation (while keeping the old one). Calling the function again switches back to the first one. Note that most variables from the first simulation will still refer to the first simulation even after the switch\n(e.g. b=O.bodies[4]; O.switchScene(); [b still refers to the body in the first simulation here])")
-	        .def("switchWorld", &pyOmega::switchScene, "Alias of switchScene (the name the tutorial uses).")
-	        .def("switchToScene", &pyOmega::switchToScene, (arg("self"), arg("i")), "Switch to defined scene. Default scene has number 0, other scenes have to be created by addScene method.")
-	        .def("runEngine", &pyOmega::runEngine, (arg("self"), arg("e")), "Run given engine exactly once; simulation time, step number etc. will not be incremented (use only if you know what you do).")
-	        .def("labeledEngine", &pyOmega::labeledEngine, (arg("self"), arg("label")), "Return instance of engine/functor with the given label. This function shouldn't be called by the user directly; every ehange in O.engines will assign respective global python variables according to labels.\n\nFor example:\n\n\t *O.engines=[InsertionSortCollider(label='collider')]*\n\n\t *collider.nBins=5 # collider has become a variable after assignment to O.engines automatically*")
-	        .def("plugins", &pyOmega::plugins, "Return list of all plugins registered in the class factory.")
-	        .def("childClassesNonrecursive", &pyOmega::childClassesNonrecursive, (arg("self"), arg("base")), "Return list of all classes deriving from given class, as registered in the class factory")
-	        .def("isChildClassOf", &pyOmega::isChildClassOf, (arg("self"), arg("child"), arg("base")), "Tells whether the first class derives from the second one (both given as strings).")
-	        .def("exitNoBacktrace", &pyOmega::exitNoBacktrace, (arg("self"), arg("status") = 0), "Disable SEGV handler and exit, optionally with given status number.")
-	        .def("disableGdb", &pyOmega::disableGdb, "Revert SEGV and ABRT handlers to system defaults.");
+	        .def("reset", YADE_ACCESS(&pyOmega::reset), "Reset simulations completely (including another scene!).")
+	        .def("resetThisScene", YADE_ACCESS(&pyOmega::resetThisScene), "Reset current scene.")
+	        .def("resetCurrentScene", YADE_ACCESS(&pyOmega::resetThisScene), "Reset current scene.")
+	        .def("resetAllScenes", YADE_ACCESS(&pyOmega::resetAllScenes), "Reset all scenes.")
+	        .def("saveTmp", YADE_ACCESS(&pyOmega::saveTmp), (arg("self"), arg("mark") = "", arg("quiet") = false), "Save simulation to memory (disappears at shutdown), can be loaded later with loadTmp. *mark* optionally distinguishes different memory-saved simulations.")
+	        .def("loadTmp", YADE_ACCESS(&pyOmega::loadTmp), (arg("self"), arg("mark") = "", arg("quiet") = false), "Load simulation previously stored in memory by saveTmp. *mark* optionally distinguishes multiple saved simulations")
+	        .def("save", YADE_ACCESS(&pyOmega::save), (arg("self"), arg("file"), arg("quiet") = false), "Save current simulation to file (should be .xml or .xml.bz2 or .yade or .yade.gz). .xml files are bigger than .yade, but can be more or less easily (due to their size) opened and edited, e.g. with text editors. .bz2 and .gz correspond both to compressed versions. All saved files should be *loaded in the same version of Yade*, otherwise bad things may happen.")
+	        .def("load", YADE_ACCESS(&pyOmega::load), (arg("self"), arg("file"), arg("quiet") = false), "Load simulation from file. The file should be :yref:`saved<Omega.save>` in the same version of Yade, otherwise compatibility is not guaranteed.")
+	        .def("reload", YADE_ACCESS(&pyOmega::reload), (arg("self"), arg("quiet") = false), "Reload current simulation")
+	        .def("tmpToString", YADE_ACCESS(&pyOmega::tmpToString), (arg("self"), arg("mark") = ""), "Return XML of :yref:`saveTmp<Omega.saveTmp>` 'd simulation as string.")
+	        .def("tmpToFile", YADE_ACCESS(&pyOmega::tmpToFile), (arg("self"), arg("fileName"), arg("mark") = ""), "Save XML of :yref:`saveTmp<Omega.saveTmp>` 'd simulation into *fileName*.")
+	        .def("sceneToString", YADE_ACCESS(&pyOmega::sceneToString), "Return the entire scene as a string. Equivalent to using O.save(...) except that the scene goes to a string instead of a file. (see also stringToScene())")
+	        .def("stringToScene", YADE_ACCESS(&pyOmega::stringToScene), (arg("self"), arg("arg2"), arg("mark") = ""), "Load simulation from a string passed as argument (see also sceneToString).")
+	        .def("lsTmp", YADE_ACCESS(&pyOmega::lsTmp), "Return list of all memory-saved simulations.")
+	        .def("resetTime", YADE_ACCESS(&pyOmega::resetTime), "Reset simulation time: step number, virtual and real time. (Doesn't touch anything else, including timings).")
+	        .def("addScene", YADE_ACCESS(&pyOmega::addScene), "Add new scene to Omega, returns its number")
+	        .def("switchScene", YADE_ACCESS(&pyOmega::switchScene), "Switch to alternative simulation (while keeping the old one). Calling the function again switches back to the first one. Note that most variables from the first simulation will still refer to the first simulation even after the switch\n(e.g. b=O.bodies[4]; O.switchScene(); [b still refers to the body in the first simulation here])")
+	        .def("switchWorld", YADE_ACCESS(&pyOmega::switchScene), "Alias of switchScene (the name the tutorial uses).")
+	        .def("switchToScene", YADE_ACCESS(&pyOmega::switchToScene), (arg("self"), arg("i")), "Switch to defined scene. Default scene has number 0, other scenes have to be created by addScene method.")
+	        .def("runEngine", YADE_ACCESS(&pyOmega::runEngine), (arg("self"), arg("e")), "Run given engine exactly once; simulation time, step number etc. will not be incremented (use only if you know what you do).")
+	        .def("labeledEngine", YADE_ACCESS(&pyOmega::labeledEngine), (arg("self"), arg("label")), "Return instance of engine/functor with the given label. This function shouldn't be called by the user directly; every ehange in O.engines will assign respective global python variables according to labels.\n\nFor example:\n\n\t *O.engines=[InsertionSortCollider(label='collider')]*\n\n\t *collider.nBins=5 # collider has become a variable after assignment to O.engines automatically*")
+	        .def("plugins", YADE_ACCESS(&pyOmega::plugins), "Return list of all plugins registered in the class factory.")
+	        .def("childClassesNonrecursive", YADE_ACCESS(&pyOmega::childClassesNonrecursive), (arg("self"), arg("base")), "Return list of all classes deriving from given class, as registered in the class factory")
+	        .def("isChildClassOf", YADE_ACCESS(&pyOmega::isChildClassOf), (arg("self"), arg("child"), arg("base")), "Tells whether the first class derives from the second one (both given as strings).")
+	        .def("exitNoBacktrace", YADE_ACCESS(&pyOmega::exitNoBacktrace), (arg("self"), arg("status") = 0), "Disable SEGV handler and exit, optionally with given status number.")
+	        .def("disableGdb", YADE_ACCESS(&pyOmega::disableGdb), "Revert SEGV and ABRT handlers to system defaults.");
+	// (deliberately not an access: the tests check that reaching the scene outside one while running is refused)
+	def("_unguardedBodyCount", +[]() { return long(scene().bodies->size()); });
 	def("_setNumThreads", &setNumThreads);
 	def("_realType", &realType);
-	def("_insertInteraction", &insertInteraction, (arg("id1"), arg("id2"), arg("geom") = std::shared_ptr<IGeom>(), arg("phys") = std::shared_ptr<IPhys>()));
+	def("_insertInteraction", YADE_ACCESS(&insertInteraction), (arg("id1"), arg("id2"), arg("geom") = std::shared_ptr<IGeom>(), arg("phys") = std::shared_ptr<IPhys>()));
 }
 
 }}  // namespace yade::py

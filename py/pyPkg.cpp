@@ -15,7 +15,7 @@ namespace yade { namespace py {
 std::string fetchPythonError();
 
 namespace {
-	Scene& scene() { return *Omega::instance().scene(); }
+	Scene& scene() { return accessedScene(); }
 
 	// ---- dispatchers ----
 	template <class D> bp::dict dispMatrix(D& d, bool names) {
@@ -211,28 +211,28 @@ void exposePkg() {
 	SerConverters<MatchMaker>::reg();
 	SerConverters<InsertionSortCollider>::reg();
 	SerConverters<TimingDeltas>::reg();
-	addProperty("TimingDeltas", "data", bp::make_function(timingDeltasData), bp::object(), "Get timing data as list of tuples (label, execTime[nsec], execCount) (one tuple per checkpoint)");
-	addMethod("TimingDeltas", "reset", bp::make_function(timingDeltasReset));
+	addProperty("TimingDeltas", "data", bp::make_function(YADE_ACCESS(&timingDeltasData)), bp::object(), "Get timing data as list of tuples (label, execTime[nsec], execCount) (one tuple per checkpoint)");
+	addMethod("TimingDeltas", "reset", bp::make_function(YADE_ACCESS(&timingDeltasReset)));
 	using bp::arg;
 	using bp::make_function;
-	addMethod("BoundDispatcher", "dispMatrix", make_function(boundDispMatrix, bp::default_call_policies(), (arg("self"), arg("names") = true)));
-	addMethod("IGeomDispatcher", "dispMatrix", make_function(geomDispMatrix, bp::default_call_policies(), (arg("self"), arg("names") = true)));
-	addMethod("IPhysDispatcher", "dispMatrix", make_function(physDispMatrix, bp::default_call_policies(), (arg("self"), arg("names") = true)));
-	addMethod("LawDispatcher", "dispMatrix", make_function(lawDispMatrix, bp::default_call_policies(), (arg("self"), arg("names") = true)));
-	addMethod("BoundDispatcher", "dispFunctor", make_function(boundDispFunctor));
-	addMethod("IGeomDispatcher", "dispFunctor", make_function(geomDispFunctor));
-	addMethod("IPhysDispatcher", "dispFunctor", make_function(physDispFunctor));
-	addMethod("LawDispatcher", "dispFunctor", make_function(lawDispFunctor));
-	addProperty("Functor", "bases", make_function(functorBases), bp::object(), "Ordered list of types (as strings) this functor accepts.");
-	addMethod("ScGeom", "incidentVel", make_function(incidentVel, bp::default_call_policies(), (arg("self"), arg("i"), arg("avoidGranularRatcheting") = true)));
-	addMethod("ScGeom", "relAngVel", make_function(relAngVel, bp::default_call_policies(), (arg("self"), arg("i"))));
-	addMethod("Law2_ScGeom_FrictPhys_CundallStrack", "elasticEnergy", make_function(csElasticEnergy));
-	addMethod("Law2_ScGeom_FrictPhys_CundallStrack", "plasticDissipation", make_function(csPlasticDissipation));
-	addMethod("Law2_ScGeom_FrictPhys_CundallStrack", "initPlasticDissipation", make_function(csInitPlasticDissipation));
-	addMethod("MatchMaker", "__call__", make_function(mmCall, bp::default_call_policies(), (arg("self"), arg("id1"), arg("id2"), arg("val1") = std::numeric_limits<double>::quiet_NaN(), arg("val2") = std::numeric_limits<double>::quiet_NaN())));
-	addMethod("MatchMaker", "computeFallback", make_function(mmFallback, bp::default_call_policies(), (arg("self"), arg("val1"), arg("val2"))));
-	addMethod("InsertionSortCollider", "isActivated", make_function(colliderIsActivated));
-	addMethod("InsertionSortCollider", "dumpBounds", make_function(dumpBounds));
+	addMethod("BoundDispatcher", "dispMatrix", make_function(YADE_ACCESS(&boundDispMatrix), bp::default_call_policies(), (arg("self"), arg("names") = true)));
+	addMethod("IGeomDispatcher", "dispMatrix", make_function(YADE_ACCESS(&geomDispMatrix), bp::default_call_policies(), (arg("self"), arg("names") = true)));
+	addMethod("IPhysDispatcher", "dispMatrix", make_function(YADE_ACCESS(&physDispMatrix), bp::default_call_policies(), (arg("self"), arg("names") = true)));
+	addMethod("LawDispatcher", "dispMatrix", make_function(YADE_ACCESS(&lawDispMatrix), bp::default_call_policies(), (arg("self"), arg("names") = true)));
+	addMethod("BoundDispatcher", "dispFunctor", make_function(YADE_ACCESS(&boundDispFunctor)));
+	addMethod("IGeomDispatcher", "dispFunctor", make_function(YADE_ACCESS(&geomDispFunctor)));
+	addMethod("IPhysDispatcher", "dispFunctor", make_function(YADE_ACCESS(&physDispFunctor)));
+	addMethod("LawDispatcher", "dispFunctor", make_function(YADE_ACCESS(&lawDispFunctor)));
+	addProperty("Functor", "bases", make_function(YADE_ACCESS(&functorBases)), bp::object(), "Ordered list of types (as strings) this functor accepts.");
+	addMethod("ScGeom", "incidentVel", make_function(YADE_ACCESS(&incidentVel), bp::default_call_policies(), (arg("self"), arg("i"), arg("avoidGranularRatcheting") = true)));
+	addMethod("ScGeom", "relAngVel", make_function(YADE_ACCESS(&relAngVel), bp::default_call_policies(), (arg("self"), arg("i"))));
+	addMethod("Law2_ScGeom_FrictPhys_CundallStrack", "elasticEnergy", make_function(YADE_ACCESS(&csElasticEnergy)));
+	addMethod("Law2_ScGeom_FrictPhys_CundallStrack", "plasticDissipation", make_function(YADE_ACCESS(&csPlasticDissipation)));
+	addMethod("Law2_ScGeom_FrictPhys_CundallStrack", "initPlasticDissipation", make_function(YADE_ACCESS(&csInitPlasticDissipation)));
+	addMethod("MatchMaker", "__call__", make_function(YADE_ACCESS(&mmCall), bp::default_call_policies(), (arg("self"), arg("id1"), arg("id2"), arg("val1") = std::numeric_limits<double>::quiet_NaN(), arg("val2") = std::numeric_limits<double>::quiet_NaN())));
+	addMethod("MatchMaker", "computeFallback", make_function(YADE_ACCESS(&mmFallback), bp::default_call_policies(), (arg("self"), arg("val1"), arg("val2"))));
+	addMethod("InsertionSortCollider", "isActivated", make_function(YADE_ACCESS(&colliderIsActivated)));
+	addMethod("InsertionSortCollider", "dumpBounds", make_function(YADE_ACCESS(&dumpBounds)));
 
 	Omega::instance().describePythonError = [] {
 		PyGILState_STATE g = PyGILState_Ensure();
@@ -243,16 +243,16 @@ void exposePkg() {
 
 	bp::object   u(bp::handle<>(bp::borrowed(PyImport_AddModule("yade._utils"))));
 	bp::scope    s(u);
-	bp::def("PWaveTimeStep", &PWaveTimeStep, "Get timestep accoring to the velocity of P-Wave propagation; computed from sphere radii, rigidities and masses.");
-	bp::def("unbalancedForce", &unbalancedForce, (arg("useMaxForce") = false), "Compute the ratio of mean (or maximum, if *useMaxForce*) summary force on bodies and mean force magnitude on interactions. For perfectly static equilibrium, summary force on all bodies is zero (since forces from interactions cancel out and induce no acceleration of particles); this ratio will tend to zero as simulation stabilizes, though zero is never reached because of finite precision computation. Sufficiently small value can be e.g. 1e-2 or smaller, depending on how much equilibrium it should be.");
-	bp::def("kineticEnergy", &kineticEnergy, (arg("findMaxId") = false), "Compute overall kinetic energy of the simulation as\n\n.. math:: \\sum\\frac{1}{2}\\left(m_i\\vec{v}_i^2+\\vec{\\omega}(\\mat{I}\\vec{\\omega}^T)\\right).\n\nFor :yref:`aspherical<Body.aspherical>` bodies, the inertia tensor $\\mat{I}$ is transformed to global frame, before multiplied by $\\vec{\\omega}$, therefore the value should be accurate.");
-	bp::def("createInteraction", &createInteraction, (arg("id1"), arg("id2"), arg("virtualI") = false), "Create interaction between given bodies by hand.\n\nIf virtualI=False, current engines are searched for :yref:`IGeomDispatcher` and :yref:`IPhysDispatcher` (might be both hidden in :yref:`InteractionLoop`). Geometry is created using ``force`` parameter of the :yref:`geometry dispatcher<IGeomDispatcher>`, wherefore the interaction will exist even if bodies do not spatially overlap and the functor would return ``false`` under normal circumstances.\n\nIf virtualI=True the interaction is left in a virtual state.\n\n.. warning:: This function will very likely behave incorrectly for periodic simulations (though it could be extended it to handle it farily easily).");
-	bp::def("getSpheresVolume", &getSpheresVolume, (arg("mask") = -1), "Compute the total volume of spheres in the simulation, mask parameter is considered");
-	bp::def("getSpheresMass", &getSpheresMass, (arg("mask") = -1), "Compute the total mass of spheres in the simulation, mask parameter is considered");
-	bp::def("momentum", &momentum, "Total linear momentum of dynamic bodies.");
-	bp::def("calm", &calm, (arg("mask") = -1), "Set translational and rotational velocities of bodies to zero. Applied to all bodies by default. To calm only some bodies, use mask parameter, it will calm only bodies with groupMask compatible to given value");
-	bp::def("scalarOnColorScale", &scalarOnColorScale, (arg("x"), arg("xmin") = 0., arg("xmax") = 1.), "Map a scalar to a color: blue at xmin, red at xmax.");
-	bp::def("_timingEngines", &timingEngines);
+	bp::def("PWaveTimeStep", YADE_ACCESS(&PWaveTimeStep), "Get timestep accoring to the velocity of P-Wave propagation; computed from sphere radii, rigidities and masses.");
+	bp::def("unbalancedForce", YADE_ACCESS(&unbalancedForce), (arg("useMaxForce") = false), "Compute the ratio of mean (or maximum, if *useMaxForce*) summary force on bodies and mean force magnitude on interactions. For perfectly static equilibrium, summary force on all bodies is zero (since forces from interactions cancel out and induce no acceleration of particles); this ratio will tend to zero as simulation stabilizes, though zero is never reached because of finite precision computation. Sufficiently small value can be e.g. 1e-2 or smaller, depending on how much equilibrium it should be.");
+	bp::def("kineticEnergy", YADE_ACCESS(&kineticEnergy), (arg("findMaxId") = false), "Compute overall kinetic energy of the simulation as\n\n.. math:: \\sum\\frac{1}{2}\\left(m_i\\vec{v}_i^2+\\vec{\\omega}(\\mat{I}\\vec{\\omega}^T)\\right).\n\nFor :yref:`aspherical<Body.aspherical>` bodies, the inertia tensor $\\mat{I}$ is transformed to global frame, before multiplied by $\\vec{\\omega}$, therefore the value should be accurate.");
+	bp::def("createInteraction", YADE_ACCESS(&createInteraction), (arg("id1"), arg("id2"), arg("virtualI") = false), "Create interaction between given bodies by hand.\n\nIf virtualI=False, current engines are searched for :yref:`IGeomDispatcher` and :yref:`IPhysDispatcher` (might be both hidden in :yref:`InteractionLoop`). Geometry is created using ``force`` parameter of the :yref:`geometry dispatcher<IGeomDispatcher>`, wherefore the interaction will exist even if bodies do not spatially overlap and the functor would return ``false`` under normal circumstances.\n\nIf virtualI=True the interaction is left in a virtual state.\n\n.. warning:: This function will very likely behave incorrectly for periodic simulations (though it could be extended it to handle it farily easily).");
+	bp::def("getSpheresVolume", YADE_ACCESS(&getSpheresVolume), (arg("mask") = -1), "Compute the total volume of spheres in the simulation, mask parameter is considered");
+	bp::def("getSpheresMass", YADE_ACCESS(&getSpheresMass), (arg("mask") = -1), "Compute the total mass of spheres in the simulation, mask parameter is considered");
+	bp::def("momentum", YADE_ACCESS(&momentum), "Total linear momentum of dynamic bodies.");
+	bp::def("calm", YADE_ACCESS(&calm), (arg("mask") = -1), "Set translational and rotational velocities of bodies to zero. Applied to all bodies by default. To calm only some bodies, use mask parameter, it will calm only bodies with groupMask compatible to given value");
+	bp::def("scalarOnColorScale", YADE_ACCESS(&scalarOnColorScale), (arg("x"), arg("xmin") = 0., arg("xmax") = 1.), "Map a scalar to a color: blue at xmin, red at xmax.");
+	bp::def("_timingEngines", YADE_ACCESS(&timingEngines));
 }
 
 }}  // namespace yade::py

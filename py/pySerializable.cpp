@@ -110,6 +110,7 @@ namespace {
 
 	PyObject* m_dict(PyObject* o, PyObject*) {
 		try {
+			SceneAccess access;
 			return bp::incref(toDict(self(o), true).ptr());
 		} catch (...) {
 			setPythonErrorFromCpp();
@@ -118,6 +119,7 @@ namespace {
 	}
 	PyObject* m_updateAttrs(PyObject* o, PyObject* d) {
 		try {
+			SceneAccess access;
 			if (!PyDict_Check(d)) throw TypeError("updateAttrs takes a dict.");
 			updateAttrs(o, d, false);
 			Py_RETURN_NONE;
@@ -128,6 +130,7 @@ namespace {
 	}
 	PyObject* m_updateExistingAttrs(PyObject* o, PyObject* d) {
 		try {
+			SceneAccess access;
 			if (!PyDict_Check(d)) throw TypeError("updateExistingAttrs takes a dict.");
 			updateAttrs(o, d, true);
 			Py_RETURN_NONE;
@@ -138,6 +141,7 @@ namespace {
 	}
 	PyObject* m_clone(PyObject* o, PyObject*) {
 		try {
+			SceneAccess access;
 			return toPython(self(o).clone());
 		} catch (...) {
 			setPythonErrorFromCpp();
@@ -147,6 +151,7 @@ namespace {
 	// pickling: (class, (), state) with the saved attributes; sub-objects are pickled by value
 	PyObject* m_reduce(PyObject* o, PyObject*) {
 		try {
+			SceneAccess access;
 			bp::dict   st = toDict(self(o), false);
 			bp::object cls(bp::handle<>(bp::borrowed((PyObject*)Py_TYPE(o))));
 			return bp::incref(bp::make_tuple(cls, bp::tuple(), st).ptr());
@@ -157,6 +162,7 @@ namespace {
 	}
 	PyObject* m_setstate(PyObject* o, PyObject* d) {
 		try {
+			SceneAccess access;
 			if (!PyDict_Check(d)) throw TypeError("__setstate__ takes a dict.");
 			Serializable& s = self(o);
 			bp::dict      dd(bp::handle<>(bp::borrowed(d)));
@@ -196,6 +202,7 @@ namespace {
 	PyObject* attr_get(PyObject* o, void* closure) {
 		auto* a = static_cast<const AttrInfo*>(closure);
 		try {
+			SceneAccess access;
 			return bp::incref(attrToPython(a->get(self(o))).ptr());
 		} catch (...) {
 			setPythonErrorFromCpp();
@@ -205,6 +212,7 @@ namespace {
 	int attr_set(PyObject* o, PyObject* v, void* closure) {
 		auto* a = static_cast<const AttrInfo*>(closure);
 		try {
+			SceneAccess   access;
 			Serializable& s = self(o);
 			if (!v) throw TypeError("Cannot delete attribute " + a->name + ".");
 			if (a->has(Attr::readonly)) throw AttributeError(s.getClassName() + "." + a->name + " is read-only.");

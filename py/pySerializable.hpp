@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/Serializable.hpp"
+#include "py/pyAccess.hpp"
 
 #include <boost/python.hpp>
 
