@@ -81,7 +81,8 @@ def _write(suffix, obj):
 def _progress():
     from yade import O
     d = {'pid': os.getpid(), 'wall': time.time()}
-    for k, get in (('iter', lambda: O.iter), ('stopAtIter', lambda: O.stopAtIter), ('speed', lambda: O.speed),
+    for k, get in (('iter', lambda: O.iter), ('stopAtIter', lambda: O.stopAtIter), ('stopAtTime', lambda: O.stopAtTime),
+                   ('speed', lambda: O.speed),
                    ('time', lambda: O.time), ('dt', lambda: O.dt), ('realtime', lambda: O.realtime),
                    ('running', lambda: O.running), ('bodies', lambda: len(O.bodies)),
                    ('interactions', lambda: len(O.interactions))):

@@ -114,6 +114,7 @@ class Job(object):
         self.report = None                  # path prefix of the job's reports
         self.finalPlot = None               # the plot snapshot kept for the page once the job has ended
         self.finalProgress = None
+        self.reason = None                  # why it failed or was cancelled (jobs.reason)
         self.gnuplot = None
         self.stopAsked = False
 
@@ -172,13 +173,6 @@ class Batch(object):
         self.reportDir = None
 
     # -------------------------------------------------------------------------------------------- reading reports
-    def _readJSON(self, path):
-        try:
-            with open(path) as f:
-                return json.load(f)
-        except (OSError, ValueError):
-            return None
-
     def progressOf(self, j):
         if j.status != 'running':
             return j.finalProgress
@@ -188,14 +182,14 @@ class Batch(object):
         c = self._progressCache.get(j.num)
         if c and now - c[0] < .5:
             return c[1]
-        p = self._readJSON(j.report + '.progress.json')
+        p = _readJSON(j.report + '.progress.json')
         self._progressCache[j.num] = (now, p)
         return p
 
     def plotOf(self, j):
         if j.status != 'running':
             return j.finalPlot
-        return self._readJSON(j.report + '.plot.json') if j.report else None
+        return _readJSON(j.report + '.plot.json') if j.report else None
 
     def logTail(self, j, n):
         try:
@@ -213,11 +207,14 @@ class Batch(object):
         now = time.time()
         jobs = []
         for j in list(self.jobs):
+            p = self.progressOf(j)
+            eta, etaText = batchweb.finishEstimate(p, now) if j.status == 'running' else (None, None)
             jobs.append({'num': j.num, 'line': j.line, 'description': j.description, 'status': j.status,
                          'threads': j.threads, 'command': j.command, 'log': j.log, 'exitStatus': j.exitStatus,
-                         'elapsed': (now - j.startedAt) if j.status == 'running' else j.duration,
-                         'progress': self.progressOf(j), 'info': batchweb.infoText(self.progressOf(j)),
-                         'hasPlot': bool(self.plotOf(j)), 'params': j.params})
+                         'reason': j.reason, 'elapsed': (now - j.startedAt) if j.status == 'running' else j.duration,
+                         'progress': p, 'info': batchweb.jobInfo(j.status, p, j.reason, j.exitStatus)[0],
+                         'finishEstimate': eta, 'finishText': etaText, 'hasPlot': batchweb.hasPlot(self.plotOf(j)),
+                         'params': j.params})
         used = sum(j.threads for j in self.jobs if j.status == 'running')
         return {'pid': os.getpid(), 'started': self.startedAt, 'finished': self.finishedAt, 'slots': self.opts.jobs,
                 'used': used, 'free': max(0, self.opts.jobs - used), 'database': self.dbPath, 'batch': self.batchId,
@@ -232,6 +229,14 @@ class Batch(object):
         if j.status == 'running' and j.proc is not None:
             j.stopAsked = True
             _touch(j.report + '.stop')
+
+
+def _readJSON(path):
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
 
 
 def _touch(path):
@@ -496,19 +501,78 @@ def mergeGnuplot(sources, target):
 # ---------------------------------------------------------------------------------------------------------------------
 def _trailer(j, started, finished):
     return ('\n=================== JOB SUMMARY ================\n'
-            'id      : %s\nstatus  : %s (%s)\nduration: %s\ncommand : %s\nstarted : %s\nfinished: %s\n'
+            'id      : %s\nstatus  : %s (%s)\n%sduration: %s\ncommand : %s\nstarted : %s\nfinished: %s\n'
             % (j.description, j.exitStatus, 'OK' if j.status == 'done' else ('INTERRUPTED' if j.interrupted else 'FAILED'),
-               batchweb.hms(j.duration), j.command, time.asctime(time.localtime(started)),
-               time.asctime(time.localtime(finished))))
+               'reason  : %s\n' % j.reason if j.reason else '', batchweb.hms(j.duration), j.command,
+               time.asctime(time.localtime(started)), time.asctime(time.localtime(finished))))
 
 
-def _exitText(rc):
-    if rc is not None and rc < 0:
-        try:
-            return '%d = killed by %s' % (rc, signal.Signals(-rc).name)
-        except ValueError:
-            return '%d = killed by signal %d' % (rc, -rc)
-    return str(rc)
+_exitText = batchweb.exitText
+
+
+def exceptionFromLog(log, maxChars=300):
+    """The exception line ('RuntimeError: this job fails on purpose') of the last Python traceback in a log, or
+    None. Reads the last 64 kB."""
+    try:
+        with open(log, 'rb') as f:
+            try:
+                f.seek(-65536, 2)
+            except OSError:
+                f.seek(0)
+            text = f.read().decode('utf-8', 'replace')
+    except OSError:
+        return None
+    i = text.rfind('Traceback (most recent call last):')
+    if i < 0:
+        return None
+    for line in text[i:].split('\n')[1:]:
+        if line.strip() and not line[0].isspace():
+            line = line.strip()
+            return line if len(line) <= maxChars else line[:maxChars - 1] + '\u2026'
+    return None
+
+
+def collectReports(prefix):
+    """What a job left in its report files (prefix: <report dir>/jobN): a dict with result (the exit report or None),
+    snap (plot data and plots), source ('exit', 'snapshot' or None), progress (the last progress report or None)."""
+    res = _readJSON(prefix + '.result.json') if prefix else None
+    snap = source = None
+    if res and res.get('plot'):
+        snap, source = res['plot'], 'exit'
+    elif prefix:
+        snap = _readJSON(prefix + '.plot.json')
+        source = 'snapshot' if snap else None
+    progress = (res or {}).get('progress') or (_readJSON(prefix + '.progress.json') if prefix else None)
+    return {'result': res, 'snap': snap, 'source': source, 'progress': progress}
+
+
+def reportColumns(c):
+    """The jobs columns (finishJob's keywords) of collectReports' dict c."""
+    res, snap, p = c['result'] or {}, c['snap'] or {}, c['progress'] or {}
+    tags = res.get('tags') or {}
+    return dict(plotData=snap.get('data'), results=res.get('results'), sim_id=tags.get('id'), iter=p.get('iter'),
+                speed=p.get('speed'), bodies=p.get('bodies'), interactions=p.get('interactions'), sim_time=p.get('time'),
+                plot_data_source=c['source'], plots=snap.get('plots'), tags=tags or None)
+
+
+def failureReason(rc, collected, log, interrupted=None, startFailed=None):
+    """Why a job failed, for jobs.reason and the status page: 'exit status 1: RuntimeError: …', 'killed by SIGKILL
+    before its first report', 'stopped from the status page', 'could not be started: …'; None if it did not."""
+    if startFailed:
+        return 'could not be started: %s' % startFailed
+    if interrupted:
+        return interrupted
+    if rc == 0:
+        return None
+    r = 'killed by %s' % _exitText(rc).split(' = killed by ', 1)[1] if rc is not None and rc < 0 else 'exit status %s' % rc
+    if not collected['progress'] and not collected['snap']:
+        r += ' before its first report'
+    elif rc is not None and rc < 0 and not collected['snap']:
+        r += ' before sending any plot data'
+    exc = exceptionFromLog(log)
+    if exc:
+        r += ': ' + exc
+    return r
 
 
 class Runner(object):
@@ -517,6 +581,7 @@ class Runner(object):
         self.out = out
         self.opts = batch.opts
         self.free = list(range(self.opts.jobs))
+        self.interruptedBy = None  # 'SIGINT' … once the batch is stopping
 
     def start(self, j):
         b = self.b
@@ -560,19 +625,14 @@ class Runner(object):
         j.interrupted = interrupted
         j.status = 'done' if (rc == 0 and not interrupted) else 'failed'
         self.free = sorted(self.free + (j.cores or []))
-        res = b._readJSON(j.report + '.result.json') if j.report else None
-        snap = None
-        source = None
-        if res and res.get('plot'):
-            snap, source = res['plot'], 'exit'
-        elif j.report:
-            snap = b._readJSON(j.report + '.plot.json')
-            source = 'snapshot' if snap else None
-        progress = (res or {}).get('progress') or (b._readJSON(j.report + '.progress.json') if j.report else None)
-        j.finalProgress = progress
-        if snap:
-            j.finalPlot = _thin(snap)
-        tags = (res or {}).get('tags') or {}
+        collected = collectReports(j.report)
+        j.finalProgress = collected['progress']
+        if collected['snap']:
+            j.finalPlot = _thin(collected['snap'])
+        if interrupted:
+            interrupted = 'stopped from the status page' if j.stopAsked and not self.interruptedBy else \
+                'stopped by the batch (%s)' % (self.interruptedBy or 'interrupted')
+        j.reason = failureReason(rc, collected, j.log, interrupted, startFailed) if j.status == 'failed' else None
         try:
             with open(j.log, 'a') as f:
                 if startFailed:
@@ -581,13 +641,9 @@ class Runner(object):
         except OSError:
             pass
         j.gnuplot = gnuplotFromLog(j.log)
-        p = progress or {}
-        b.db.finishJob(j.dbId, plotData=(snap or {}).get('data'), results=(res or {}).get('results'),
-                       status=j.status, finished=_isoNow(j.finishedAt), finished_unix=j.finishedAt,
-                       duration=j.duration, exit_status=rc, interrupted=int(interrupted), sim_id=tags.get('id'),
-                       iter=p.get('iter'), speed=p.get('speed'), bodies=p.get('bodies'), interactions=p.get('interactions'),
-                       sim_time=p.get('time'), plot_data_source=source, plots=(snap or {}).get('plots'),
-                       tags=tags or None, gnuplot=j.gnuplot)
+        b.db.finishJob(j.dbId, status=j.status, finished=_isoNow(j.finishedAt), finished_unix=j.finishedAt,
+                       duration=j.duration, exit_status=rc, interrupted=int(bool(interrupted)), gnuplot=j.gnuplot,
+                       reason=j.reason, **reportColumns(collected))
         if j.report:
             for suf in ('.progress.json', '.plot.json', '.result.json', '.stop'):
                 try:
@@ -647,7 +703,8 @@ class Runner(object):
         for j in self.b.jobs:
             if j.status == 'pending':
                 j.status = 'cancelled'
-                self.b.db.updateJob(j.dbId, status='cancelled')
+                j.reason = 'not started: the batch was interrupted (%s)' % (self.interruptedBy or 'interrupted')
+                self.b.db.updateJob(j.dbId, status='cancelled', reason=j.reason)
 
 
 def _thin(snap, maxRows=2000):
@@ -737,8 +794,8 @@ def main(argv=None, selfPath=None):
     except Exception as e:
         print('yade-batch: cannot open the results database %s: %s' % (b.dbPath, e), file=sys.stderr)
         return 2
-    b.batchId = b.db.startBatch(started=_isoNow(b.startedAt), host=socket.gethostname(), pid=os.getpid(), cwd=os.getcwd(),
-                                command_line=' '.join(shlex.quote(a) for a in ['yade-batch'] + list(argv)),
+    b.batchId = b.db.startBatch(started=_isoNow(b.startedAt), host=socket.gethostname(), pid=os.getpid(),
+                                cwd=os.getcwd(), command_line=' '.join(shlex.quote(a) for a in ['yade-batch'] + list(argv)),
                                 table_file=tableFile, script=scriptFile, executable=', '.join(exes), slots=opts.jobs,
                                 jobs_total=len(jobs), jobs_done=0, jobs_failed=0)
     for j in jobs:
@@ -777,6 +834,7 @@ def main(argv=None, selfPath=None):
         except (Interrupted, KeyboardInterrupt):
             if interrupted[0] is None:
                 interrupted[0] = signal.SIGINT
+            runner.interruptedBy = signal.Signals(interrupted[0]).name
             nRun = sum(1 for j in jobs if j.status == 'running')
             nPend = sum(1 for j in jobs if j.status == 'pending')
             out('Interrupted (%s): stopping %d running job%s, %d not started.' % (
@@ -789,7 +847,8 @@ def main(argv=None, selfPath=None):
         done = [j for j in jobs if j.status == 'done']
         failed = [j for j in jobs if j.status == 'failed']
         b.db.finishBatch('interrupted' if interrupted[0] else 'finished', finished=_isoNow(b.finishedAt),
-                         jobs_done=len(done), jobs_failed=len(failed))
+                         jobs_done=len(done), jobs_failed=len(failed),
+                         reason='interrupted by %s' % runner.interruptedBy if interrupted[0] else None)
         shutil.rmtree(b.reportDir, ignore_errors=True)
     if interrupted[0]:
         out('Batch interrupted, total time  %s' % batchweb.hms(b.finishedAt - b.startedAt))

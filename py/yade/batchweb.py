@@ -9,6 +9,7 @@ import html
 import json
 import math
 import os
+import signal
 import threading
 import time
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
@@ -23,13 +24,24 @@ def hms(seconds):
     return '%02d:%02d:%02d' % (seconds // 3600, (seconds // 60) % 60, seconds % 60)
 
 
-def infoText(p):
-    """``96.33% done step 9180/9530 avg 14.9596/sec 10267 bodies 65506 intrs`` from a progress report."""
+def exitText(rc):
+    """'1', or '-9 = killed by SIGKILL' for a process ended by a signal."""
+    if rc is not None and rc < 0:
+        try:
+            return '%d = killed by %s' % (rc, signal.Signals(-rc).name)
+        except ValueError:
+            return '%d = killed by signal %d' % (rc, -rc)
+    return str(rc)
+
+
+def infoText(p, percent=True):
+    """``96.33% done step 9180/9530 avg 14.9596/sec 10267 bodies 65506 intrs`` from a progress report (without the
+    percentage when percent is False)."""
     if not p or p.get('iter') is None:
         return '(no info)'
     it, stop = p.get('iter') or 0, p.get('stopAtIter') or 0
     s = ''
-    if stop > 0:
+    if stop > 0 and percent:
         s += '%.2f%% done ' % (100. * it / stop)
     s += 'step %d' % it
     if stop > 0:
@@ -41,6 +53,52 @@ def infoText(p):
     if p.get('interactions') is not None:
         s += ' %d intrs' % p['interactions']
     return s
+
+
+def _clock(t, now):
+    lt, ln = time.localtime(t), time.localtime(now)
+    return time.strftime('%H:%M:%S' if lt[:3] == ln[:3] else '%a %d %b %H:%M:%S', lt)
+
+
+def finishEstimate(p, now=None):
+    """(finish time in seconds since the epoch or None, text) of a running job from its last progress report: the
+    steps left to O.stopAtIter (or to O.stopAtTime, at the current O.dt) at the reported O.speed. 'finish: no
+    estimate (…)' says why there is none: no report yet, no stop iteration or time set, the simulation not running,
+    no speed measured yet."""
+    now = time.time() if now is None else now
+    if not p or p.get('iter') is None:
+        return None, 'finish: no estimate (no progress report yet)'
+    it, stop, speed = p.get('iter') or 0, p.get('stopAtIter') or 0, p.get('speed') or 0
+    t, stopT, dt = p.get('time'), p.get('stopAtTime') or 0, p.get('dt') or 0
+    left = []
+    if stop > it:
+        left.append(stop - it)
+    if stopT > 0 and t is not None and dt > 0 and stopT > t:
+        left.append(int(math.ceil((stopT - t) / dt)))
+    if not left:
+        if (stop > 0 and it >= stop) or (stopT > 0 and t is not None and t >= stopT):
+            return None, 'finish: no estimate (the simulation reached its stop; the script goes on)'
+        return None, 'finish: no estimate (no stop iteration or time is set: the script decides when to stop)'
+    if not p.get('running'):
+        return None, 'finish: no estimate (the simulation is not running)'
+    if speed <= 0:
+        return None, 'finish: no estimate (no speed measured yet)'
+    eta = (p.get('wall') or now) + min(left) / float(speed)
+    return eta, 'finish in %s (about %s), %d steps to go' % (hms(eta - now), _clock(eta, now), min(left))
+
+
+def jobInfo(status, p, reason=None, exitStatus=None, now=None):
+    """(info, detail) of a job for the status page: the documented progress text (with the percentage only while
+    it runs) and, below it, the finish estimate of a running job; a failed job says so first, with its reason."""
+    if status == 'running':
+        return infoText(p), (finishEstimate(p, now)[1] if p and p.get('iter') is not None else None)
+    if status == 'failed':
+        why = reason or ('exit status %s' % exitText(exitStatus) if exitStatus is not None else 'no exit status')
+        return 'FAILED: %s' % why, ('last report: %s' % infoText(p, False) if p and p.get('iter') is not None
+                                    else 'no progress report')
+    if status == 'cancelled':
+        return reason or '(cancelled)', None
+    return infoText(p, False), None
 
 
 # ------------------------------------------------------------------------------------------------------------------
@@ -66,11 +124,10 @@ def _fmt(v):
     return '%.4g' % v
 
 
-def svgPlot(snap, title='', width=460, height=260):
-    """SVG of every (x, ys) of the plot specification in snap ({'data': {col: [..]}, 'plots': {x: {'left','right'}}}),
-    one panel under the other; None if there is nothing to draw."""
+def _panels(snap):
+    """[(x, [(y, side, points)])] of a plot snapshot: what svgPlot draws."""
     if not snap or not snap.get('data'):
-        return None
+        return []
     data, spec = snap['data'], snap.get('plots') or {}
     if not spec:  # no plot.plots: every column against the row number
         spec = {None: {'left': sorted(data), 'right': []}}
@@ -89,6 +146,18 @@ def svgPlot(snap, title='', width=460, height=260):
                         lines.append((y, side, pts))
         if lines:
             panels.append((x, lines))
+    return panels
+
+
+def hasPlot(snap):
+    """Whether svgPlot has something to draw."""
+    return bool(_panels(snap))
+
+
+def svgPlot(snap, title='', width=460, height=260):
+    """SVG of every (x, ys) of the plot specification in snap ({'data': {col: [..]}, 'plots': {x: {'left','right'}}}),
+    one panel under the other; None if there is nothing to draw."""
+    panels = _panels(snap)
     if not panels:
         return None
     ml, mr, mt, mb = 62, 62, 26, 40
@@ -174,7 +243,7 @@ def _statusCell(j, now):
         txt = hms(j.duration)
     extra = ''
     if st == 'failed':
-        extra = '<br><small>failed (exit status %s)</small>' % j.exitStatus
+        extra = '<br><small>failed (exit status %s)</small>' % (exitText(j.exitStatus) if j.exitStatus is not None else 'unknown')
     elif st in ('running', 'done'):
         extra = '<br><small>%s</small>' % st
     return '<td class="status %s" data-status="%s">%s%s</td>' % (st, st, txt, extra)
@@ -206,31 +275,53 @@ def summaryPage(b):
     h.append('<table id="jobs"><tr><th>id</th><th>status</th><th>info</th><th>slots</th><th>plot</th><th>command</th></tr>')
     for j in jobs:
         snap = b.plotOf(j)
-        plot = ''
-        if snap:
+        if hasPlot(snap):
             plot = '<a href="/jobs/%d/"><img src="/jobs/%d/plot.svg" width="230" alt="plot of #%d"></a>' % (j.num, j.num, j.num)
+        else:
+            plot = '<small class="noplot">%s</small>' % _noPlot(j, short=True) if j.status != 'pending' else ''
         h.append('<tr id="job%d"><td><a href="/jobs/%d/">#%d %s</a><br><small><a href="/jobs/%d/log">log</a></small></td>%s'
                  '<td class="info">%s</td><td>%d</td><td>%s</td><td class="cmd">%s</td></tr>'
                  % (j.num, j.num, j.num, html.escape(j.description), j.num, _statusCell(j, now),
-                    html.escape(infoText(b.progressOf(j))), j.threads, plot, html.escape(j.command)))
+                    _infoCell(b, j, now), j.threads, plot, html.escape(j.command)))
     h.append('</table>')
     return _page('Yade batch: %s' % b.title, '\n'.join(h), b.refresh)
+
+
+def _infoCell(b, j, now):
+    info, detail = jobInfo(j.status, b.progressOf(j), j.reason, j.exitStatus, now)
+    return html.escape(info) + ('<br><small class="detail">%s</small>' % html.escape(detail) if detail else '')
+
+
+def _noPlot(j, short=False):
+    """What the page says in place of a plot."""
+    if j.status == 'pending':
+        return '(pending)' if short else 'No plot data: the job has not started.'
+    if j.status == 'running':
+        return '(no plot data yet)' if short else ('No plot data yet: the job has not sent any rows of yade.plot.data '
+                                                   '(it sends them every --plot-update seconds once it has some).')
+    if short:
+        return '(no plot data)'
+    if j.status == 'failed' and not j.finalProgress:
+        return 'No plot data: the job ended before its first report (%s).' % (j.reason or 'failed')
+    return 'No plot data: the job left none (its yade.plot.data was empty, or had nothing to draw).'
 
 
 def jobPage(b, j):
     now = time.time()
     h = ['<h1>#%d %s</h1>' % (j.num, html.escape(j.description)), '<p><a href="/">back to the batch</a></p>',
-         '<table>%s<tr><th>info</th><td>%s</td></tr><tr><th>slots</th><td>%d</td></tr>'
+         '<table>%s<tr><th>info</th><td class="info">%s</td></tr><tr><th>slots</th><td>%d</td></tr>'
          '<tr><th>command</th><td class="cmd">%s</td></tr><tr><th>log</th><td><a href="/jobs/%d/log">%s</a></td></tr>'
          % (_statusCell(j, now).replace('<td', '<tr><th>status</th><td', 1).replace('</td>', '</td></tr>', 1),
-            html.escape(infoText(b.progressOf(j))), j.threads, html.escape(j.command), j.num, html.escape(j.log))]
+            _infoCell(b, j, now), j.threads, html.escape(j.command), j.num, html.escape(j.log))]
     for k, v in j.params.items():
         h.append('<tr><th>%s</th><td>%s</td></tr>' % (html.escape(k), html.escape(v)))
     h.append('</table>')
     if j.status == 'running':
         h.append('<form method="post" action="/jobs/%d/stop"><button type="submit">Stop this job</button></form>' % j.num)
-    if b.plotOf(j):
+    if hasPlot(b.plotOf(j)):
         h.append('<h2>Plot</h2><img src="/jobs/%d/plot.svg" alt="plot of #%d">' % (j.num, j.num))
+    else:
+        h.append('<h2>Plot</h2><p class="noplot">%s</p>' % html.escape(_noPlot(j)))
     h.append('<h2>End of the log</h2><pre>%s</pre>' % html.escape(b.logTail(j, 40)))
     return _page('#%d %s' % (j.num, j.description), '\n'.join(h), b.refresh if j.status in ('pending', 'running') else None)
 
@@ -287,7 +378,7 @@ def _handler(batch):
                     if what == 'plot.svg':
                         svg = svgPlot(batch.plotOf(j), j.description)
                         if svg is None:
-                            return self._send(404, _page('No plot', '<p>This job has no plot data (yet).</p>'))
+                            return self._send(404, _page('No plot', '<p>%s</p>' % html.escape(_noPlot(j))))
                         return self._send(200, svg, 'image/svg+xml')
                     if what == 'stop':
                         return self._send(200, _page('Stop #%d' % j.num, '<form method="post"><p>Stop job #%d (%s)? '

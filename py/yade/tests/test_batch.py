@@ -90,9 +90,9 @@ def _chromiumRun(args, timeout=90):
 class _Started(object):
     """A yade-batch running in the background, its output going to a file."""
 
-    def __init__(self, args, cwd):
+    def __init__(self, args, cwd, outName='batch-output.txt'):
         self.cwd = cwd
-        self.outPath = os.path.join(cwd, 'batch-output.txt')
+        self.outPath = os.path.join(cwd, outName)
         self.outFile = open(self.outPath, 'w')
         self.p = subprocess.Popen([BATCH] + list(args), cwd=cwd, env=_env(), stdin=subprocess.DEVNULL, stdout=self.outFile,
                                   stderr=subprocess.STDOUT)
@@ -186,7 +186,7 @@ class TestBatchRun(unittest.TestCase):
                     break
                 time.sleep(.2)
             cls.status = st
-            for path in ('/', '/status.json', '/jobs/0/', '/jobs/0/plot.svg', '/jobs/1/log', '/table', '/jobs/9/'):
+            for path in ('/', '/status.json', '/jobs/0/', '/jobs/0/plot.svg', '/jobs/1/', '/jobs/1/log', '/table', '/jobs/9/'):
                 try:
                     cls.pages[path] = _fetch(base + path)
                 except urllib.error.HTTPError as e:
@@ -241,7 +241,8 @@ class TestBatchRun(unittest.TestCase):
         self.assertIn("ENV e3", log('killed'))  # '=' repeats the environment value too
         bad = log('bad')
         self.assertIn('RuntimeError: this job fails on purpose', bad)
-        self.assertIn('status  : 1 (FAILED)', bad)
+        self.assertIn('status  : 1 (FAILED)\nreason  : exit status 1: RuntimeError: this job fails on purpose\n', bad)
+        self.assertNotIn('reason  :', l)
         self.assertIn('status  : -9 (FAILED)', log('killed'))
 
     def testDatabase(self):
@@ -256,6 +257,9 @@ class TestBatchRun(unittest.TestCase):
                                 (1, 4, 'bad', 'failed', 1, 1, 't.bad.log', "'fail'", 'e1', 0),
                                 (2, 5, 'good2', 'done', 0, 1, 't.good2.log', "'ok'", 'e3', 0),
                                 (3, 7, 'killed', 'failed', -9, 1, 't.killed.log', "'kill'", 'e3', 0)])
+        # why each failed: the exception of the raising job (from its log), the signal of the killed one
+        self.assertEqual(c.execute('SELECT reason FROM jobs ORDER BY job_no').fetchall(),
+                         [(None,), ('exit status 1: RuntimeError: this job fails on purpose',), (None,), ('killed by SIGKILL',)])
         for cmd, st, fi, d in c.execute('SELECT command, started_unix, finished_unix, duration FROM jobs'):
             self.assertIn('PARAM_TABLE=t.table:', cmd)
             self.assertLessEqual(st, fi)
@@ -309,6 +313,14 @@ class TestBatchRun(unittest.TestCase):
                 self.assertIn('100.00% done step 3000/3000 avg ', row)
                 self.assertRegex(row, r'/sec 1 bodies 0 intrs')
                 self.assertIn('<img src="/jobs/%d/plot.svg"' % n, row)
+                # O.run(3000) is over, the script waits: no estimate, and the page says why
+                self.assertIn('finish: no estimate (the simulation reached its stop; the script goes on)', row)
+            if st == 'failed':  # the job that raised: failed, with its exit status and exception, never "% done"
+                self.assertIn('failed (exit status 1)', row)
+                self.assertIn('FAILED: exit status 1: RuntimeError: this job fails on purpose', row)
+                self.assertIn('last report: step 3000/3000 avg', row)
+                self.assertNotIn('% done', row)
+                self.assertNotIn('data-status="done"', row)
             if st == 'pending':
                 self.assertIn('(pending)', row)
                 self.assertIn('(no info)', row)
@@ -324,6 +336,15 @@ class TestBatchRun(unittest.TestCase):
         self.assertIn('Stop this job', job)
         self.assertIn("JOB ok 1", job)  # the end of the log
         self.assertIn('this job fails on purpose', self.pages['/jobs/1/log'][2])
+        bad = self.pages['/jobs/1/'][2]
+        self.assertIn('data-status="failed"', bad)
+        self.assertIn('FAILED: exit status 1: RuntimeError: this job fails on purpose', bad)
+        self.assertNotIn('% done', bad)
+        self.assertNotIn('Stop this job', bad)
+        self.assertIn('<img src="/jobs/1/plot.svg"', bad)  # its data up to the exception
+        self.assertEqual([(j['status'], j['exitStatus'], j['reason']) for j in st['jobs']][1],
+                         ('failed', 1, 'exit status 1: RuntimeError: this job fails on purpose'))
+        self.assertEqual([j['finishEstimate'] for j in st['jobs']], [None] * 4)
         self.assertIn('description   mode', self.pages['/table'][2])
         self.assertEqual(self.pages['/jobs/9/'][0], 404)
 
@@ -471,9 +492,13 @@ class TestBatchOptions(unittest.TestCase):
         self.assertIn('0 done, 3 failed, 0 cancelled.', out)
         self.assertTrue(out.rstrip().endswith('Bye.'))
         c = sqlite3.connect(os.path.join(self.dir, 'i.batch.sqlite'))
-        self.assertEqual(c.execute('SELECT status, jobs_done, jobs_failed FROM batches').fetchone(), ('interrupted', 0, 3))
+        self.assertEqual(c.execute('SELECT status, jobs_done, jobs_failed, reason FROM batches').fetchone(),
+                         ('interrupted', 0, 3, 'interrupted by SIGINT'))
         rows = c.execute('SELECT status, interrupted, exit_status, plot_data_source, pid FROM jobs ORDER BY job_no').fetchall()
         self.assertEqual([r[:4] for r in rows], [('failed', 1, 130, 'exit')] * 3)
+        self.assertEqual(c.execute('SELECT reason FROM jobs ORDER BY job_no').fetchall(),
+                         [('stopped from the status page',), ('stopped by the batch (SIGINT)',),
+                          ('stopped by the batch (SIGINT)',)])
         for r in rows:  # the jobs are gone
             with self.assertRaises(ProcessLookupError):
                 os.kill(r[4], 0)
@@ -491,8 +516,169 @@ class TestBatchOptions(unittest.TestCase):
         self.assertEqual(rc, 143, out)
         self.assertIn('Interrupted (SIGTERM): stopping 1 running job, 1 not started.', out)
         c = sqlite3.connect(os.path.join(self.dir, 'i.batch.sqlite'))
-        self.assertEqual(c.execute('SELECT status, exit_status FROM jobs ORDER BY job_no').fetchall(),
-                         [('failed', 130), ('cancelled', None)])
+        self.assertEqual(c.execute('SELECT status, exit_status, reason FROM jobs ORDER BY job_no').fetchall(),
+                         [('failed', 130, 'stopped by the batch (SIGTERM)'),
+                          ('cancelled', None, 'not started: the batch was interrupted (SIGTERM)')])
+
+
+# jobs that die early, and one that runs long enough for a finish estimate
+EARLY_TABLE = '''\
+mode      !EXEC
+'early'   "%(yade)s"
+'shell'   "./killer.sh"
+'long'    "%(yade)s"
+'''
+
+EARLY_SCRIPT = '''\
+import os, signal, time
+readParamsFromTable(mode='ok')
+from yade.params import table
+if table.mode == 'early':
+    os.kill(os.getpid(), signal.SIGKILL)  # before any plot data (and perhaps before the first progress report)
+O.bodies.append(sphere((0, 0, 0), .1))
+O.engines = [ForceResetter(), NewtonIntegrator(gravity=(0, 0, -10))]
+O.dt = 1e-8
+O.run(10**12)  # in the background, far from its end while the test looks at the page
+t0 = time.time()
+while not os.path.exists('release') and time.time() - t0 < 60:
+    time.sleep(.1)
+O.pause()
+'''
+
+
+class TestBatchEarlyDeaths(unittest.TestCase):
+    """A yade job killed (SIGKILL) before it sent any plot data, a job killed before its first report of any kind
+    (its executable is a shell script that kills itself), and a long job: their rows, and the page with no plot and
+    with a finish estimate."""
+
+    @classmethod
+    def setUpClass(cls):
+        if not os.path.exists(BATCH):
+            raise unittest.SkipTest('no yade-batch next to %s' % yadeExecutable())
+        cls.dir = tempfile.mkdtemp(prefix='yade-test-batch-')
+        _write(cls.dir, 'e.table', EARLY_TABLE % {'yade': yadeExecutable()})
+        _write(cls.dir, 'e.py', EARLY_SCRIPT)
+        k = _write(cls.dir, 'killer.sh', '#!/bin/sh\nkill -9 $$\n')
+        os.chmod(k, 0o755)
+        b = _Started(['-j', '3', '--plot-update', '0.5', 'e.table', 'e.py'], cls.dir)
+        cls.pages = {}
+        try:
+            base = 'http://127.0.0.1:%d' % int(b.waitFor(r'http://localhost:(\d+) shows batch summary').group(1))
+            t0, st = time.time(), None
+            while time.time() - t0 < 30:  # until both have died and the long job has an estimate
+                st = json.loads(_fetch(base + '/status.json')[2])
+                if [j['status'] for j in st['jobs']] == ['failed', 'failed', 'running'] and st['jobs'][2]['finishEstimate']:
+                    break
+                time.sleep(.2)
+            cls.status = st
+            for path in ('/', '/jobs/0/', '/jobs/1/', '/jobs/1/plot.svg', '/jobs/2/'):
+                try:
+                    cls.pages[path] = _fetch(base + path)
+                except urllib.error.HTTPError as e:
+                    cls.pages[path] = (e.code, None, e.read().decode('utf-8'))
+        finally:
+            open(os.path.join(cls.dir, 'release'), 'w').close()
+            cls.rc = b.wait(60)
+            cls.out = b.output()
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    def testRows(self):
+        self.assertEqual(self.rc, 1, self.out)
+        self.assertRegex(self.out, r'#0 \(mode=early\) FAILED  \(exit status -9 = killed by SIGKILL\)')
+        self.assertRegex(self.out, r'#1 \(mode=shell\) FAILED  \(exit status -9 = killed by SIGKILL\)')
+        c = sqlite3.connect(os.path.join(self.dir, 'e.batch.sqlite'))
+        rows = c.execute('SELECT job_no, status, exit_status, reason, plot_data, plot_data_source, log_file, iter, '
+                         'started_unix <= finished_unix FROM jobs ORDER BY job_no').fetchall()
+        early, shell, long = rows
+        self.assertEqual(early[:3], (0, 'failed', -9))
+        # the reporter may or may not have written its first progress report before the script killed itself
+        self.assertRegex(early[3], r'^killed by SIGKILL before (its first report|sending any plot data)$')
+        self.assertEqual(early[4:7], (None, None, 'e.mode=early.log'))
+        self.assertEqual(shell, (1, 'failed', -9, 'killed by SIGKILL before its first report', None, None,
+                                 'e.mode=shell.log', None, 1))
+        self.assertEqual(long[:4], (2, 'done', 0, None))
+        for name in ('early', 'shell'):
+            with open(os.path.join(self.dir, 'e.mode=%s.log' % name)) as f:
+                log = f.read()
+            self.assertIn('status  : -9 (FAILED)\nreason  : killed by SIGKILL before ', log)
+        self.assertEqual(c.execute('SELECT count(*) FROM job_data').fetchone(), (0,))
+
+    def testPageWithoutPlotData(self):
+        st = self.status
+        self.assertEqual([(j['status'], j['exitStatus'], j['hasPlot']) for j in st['jobs']],
+                         [('failed', -9, False), ('failed', -9, False), ('running', None, False)])
+        page = self.pages['/'][2]
+        rows = [re.search(r'<tr id="job%d">(.*?)</tr>' % n, page).group(1) for n in range(3)]
+        for r in rows[:2]:
+            self.assertIn('failed (exit status -9 = killed by SIGKILL)', r)
+            self.assertIn('FAILED: killed by SIGKILL before ', r)
+            self.assertIn('(no plot data)', r)
+            self.assertNotIn('<img', r)
+        self.assertIn('no progress report', rows[1])
+        self.assertIn('(no plot data yet)', rows[2])  # the long job adds no plot data
+        code, _, job = self.pages['/jobs/1/']
+        self.assertEqual(code, 200)
+        self.assertIn('No plot data: the job ended before its first report (killed by SIGKILL before its first report).', job)
+        self.assertIn('status  : -9 (FAILED)', job)  # the end of its log
+        self.assertIn('No plot data', self.pages['/jobs/0/'][2])
+        code, _, svg = self.pages['/jobs/1/plot.svg']
+        self.assertEqual(code, 404)
+        self.assertIn('No plot data: the job ended before its first report', svg)
+
+    def testFinishEstimate(self):
+        j = self.status['jobs'][2]
+        p = j['progress']
+        self.assertTrue(p['running'])
+        left = p['stopAtIter'] - p['iter']
+        self.assertGreater(left, 0)
+        self.assertGreater(p['speed'], 0)
+        # the steps left at the reported speed, from the time of the report
+        self.assertAlmostEqual(j['finishEstimate'], p['wall'] + left / p['speed'], places=3)
+        self.assertRegex(j['finishText'], r'^finish in \d\d+:\d\d:\d\d \(about [^)]+\), %d steps to go$' % left)
+        row = re.search(r'<tr id="job2">(.*?)</tr>', self.pages['/'][2]).group(1)
+        self.assertRegex(row, r'% done step \d+/\d+ avg .*finish in \d\d+:\d\d:\d\d \(about [^)]+\), \d+ steps to go')
+        self.assertRegex(self.pages['/jobs/2/'][2], r'finish in \d\d+:\d\d:\d\d \(about ')
+
+
+class TestFinishEstimateText(unittest.TestCase):
+    """batchweb.finishEstimate and jobInfo from made-up progress reports."""
+
+    def setUp(self):
+        from yade import batchweb
+        self.w = batchweb
+
+    def testEstimates(self):
+        fe = self.w.finishEstimate
+        base = {'iter': 1000, 'stopAtIter': 5000, 'speed': 100., 'wall': 1e9, 'running': True, 'time': 1., 'dt': 1e-3,
+                'stopAtTime': 0}
+        eta, text = fe(base, now=1e9 + 10)
+        self.assertEqual(eta, 1e9 + 40)
+        self.assertTrue(text.startswith('finish in 00:00:30 (about '), text)
+        self.assertTrue(text.endswith(', 4000 steps to go'), text)
+        # stopAtTime: (3 s - 1 s) / 1 ms = 2000 steps, sooner than stopAtIter
+        eta, text = fe(dict(base, stopAtTime=3.), now=1e9)
+        self.assertEqual(eta, 1e9 + 20)
+        self.assertIn('2000 steps to go', text)
+        self.assertEqual(fe(dict(base, stopAtIter=0, stopAtTime=3.), now=1e9)[0], 1e9 + 20)
+        for p, why in ((None, 'no progress report yet'), ({'iter': None}, 'no progress report yet'),
+                       (dict(base, stopAtIter=0), 'no stop iteration or time is set: the script decides when to stop'),
+                       (dict(base, stopAtIter=1000), 'the simulation reached its stop; the script goes on'),
+                       (dict(base, running=False), 'the simulation is not running'),
+                       (dict(base, speed=0), 'no speed measured yet')):
+            self.assertEqual(fe(p, now=1e9), (None, 'finish: no estimate (%s)' % why))
+
+    def testInfoByStatus(self):
+        info = self.w.jobInfo
+        p = {'iter': 3000, 'stopAtIter': 3000, 'speed': 5., 'bodies': 1, 'interactions': 0, 'running': False}
+        self.assertEqual(info('running', p)[0], '100.00% done step 3000/3000 avg 5/sec 1 bodies 0 intrs')
+        self.assertEqual(info('done', p), ('step 3000/3000 avg 5/sec 1 bodies 0 intrs', None))
+        self.assertEqual(info('failed', p, 'exit status 1: ValueError: x', 1),
+                         ('FAILED: exit status 1: ValueError: x', 'last report: step 3000/3000 avg 5/sec 1 bodies 0 intrs'))
+        self.assertEqual(info('failed', None, None, -9), ('FAILED: exit status -9 = killed by SIGKILL', 'no progress report'))
+        self.assertEqual(info('pending', None), ('(no info)', None))
 
 
 class TestOedometricBatch(unittest.TestCase):
