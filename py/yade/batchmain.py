@@ -11,13 +11,13 @@ import re
 import shlex
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
 import time
 
 from yade import tables
+from yade import batchdb
 from yade.batchdb import ResultsDB
 from yade import batchweb
 
@@ -707,6 +707,55 @@ class Runner(object):
                 self.b.db.updateJob(j.dbId, status='cancelled', reason=j.reason)
 
 
+def _jobProcessAlive(pid, startedUnix):
+    """Whether the process of a job (started at startedUnix) still runs; False when the pid is now another process."""
+    if not pid or batchdb.processGone(pid):
+        return False
+    t = batchdb.processStartUnix(pid)
+    return t is None or startedUnix is None or startedUnix - 5 <= t <= startedUnix + 120
+
+
+def recoverStale(db, out):
+    """Close the batches of the database that are marked running but whose runner is gone (yade-batch killed with
+    SIGKILL, a crash, a reboot): their running jobs become failed, with what their report files still hold, their
+    pending ones cancelled, both with the reason 'runner killed (pid N no longer running)'. Batches of a runner that
+    is alive, or whose liveness cannot be told from here (another host), are left alone. Returns the closed ids."""
+    me = batchdb.runnerIdentity()
+    closed = []
+    for row in db.runningBatches():
+        alive, why = batchdb.runnerState(row, me)
+        if alive:
+            continue
+        if alive is None:
+            out('Results database: batch %d is marked running, but %s: not checked from here.' % (row['id'], why))
+            continue
+        reason = 'runner killed (%s)' % why
+        finished = {}
+        rdir = row.get('report_dir')
+        orphans = []
+        for j in row['jobs']:
+            if j['status'] != 'running':
+                continue
+            kw = reportColumns(collectReports(os.path.join(rdir, 'job%d' % j['job_no']) if rdir else None))
+            kw['reason'] = reason
+            if _jobProcessAlive(j['pid'], j['started_unix']):
+                kw['reason'] += '; the job\'s process %d was still running, unsupervised' % j['pid']
+                orphans.append(j['pid'])
+            finished[j['id']] = kw
+        n = db.recoverBatch(row['id'], reason, finished)
+        if n is None:  # another yade-batch closed it meanwhile
+            continue
+        closed.append(row['id'])
+        out('Results database: batch %d (pid %s, started %s) was left running: %s; %d running job%s marked failed, '
+            '%d pending cancelled.' % (row['id'], row['pid'], row['started'], reason, n[0], '' if n[0] == 1 else 's', n[1]))
+        if orphans:
+            out('    the process%s %s of its jobs still run%s, unsupervised (kill them, or let them end).'
+                % ('es' if len(orphans) > 1 else '', ', '.join(map(str, orphans)), '' if len(orphans) > 1 else 's'))
+        if rdir and os.path.basename(rdir.rstrip('/')).startswith('yade-batch-'):
+            shutil.rmtree(rdir, ignore_errors=True)
+    return closed
+
+
 def _thin(snap, maxRows=2000):
     data = snap.get('data') or {}
     rows = max((len(c) for c in data.values()), default=0)
@@ -794,7 +843,15 @@ def main(argv=None, selfPath=None):
     except Exception as e:
         print('yade-batch: cannot open the results database %s: %s' % (b.dbPath, e), file=sys.stderr)
         return 2
-    b.batchId = b.db.startBatch(started=_isoNow(b.startedAt), host=socket.gethostname(), pid=os.getpid(),
+    try:
+        recoverStale(b.db, out)
+    except Exception as e:
+        print('yade-batch: cannot close the batches left running in %s: %s' % (b.dbPath, e), file=sys.stderr)
+        return 2
+    b.reportDir = tempfile.mkdtemp(prefix='yade-batch-%d-' % os.getpid())
+    me = batchdb.runnerIdentity()
+    b.batchId = b.db.startBatch(started=_isoNow(b.startedAt), host=me['host'], pid=me['pid'], boot_id=me['boot_id'],
+                                pid_ns=me['pid_ns'], pid_start=me['pid_start'], report_dir=os.path.abspath(b.reportDir),
                                 cwd=os.getcwd(), command_line=' '.join(shlex.quote(a) for a in ['yade-batch'] + list(argv)),
                                 table_file=tableFile, script=scriptFile, executable=', '.join(exes), slots=opts.jobs,
                                 jobs_total=len(jobs), jobs_done=0, jobs_failed=0)
@@ -813,7 +870,6 @@ def main(argv=None, selfPath=None):
     out('Job summary:')
     for j in jobs:
         out('    %s: %s' % (j.label(), j.command))
-    b.reportDir = tempfile.mkdtemp(prefix='yade-batch-%d-' % os.getpid())
     runner = Runner(b, out)
     hurry = [False]
     interrupted = [None]

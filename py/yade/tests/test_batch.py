@@ -681,6 +681,300 @@ class TestFinishEstimateText(unittest.TestCase):
         self.assertEqual(info('pending', None), ('(no info)', None))
 
 
+# the results database's runner check
+V1_SCHEMA = '''
+CREATE TABLE batches (id INTEGER PRIMARY KEY AUTOINCREMENT, started TEXT NOT NULL, finished TEXT,
+    status TEXT NOT NULL CHECK (status IN ('running', 'finished', 'interrupted')), host TEXT, pid INTEGER, cwd TEXT,
+    command_line TEXT, table_file TEXT, script TEXT, executable TEXT, slots INTEGER, jobs_total INTEGER,
+    jobs_done INTEGER, jobs_failed INTEGER);
+CREATE TABLE jobs (id INTEGER PRIMARY KEY AUTOINCREMENT, batch_id INTEGER NOT NULL REFERENCES batches(id),
+    job_no INTEGER NOT NULL, table_line INTEGER, repetition INTEGER NOT NULL DEFAULT 0, description TEXT NOT NULL,
+    params TEXT NOT NULL, environment TEXT NOT NULL, script TEXT, executable TEXT, command TEXT NOT NULL,
+    threads INTEGER NOT NULL,
+    status TEXT NOT NULL CHECK (status IN ('pending', 'running', 'done', 'failed', 'cancelled')), started TEXT,
+    finished TEXT, started_unix REAL, finished_unix REAL, duration REAL, exit_status INTEGER,
+    interrupted INTEGER NOT NULL DEFAULT 0, pid INTEGER, log_file TEXT NOT NULL, sim_id TEXT, iter INTEGER,
+    speed REAL, bodies INTEGER, interactions INTEGER, sim_time REAL, plot_data TEXT,
+    plot_data_source TEXT CHECK (plot_data_source IN ('exit', 'snapshot')), plots TEXT, results TEXT, tags TEXT,
+    gnuplot TEXT);
+CREATE INDEX jobs_batch ON jobs(batch_id);
+CREATE TABLE job_params (job_id INTEGER NOT NULL REFERENCES jobs(id), name TEXT NOT NULL, value TEXT NOT NULL,
+    num REAL, PRIMARY KEY (job_id, name));
+CREATE TABLE job_data (job_id INTEGER NOT NULL REFERENCES jobs(id), row INTEGER NOT NULL, name TEXT NOT NULL, value);
+CREATE INDEX job_data_job ON job_data(job_id, name, row);
+CREATE TABLE job_results (job_id INTEGER NOT NULL REFERENCES jobs(id), name TEXT NOT NULL, value,
+    PRIMARY KEY (job_id, name));
+PRAGMA user_version = 1;
+'''
+
+
+def _deadPid():
+    p = subprocess.Popen(['true'])
+    p.wait()
+    return p.pid
+
+
+class TestStaleRunnerDetection(unittest.TestCase):
+    """Which 'running' batches of a database the next yade-batch closes (batchdb.runnerState, batchmain.recoverStale),
+    with rows made up in a temporary database, and a database of schema version 1."""
+
+    def setUp(self):
+        from yade import batchdb, batchmain
+        self.bdb, self.bm = batchdb, batchmain
+        self.dir = tempfile.mkdtemp(prefix='yade-test-batchdb-')
+        self.procs = []
+
+    def tearDown(self):
+        for p in self.procs:
+            if p.poll() is None:
+                p.kill()
+            p.wait()
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+    def sleeper(self):
+        p = subprocess.Popen(['sleep', '60'])
+        self.procs.append(p)
+        return p
+
+    def batch(self, db, **who):
+        db.batchId = None
+        me = self.bdb.runnerIdentity()
+        kw = dict(host=me['host'], pid=None, boot_id=me['boot_id'], pid_ns=me['pid_ns'], pid_start=None)
+        kw.update(who)
+        bid = db.startBatch(started='2020-01-01T00:00:00+00:00', slots=1, jobs_total=2, **kw)
+        for n, st in enumerate(('running', 'pending')):
+            jid = db.addJob(job_no=n, description='j%d' % n, params={'a': '1'}, environment={}, command='c', threads=1,
+                            log_file='j%d.log' % n)
+            db.updateJob(jid, status=st)
+        return bid
+
+    def states(self, path):
+        c = sqlite3.connect(path)
+        return [c.execute('SELECT id, status, reason FROM batches ORDER BY id').fetchall(),
+                c.execute('SELECT batch_id, job_no, status, reason FROM jobs ORDER BY batch_id, job_no').fetchall()]
+
+    def testWhoIsAlive(self):
+        state = self.bdb.runnerState
+        me = self.bdb.runnerIdentity()
+        s = self.sleeper()
+        live = self.bdb.runnerIdentity(s.pid)
+        self.assertEqual(live['pid'], s.pid)
+        self.assertIsNotNone(live['pid_start'])
+        self.assertEqual(state(live, me), (True, 'pid %d is running' % s.pid))
+        dead = _deadPid()
+        self.assertEqual(state(dict(live, pid=dead), me), (False, 'pid %d no longer running' % dead))
+        # the pid is alive but another process than the one that started the batch
+        self.assertEqual(state(dict(live, pid_start=live['pid_start'] - 1), me),
+                         (False, 'pid %d no longer running (the pid is now another process)' % s.pid))
+        # a row of version 1 (no start time): a live pid counts only if it is a yade-batch
+        self.assertEqual(state(dict(live, pid_start=None, boot_id=None, pid_ns=None), me)[0], False)
+        self.assertEqual(state(dict(live, boot_id='another-boot'), me),
+                         (False, 'the machine has restarted since it started'))
+        self.assertEqual(state(dict(live, host='elsewhere.example'), me), (None, 'it runs on host elsewhere.example'))
+        self.assertEqual(state(dict(live, pid_ns='pid:[1]'), me)[0], None)
+        # a killed runner its parent has not reaped yet (a zombie) is gone too
+        s.kill()
+        t0 = time.time()
+        while (self.bdb._procStat(s.pid) or ('?',))[0] != 'Z' and time.time() - t0 < 20:
+            time.sleep(.05)
+        self.assertEqual((self.bdb._procStat(s.pid) or ('?',))[0], 'Z')
+        self.assertTrue(self.bdb.processGone(s.pid))
+        self.assertEqual(state(live, me)[0], False)
+
+    def testRecoverOnlyTheDead(self):
+        path = os.path.join(self.dir, 'r.sqlite')
+        db = self.bdb.ResultsDB(path)
+        s = self.sleeper()
+        dead = _deadPid()
+        bDead = self.batch(db, pid=dead)
+        bLive = self.batch(db, **self.bdb.runnerIdentity(s.pid))
+        bOther = self.batch(db, host='elsewhere.example', pid=dead)
+        db.close()
+        db = self.bdb.ResultsDB(path)
+        out = []
+        self.assertEqual(self.bm.recoverStale(db, out.append), [bDead])
+        reason = 'runner killed (pid %d no longer running)' % dead
+        batches, jobs = self.states(path)
+        self.assertEqual(batches, [(bDead, 'interrupted', reason), (bLive, 'running', None), (bOther, 'running', None)])
+        self.assertEqual(jobs, [(bDead, 0, 'failed', reason), (bDead, 1, 'cancelled', 'not started: ' + reason),
+                                (bLive, 0, 'running', None), (bLive, 1, 'pending', None),
+                                (bOther, 0, 'running', None), (bOther, 1, 'pending', None)])
+        self.assertEqual(out[0], 'Results database: batch %d (pid %d, started 2020-01-01T00:00:00+00:00) was left running: '
+                                 '%s; 1 running job marked failed, 1 pending cancelled.' % (bDead, dead, reason))
+        self.assertEqual(out[1], 'Results database: batch %d is marked running, but it runs on host elsewhere.example: '
+                                 'not checked from here.' % bOther)
+        self.assertEqual(len(out), 2)
+        # done once: a second look changes nothing, and a batch closed meanwhile by another yade-batch is left alone
+        self.assertEqual(self.bm.recoverStale(db, lambda *a: None), [])
+        self.assertIsNone(db.recoverBatch(bDead, 'again'))
+        self.assertEqual(self.states(path)[0][0], (bDead, 'interrupted', reason))
+        db.close()
+
+    def testVersion1Database(self):
+        path = os.path.join(self.dir, 'v1.sqlite')
+        c = sqlite3.connect(path)
+        c.executescript(V1_SCHEMA)
+        dead = _deadPid()
+        c.execute("INSERT INTO batches (started, status, host, pid) VALUES ('2020-01-01', 'running', ?, ?)",
+                  (self.bdb.runnerIdentity()['host'], dead))
+        c.execute("INSERT INTO batches (started, finished, status, host, pid) VALUES ('2020', '2020', 'finished', 'h', 1)")
+        for n, st, bid in ((0, 'running', 1), (1, 'done', 1), (0, 'done', 2)):
+            c.execute("INSERT INTO jobs (batch_id, job_no, description, params, environment, command, threads, status, "
+                      "log_file) VALUES (?, ?, 'd', '{}', '{}', 'c', 1, ?, 'l')", (bid, n, st))
+        c.commit()
+        c.close()
+        db = self.bdb.ResultsDB(path)
+        c = sqlite3.connect(path)
+        self.assertEqual(c.execute('PRAGMA user_version').fetchone(), (self.bdb.SCHEMA_VERSION,))
+        for table, cols in self.bdb.ADDED_COLUMNS.items():
+            have = [r[1] for r in c.execute('PRAGMA table_info(%s)' % table)]
+            for name, _ in cols:
+                self.assertIn(name, have)
+        self.assertEqual(self.bm.recoverStale(db, lambda *a: None), [1])
+        reason = 'runner killed (pid %d no longer running)' % dead
+        self.assertEqual(self.states(path), [[(1, 'interrupted', reason), (2, 'finished', None)],
+                                             [(1, 0, 'failed', reason), (1, 1, 'done', None), (2, 0, 'done', None)]])
+        self.assertEqual(c.execute('SELECT jobs_done, jobs_failed FROM batches WHERE id = 1').fetchone(), (1, 1))
+        bid = db.startBatch(started='now', slots=1)  # and the file takes new batches
+        self.assertEqual(bid, 3)
+        db.close()
+        self.assertEqual(c.execute('PRAGMA integrity_check').fetchone(), ('ok',))
+
+    def testNotOurDatabase(self):
+        newer = os.path.join(self.dir, 'newer.sqlite')
+        c = sqlite3.connect(newer)
+        c.execute('PRAGMA user_version = 99')
+        c.close()
+        with self.assertRaisesRegex(self.bdb.DatabaseError, r'newer\.sqlite was written by a newer yade-batch \(schema '
+                                                            r'version 99; this one knows up to \d+\)'):
+            self.bdb.ResultsDB(newer)
+        foreign = os.path.join(self.dir, 'foreign.sqlite')
+        c = sqlite3.connect(foreign)
+        c.execute('CREATE TABLE jobs (x)')
+        c.close()
+        with self.assertRaisesRegex(self.bdb.DatabaseError, r'is an SQLite database, but not one of yade-batch'):
+            self.bdb.ResultsDB(foreign)
+        # yade-batch says so and starts nothing
+        _write(self.dir, 'ok.table', 'a\n1\n')
+        _write(self.dir, 's.py', 'readParamsFromTable(a=0)\n')
+        _write(self.dir, 'junk.sqlite', 'not a database at all, just text ' * 100)
+        for f, msg in (('newer.sqlite', 'written by a newer yade-batch'), ('junk.sqlite', 'not a database')):
+            rc, out, err = _run(['--disable-http', '--db', f, 'ok.table', 's.py'], self.dir)
+            self.assertEqual(rc, 2, out + err)
+            self.assertIn('yade-batch: cannot open the results database %s: ' % f, err)
+            self.assertIn(msg, err)
+            self.assertNotIn('started', out)
+
+
+WAIT_SCRIPT = '''\
+import os, time
+readParamsFromTable(n=0)
+from yade import plot
+O.bodies.append(sphere((0, 0, 0), .1))
+O.engines = [ForceResetter(), NewtonIntegrator(gravity=(0, 0, -10))]
+O.dt = 1e-4
+for i in range(5):
+    O.run(10, True)
+    plot.addData(i=O.iter, z=O.bodies[0].state.pos[2])
+t0 = time.time()
+while not os.path.exists('release') and time.time() - t0 < 60:
+    time.sleep(.1)
+'''
+
+
+class TestRunnerKilled(unittest.TestCase):
+    """A yade-batch killed with SIGKILL leaves its rows 'running'; the next yade-batch on the same database closes
+    them (the running job failed with what it had reported, the pending one cancelled, both with the reason) and
+    leaves alone the rows of another batch whose runner is alive."""
+
+    def setUp(self):
+        if not os.path.exists(BATCH):
+            self.skipTest('no yade-batch')
+        self.dir = tempfile.mkdtemp(prefix='yade-test-batch-')
+        self.started = []
+        self.orphan = None
+
+    def tearDown(self):
+        open(os.path.join(self.dir, 'release'), 'w').close()
+        for b in self.started:
+            if b.p.poll() is None:
+                b.p.send_signal(signal.SIGINT)
+                b.p.wait(30)
+            b.outFile.close()
+        from yade import batchdb
+        if self.orphan:  # the job of the killed batch ends by itself once released
+            t0 = time.time()
+            while not batchdb.processGone(self.orphan) and time.time() - t0 < 30:
+                time.sleep(.1)
+            if not batchdb.processGone(self.orphan):
+                os.kill(self.orphan, signal.SIGKILL)
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+    def testSecondBatchClosesTheRowsOfTheKilledOne(self):
+        _write(self.dir, 's.table', 'n\n1\n2\n')
+        for s in ('a.py', 'b.py'):
+            _write(self.dir, s, WAIT_SCRIPT)
+        _write(self.dir, 'c.py', 'print("quick")\n')
+        a = _Started(['-j', '1', '--disable-http', '--plot-update', '0.2', '--db', 'shared.sqlite', 's.table', 'a.py'],
+                     self.dir, 'a-output.txt')
+        self.started.append(a)
+        a.waitFor(r'#0 \(n=1\) started')
+        b = _Started(['-j', '1', '--disable-http', '--db', 'shared.sqlite', 's.table', 'b.py'], self.dir, 'b-output.txt')
+        self.started.append(b)
+        b.waitFor(r'#0 \(n=1\) started')
+        self.assertIn('Results database: shared.sqlite (batch 2)', b.output())
+        self.assertNotIn('was left running', b.output())  # batch 1 runs: its rows are not touched
+        c = sqlite3.connect(os.path.join(self.dir, 'shared.sqlite'), timeout=30)
+        apid, rdir = c.execute('SELECT pid, report_dir FROM batches WHERE id = 1').fetchone()
+        self.assertEqual(apid, a.p.pid)
+        # wait until the job of batch 1 has sent its 5 rows of plot data and its progress after them, then kill
+        # its runner
+        def reported():
+            try:
+                with open(os.path.join(rdir, 'job0.plot.json')) as f:
+                    rows = json.load(f)['rows']
+                with open(os.path.join(rdir, 'job0.progress.json')) as f:
+                    return rows, json.load(f)['iter']
+            except (OSError, ValueError, KeyError):
+                return None
+        t0 = time.time()
+        while reported() != (5, 50) and time.time() - t0 < 30:
+            time.sleep(.1)
+        self.assertEqual(reported(), (5, 50))
+        self.orphan = c.execute("SELECT pid FROM jobs WHERE batch_id = 1 AND job_no = 0").fetchone()[0]
+        a.p.kill()
+        a.p.wait(30)
+        self.assertEqual(c.execute('SELECT batch_id, job_no, status FROM jobs ORDER BY id').fetchall(),
+                         [(1, 0, 'running'), (1, 1, 'pending'), (2, 0, 'running'), (2, 1, 'pending')])
+        # the next batch on the database
+        rc, out, err = _run(['--disable-http', '--db', 'shared.sqlite', 'c.py'], self.dir)
+        self.assertEqual(rc, 0, out + err)
+        reason = 'runner killed (pid %d no longer running)' % apid
+        self.assertRegex(out, r'Results database: batch 1 \(pid %d, started [^)]+\) was left running: %s; 1 running job '
+                              r'marked failed, 1 pending cancelled\.' % (apid, re.escape(reason)))
+        self.assertIn('    the process %d of its jobs still runs, unsupervised (kill them, or let them end).' % self.orphan, out)
+        self.assertEqual(out.count('was left running'), 1)  # not batch 2, whose runner is alive
+        self.assertIn('Results database: shared.sqlite (batch 3)', out)
+        self.assertEqual(c.execute('SELECT id, status, reason, finished, jobs_done, jobs_failed FROM batches').fetchall(),
+                         [(1, 'interrupted', reason, None, 0, 1), (2, 'running', None, None, 0, 0),
+                          (3, 'finished', None, c.execute('SELECT finished FROM batches WHERE id = 3').fetchone()[0], 1, 0)])
+        rows = c.execute("SELECT job_no, status, reason, exit_status, plot_data_source, json_array_length(plot_data, '$.z'), "
+                         "iter, bodies FROM jobs WHERE batch_id = 1 ORDER BY job_no").fetchall()
+        self.assertEqual(rows, [(0, 'failed', "%s; the job's process %d was still running, unsupervised" % (reason, self.orphan),
+                                 None, 'snapshot', 5, 50, 1),
+                                (1, 'cancelled', 'not started: ' + reason, None, None, None, None, None)])
+        self.assertEqual(c.execute("SELECT count(*) FROM job_data d JOIN jobs j ON j.id = d.job_id WHERE j.batch_id = 1 "
+                                   "AND d.name = 'z'").fetchone(), (5,))
+        self.assertFalse(os.path.exists(rdir))  # the killed batch's report directory is cleaned up
+        # the live batch was not disturbed: released, it finishes its jobs normally
+        open(os.path.join(self.dir, 'release'), 'w').close()
+        self.assertEqual(b.wait(60), 0, b.output())
+        self.assertEqual(c.execute('SELECT status, reason FROM batches WHERE id = 2').fetchone(), ('finished', None))
+        self.assertEqual(c.execute('SELECT job_no, status, exit_status FROM jobs WHERE batch_id = 2 ORDER BY job_no').fetchall(),
+                         [(0, 'done', 0), (1, 'done', 0)])
+        self.assertEqual(c.execute('PRAGMA integrity_check').fetchone(), ('ok',))
+
+
 class TestOedometricBatch(unittest.TestCase):
     """The tutorial's oedometric test as a batch: examples/tutorial/03-oedometric-test.py (the documentation's script)
     with the documentation's 4-line table (examples/tutorial/03-oedometric-test.table: 3 parameter sets, rMean .05,
