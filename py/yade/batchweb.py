@@ -91,7 +91,7 @@ def jobInfo(status, p, reason=None, exitStatus=None, now=None):
     """(info, detail) of a job for the status page: the documented progress text (with the percentage only while
     it runs) and, below it, the finish estimate of a running job; a failed job says so first, with its reason."""
     if status == 'running':
-        return infoText(p), (finishEstimate(p, now)[1] if p and p.get('iter') is not None else None)
+        return infoText(p), finishEstimate(p, now)[1]
     if status == 'failed':
         why = reason or ('exit status %s' % exitText(exitStatus) if exitStatus is not None else 'no exit status')
         return 'FAILED: %s' % why, ('last report: %s' % infoText(p, False) if p and p.get('iter') is not None

@@ -679,6 +679,7 @@ class TestFinishEstimateText(unittest.TestCase):
                          ('FAILED: exit status 1: ValueError: x', 'last report: step 3000/3000 avg 5/sec 1 bodies 0 intrs'))
         self.assertEqual(info('failed', None, None, -9), ('FAILED: exit status -9 = killed by SIGKILL', 'no progress report'))
         self.assertEqual(info('pending', None), ('(no info)', None))
+        self.assertEqual(info('running', None), ('(no info)', 'finish: no estimate (no progress report yet)'))
 
 
 # the results database's runner check
