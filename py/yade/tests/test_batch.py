@@ -90,9 +90,9 @@ def _chromiumRun(args, timeout=90):
 class _Started(object):
     """A yade-batch running in the background, its output going to a file."""
 
-    def __init__(self, args, cwd):
+    def __init__(self, args, cwd, outName='batch-output.txt'):
         self.cwd = cwd
-        self.outPath = os.path.join(cwd, 'batch-output.txt')
+        self.outPath = os.path.join(cwd, outName)
         self.outFile = open(self.outPath, 'w')
         self.p = subprocess.Popen([BATCH] + list(args), cwd=cwd, env=_env(), stdin=subprocess.DEVNULL, stdout=self.outFile,
                                   stderr=subprocess.STDOUT)
@@ -186,7 +186,7 @@ class TestBatchRun(unittest.TestCase):
                     break
                 time.sleep(.2)
             cls.status = st
-            for path in ('/', '/status.json', '/jobs/0/', '/jobs/0/plot.svg', '/jobs/1/log', '/table', '/jobs/9/'):
+            for path in ('/', '/status.json', '/jobs/0/', '/jobs/0/plot.svg', '/jobs/1/', '/jobs/1/log', '/table', '/jobs/9/'):
                 try:
                     cls.pages[path] = _fetch(base + path)
                 except urllib.error.HTTPError as e:
@@ -241,7 +241,8 @@ class TestBatchRun(unittest.TestCase):
         self.assertIn("ENV e3", log('killed'))  # '=' repeats the environment value too
         bad = log('bad')
         self.assertIn('RuntimeError: this job fails on purpose', bad)
-        self.assertIn('status  : 1 (FAILED)', bad)
+        self.assertIn('status  : 1 (FAILED)\nreason  : exit status 1: RuntimeError: this job fails on purpose\n', bad)
+        self.assertNotIn('reason  :', l)
         self.assertIn('status  : -9 (FAILED)', log('killed'))
 
     def testDatabase(self):
@@ -256,6 +257,9 @@ class TestBatchRun(unittest.TestCase):
                                 (1, 4, 'bad', 'failed', 1, 1, 't.bad.log', "'fail'", 'e1', 0),
                                 (2, 5, 'good2', 'done', 0, 1, 't.good2.log', "'ok'", 'e3', 0),
                                 (3, 7, 'killed', 'failed', -9, 1, 't.killed.log', "'kill'", 'e3', 0)])
+        # why each failed: the exception of the raising job (from its log), the signal of the killed one
+        self.assertEqual(c.execute('SELECT reason FROM jobs ORDER BY job_no').fetchall(),
+                         [(None,), ('exit status 1: RuntimeError: this job fails on purpose',), (None,), ('killed by SIGKILL',)])
         for cmd, st, fi, d in c.execute('SELECT command, started_unix, finished_unix, duration FROM jobs'):
             self.assertIn('PARAM_TABLE=t.table:', cmd)
             self.assertLessEqual(st, fi)
@@ -309,6 +313,14 @@ class TestBatchRun(unittest.TestCase):
                 self.assertIn('100.00% done step 3000/3000 avg ', row)
                 self.assertRegex(row, r'/sec 1 bodies 0 intrs')
                 self.assertIn('<img src="/jobs/%d/plot.svg"' % n, row)
+                # O.run(3000) is over, the script waits: no estimate, and the page says why
+                self.assertIn('finish: no estimate (the simulation reached its stop; the script goes on)', row)
+            if st == 'failed':  # the job that raised: failed, with its exit status and exception, never "% done"
+                self.assertIn('failed (exit status 1)', row)
+                self.assertIn('FAILED: exit status 1: RuntimeError: this job fails on purpose', row)
+                self.assertIn('last report: step 3000/3000 avg', row)
+                self.assertNotIn('% done', row)
+                self.assertNotIn('data-status="done"', row)
             if st == 'pending':
                 self.assertIn('(pending)', row)
                 self.assertIn('(no info)', row)
@@ -324,6 +336,15 @@ class TestBatchRun(unittest.TestCase):
         self.assertIn('Stop this job', job)
         self.assertIn("JOB ok 1", job)  # the end of the log
         self.assertIn('this job fails on purpose', self.pages['/jobs/1/log'][2])
+        bad = self.pages['/jobs/1/'][2]
+        self.assertIn('data-status="failed"', bad)
+        self.assertIn('FAILED: exit status 1: RuntimeError: this job fails on purpose', bad)
+        self.assertNotIn('% done', bad)
+        self.assertNotIn('Stop this job', bad)
+        self.assertIn('<img src="/jobs/1/plot.svg"', bad)  # its data up to the exception
+        self.assertEqual([(j['status'], j['exitStatus'], j['reason']) for j in st['jobs']][1],
+                         ('failed', 1, 'exit status 1: RuntimeError: this job fails on purpose'))
+        self.assertEqual([j['finishEstimate'] for j in st['jobs']], [None] * 4)
         self.assertIn('description   mode', self.pages['/table'][2])
         self.assertEqual(self.pages['/jobs/9/'][0], 404)
 
@@ -471,9 +492,13 @@ class TestBatchOptions(unittest.TestCase):
         self.assertIn('0 done, 3 failed, 0 cancelled.', out)
         self.assertTrue(out.rstrip().endswith('Bye.'))
         c = sqlite3.connect(os.path.join(self.dir, 'i.batch.sqlite'))
-        self.assertEqual(c.execute('SELECT status, jobs_done, jobs_failed FROM batches').fetchone(), ('interrupted', 0, 3))
+        self.assertEqual(c.execute('SELECT status, jobs_done, jobs_failed, reason FROM batches').fetchone(),
+                         ('interrupted', 0, 3, 'interrupted by SIGINT'))
         rows = c.execute('SELECT status, interrupted, exit_status, plot_data_source, pid FROM jobs ORDER BY job_no').fetchall()
         self.assertEqual([r[:4] for r in rows], [('failed', 1, 130, 'exit')] * 3)
+        self.assertEqual(c.execute('SELECT reason FROM jobs ORDER BY job_no').fetchall(),
+                         [('stopped from the status page',), ('stopped by the batch (SIGINT)',),
+                          ('stopped by the batch (SIGINT)',)])
         for r in rows:  # the jobs are gone
             with self.assertRaises(ProcessLookupError):
                 os.kill(r[4], 0)
@@ -491,8 +516,464 @@ class TestBatchOptions(unittest.TestCase):
         self.assertEqual(rc, 143, out)
         self.assertIn('Interrupted (SIGTERM): stopping 1 running job, 1 not started.', out)
         c = sqlite3.connect(os.path.join(self.dir, 'i.batch.sqlite'))
-        self.assertEqual(c.execute('SELECT status, exit_status FROM jobs ORDER BY job_no').fetchall(),
-                         [('failed', 130), ('cancelled', None)])
+        self.assertEqual(c.execute('SELECT status, exit_status, reason FROM jobs ORDER BY job_no').fetchall(),
+                         [('failed', 130, 'stopped by the batch (SIGTERM)'),
+                          ('cancelled', None, 'not started: the batch was interrupted (SIGTERM)')])
+
+
+# jobs that die early, and one that runs long enough for a finish estimate
+EARLY_TABLE = '''\
+mode      !EXEC
+'early'   "%(yade)s"
+'shell'   "./killer.sh"
+'long'    "%(yade)s"
+'''
+
+EARLY_SCRIPT = '''\
+import os, signal, time
+readParamsFromTable(mode='ok')
+from yade.params import table
+if table.mode == 'early':
+    os.kill(os.getpid(), signal.SIGKILL)  # before any plot data (and perhaps before the first progress report)
+O.bodies.append(sphere((0, 0, 0), .1))
+O.engines = [ForceResetter(), NewtonIntegrator(gravity=(0, 0, -10))]
+O.dt = 1e-8
+O.run(10**12)  # in the background, far from its end while the test looks at the page
+t0 = time.time()
+while not os.path.exists('release') and time.time() - t0 < 60:
+    time.sleep(.1)
+O.pause()
+'''
+
+
+class TestBatchEarlyDeaths(unittest.TestCase):
+    """A yade job killed (SIGKILL) before it sent any plot data, a job killed before its first report of any kind
+    (its executable is a shell script that kills itself), and a long job: their rows, and the page with no plot and
+    with a finish estimate."""
+
+    @classmethod
+    def setUpClass(cls):
+        if not os.path.exists(BATCH):
+            raise unittest.SkipTest('no yade-batch next to %s' % yadeExecutable())
+        cls.dir = tempfile.mkdtemp(prefix='yade-test-batch-')
+        _write(cls.dir, 'e.table', EARLY_TABLE % {'yade': yadeExecutable()})
+        _write(cls.dir, 'e.py', EARLY_SCRIPT)
+        k = _write(cls.dir, 'killer.sh', '#!/bin/sh\nkill -9 $$\n')
+        os.chmod(k, 0o755)
+        b = _Started(['-j', '3', '--plot-update', '0.5', 'e.table', 'e.py'], cls.dir)
+        cls.pages = {}
+        try:
+            base = 'http://127.0.0.1:%d' % int(b.waitFor(r'http://localhost:(\d+) shows batch summary').group(1))
+            t0, st = time.time(), None
+            while time.time() - t0 < 30:  # until both have died and the long job has an estimate
+                st = json.loads(_fetch(base + '/status.json')[2])
+                if [j['status'] for j in st['jobs']] == ['failed', 'failed', 'running'] and st['jobs'][2]['finishEstimate']:
+                    break
+                time.sleep(.2)
+            cls.status = st
+            for path in ('/', '/jobs/0/', '/jobs/1/', '/jobs/1/plot.svg', '/jobs/2/'):
+                try:
+                    cls.pages[path] = _fetch(base + path)
+                except urllib.error.HTTPError as e:
+                    cls.pages[path] = (e.code, None, e.read().decode('utf-8'))
+        finally:
+            open(os.path.join(cls.dir, 'release'), 'w').close()
+            cls.rc = b.wait(60)
+            cls.out = b.output()
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+    def testRows(self):
+        self.assertEqual(self.rc, 1, self.out)
+        self.assertRegex(self.out, r'#0 \(mode=early\) FAILED  \(exit status -9 = killed by SIGKILL\)')
+        self.assertRegex(self.out, r'#1 \(mode=shell\) FAILED  \(exit status -9 = killed by SIGKILL\)')
+        c = sqlite3.connect(os.path.join(self.dir, 'e.batch.sqlite'))
+        rows = c.execute('SELECT job_no, status, exit_status, reason, plot_data, plot_data_source, log_file, iter, '
+                         'started_unix <= finished_unix FROM jobs ORDER BY job_no').fetchall()
+        early, shell, long = rows
+        self.assertEqual(early[:3], (0, 'failed', -9))
+        # the reporter may or may not have written its first progress report before the script killed itself
+        self.assertRegex(early[3], r'^killed by SIGKILL before (its first report|sending any plot data)$')
+        self.assertEqual(early[4:7], (None, None, 'e.mode=early.log'))
+        self.assertEqual(shell, (1, 'failed', -9, 'killed by SIGKILL before its first report', None, None,
+                                 'e.mode=shell.log', None, 1))
+        self.assertEqual(long[:4], (2, 'done', 0, None))
+        for name in ('early', 'shell'):
+            with open(os.path.join(self.dir, 'e.mode=%s.log' % name)) as f:
+                log = f.read()
+            self.assertIn('status  : -9 (FAILED)\nreason  : killed by SIGKILL before ', log)
+        self.assertEqual(c.execute('SELECT count(*) FROM job_data').fetchone(), (0,))
+
+    def testPageWithoutPlotData(self):
+        st = self.status
+        self.assertEqual([(j['status'], j['exitStatus'], j['hasPlot']) for j in st['jobs']],
+                         [('failed', -9, False), ('failed', -9, False), ('running', None, False)])
+        page = self.pages['/'][2]
+        rows = [re.search(r'<tr id="job%d">(.*?)</tr>' % n, page).group(1) for n in range(3)]
+        for r in rows[:2]:
+            self.assertIn('failed (exit status -9 = killed by SIGKILL)', r)
+            self.assertIn('FAILED: killed by SIGKILL before ', r)
+            self.assertIn('(no plot data)', r)
+            self.assertNotIn('<img', r)
+        self.assertIn('no progress report', rows[1])
+        self.assertIn('(no plot data yet)', rows[2])  # the long job adds no plot data
+        code, _, job = self.pages['/jobs/1/']
+        self.assertEqual(code, 200)
+        self.assertIn('No plot data: the job ended before its first report (killed by SIGKILL before its first report).', job)
+        self.assertIn('status  : -9 (FAILED)', job)  # the end of its log
+        self.assertIn('No plot data', self.pages['/jobs/0/'][2])
+        code, _, svg = self.pages['/jobs/1/plot.svg']
+        self.assertEqual(code, 404)
+        self.assertIn('No plot data: the job ended before its first report', svg)
+
+    def testFinishEstimate(self):
+        j = self.status['jobs'][2]
+        p = j['progress']
+        self.assertTrue(p['running'])
+        left = p['stopAtIter'] - p['iter']
+        self.assertGreater(left, 0)
+        self.assertGreater(p['speed'], 0)
+        # the steps left at the reported speed, from the time of the report
+        self.assertAlmostEqual(j['finishEstimate'], p['wall'] + left / p['speed'], places=3)
+        self.assertRegex(j['finishText'], r'^finish in \d\d+:\d\d:\d\d \(about [^)]+\), %d steps to go$' % left)
+        row = re.search(r'<tr id="job2">(.*?)</tr>', self.pages['/'][2]).group(1)
+        self.assertRegex(row, r'% done step \d+/\d+ avg .*finish in \d\d+:\d\d:\d\d \(about [^)]+\), \d+ steps to go')
+        self.assertRegex(self.pages['/jobs/2/'][2], r'finish in \d\d+:\d\d:\d\d \(about ')
+
+
+class TestFinishEstimateText(unittest.TestCase):
+    """batchweb.finishEstimate and jobInfo from made-up progress reports."""
+
+    def setUp(self):
+        from yade import batchweb
+        self.w = batchweb
+
+    def testEstimates(self):
+        fe = self.w.finishEstimate
+        base = {'iter': 1000, 'stopAtIter': 5000, 'speed': 100., 'wall': 1e9, 'running': True, 'time': 1., 'dt': 1e-3,
+                'stopAtTime': 0}
+        eta, text = fe(base, now=1e9 + 10)
+        self.assertEqual(eta, 1e9 + 40)
+        self.assertTrue(text.startswith('finish in 00:00:30 (about '), text)
+        self.assertTrue(text.endswith(', 4000 steps to go'), text)
+        # stopAtTime: (3 s - 1 s) / 1 ms = 2000 steps, sooner than stopAtIter
+        eta, text = fe(dict(base, stopAtTime=3.), now=1e9)
+        self.assertEqual(eta, 1e9 + 20)
+        self.assertIn('2000 steps to go', text)
+        self.assertEqual(fe(dict(base, stopAtIter=0, stopAtTime=3.), now=1e9)[0], 1e9 + 20)
+        for p, why in ((None, 'no progress report yet'), ({'iter': None}, 'no progress report yet'),
+                       (dict(base, stopAtIter=0), 'no stop iteration or time is set: the script decides when to stop'),
+                       (dict(base, stopAtIter=1000), 'the simulation reached its stop; the script goes on'),
+                       (dict(base, running=False), 'the simulation is not running'),
+                       (dict(base, speed=0), 'no speed measured yet')):
+            self.assertEqual(fe(p, now=1e9), (None, 'finish: no estimate (%s)' % why))
+
+    def testInfoByStatus(self):
+        info = self.w.jobInfo
+        p = {'iter': 3000, 'stopAtIter': 3000, 'speed': 5., 'bodies': 1, 'interactions': 0, 'running': False}
+        self.assertEqual(info('running', p)[0], '100.00% done step 3000/3000 avg 5/sec 1 bodies 0 intrs')
+        self.assertEqual(info('done', p), ('step 3000/3000 avg 5/sec 1 bodies 0 intrs', None))
+        self.assertEqual(info('failed', p, 'exit status 1: ValueError: x', 1),
+                         ('FAILED: exit status 1: ValueError: x', 'last report: step 3000/3000 avg 5/sec 1 bodies 0 intrs'))
+        self.assertEqual(info('failed', None, None, -9), ('FAILED: exit status -9 = killed by SIGKILL', 'no progress report'))
+        self.assertEqual(info('pending', None), ('(no info)', None))
+        self.assertEqual(info('running', None), ('(no info)', 'finish: no estimate (no progress report yet)'))
+
+
+# the results database's runner check
+V1_SCHEMA = '''
+CREATE TABLE batches (id INTEGER PRIMARY KEY AUTOINCREMENT, started TEXT NOT NULL, finished TEXT,
+    status TEXT NOT NULL CHECK (status IN ('running', 'finished', 'interrupted')), host TEXT, pid INTEGER, cwd TEXT,
+    command_line TEXT, table_file TEXT, script TEXT, executable TEXT, slots INTEGER, jobs_total INTEGER,
+    jobs_done INTEGER, jobs_failed INTEGER);
+CREATE TABLE jobs (id INTEGER PRIMARY KEY AUTOINCREMENT, batch_id INTEGER NOT NULL REFERENCES batches(id),
+    job_no INTEGER NOT NULL, table_line INTEGER, repetition INTEGER NOT NULL DEFAULT 0, description TEXT NOT NULL,
+    params TEXT NOT NULL, environment TEXT NOT NULL, script TEXT, executable TEXT, command TEXT NOT NULL,
+    threads INTEGER NOT NULL,
+    status TEXT NOT NULL CHECK (status IN ('pending', 'running', 'done', 'failed', 'cancelled')), started TEXT,
+    finished TEXT, started_unix REAL, finished_unix REAL, duration REAL, exit_status INTEGER,
+    interrupted INTEGER NOT NULL DEFAULT 0, pid INTEGER, log_file TEXT NOT NULL, sim_id TEXT, iter INTEGER,
+    speed REAL, bodies INTEGER, interactions INTEGER, sim_time REAL, plot_data TEXT,
+    plot_data_source TEXT CHECK (plot_data_source IN ('exit', 'snapshot')), plots TEXT, results TEXT, tags TEXT,
+    gnuplot TEXT);
+CREATE INDEX jobs_batch ON jobs(batch_id);
+CREATE TABLE job_params (job_id INTEGER NOT NULL REFERENCES jobs(id), name TEXT NOT NULL, value TEXT NOT NULL,
+    num REAL, PRIMARY KEY (job_id, name));
+CREATE TABLE job_data (job_id INTEGER NOT NULL REFERENCES jobs(id), row INTEGER NOT NULL, name TEXT NOT NULL, value);
+CREATE INDEX job_data_job ON job_data(job_id, name, row);
+CREATE TABLE job_results (job_id INTEGER NOT NULL REFERENCES jobs(id), name TEXT NOT NULL, value,
+    PRIMARY KEY (job_id, name));
+PRAGMA user_version = 1;
+'''
+
+
+def _deadPid():
+    p = subprocess.Popen(['true'])
+    p.wait()
+    return p.pid
+
+
+class TestStaleRunnerDetection(unittest.TestCase):
+    """Which 'running' batches of a database the next yade-batch closes (batchdb.runnerState, batchmain.recoverStale),
+    with rows made up in a temporary database, and a database of schema version 1."""
+
+    def setUp(self):
+        from yade import batchdb, batchmain
+        self.bdb, self.bm = batchdb, batchmain
+        self.dir = tempfile.mkdtemp(prefix='yade-test-batchdb-')
+        self.procs = []
+
+    def tearDown(self):
+        for p in self.procs:
+            if p.poll() is None:
+                p.kill()
+            p.wait()
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+    def sleeper(self):
+        p = subprocess.Popen(['sleep', '60'])
+        self.procs.append(p)
+        return p
+
+    def batch(self, db, **who):
+        db.batchId = None
+        me = self.bdb.runnerIdentity()
+        kw = dict(host=me['host'], pid=None, boot_id=me['boot_id'], pid_ns=me['pid_ns'], pid_start=None)
+        kw.update(who)
+        bid = db.startBatch(started='2020-01-01T00:00:00+00:00', slots=1, jobs_total=2, **kw)
+        for n, st in enumerate(('running', 'pending')):
+            jid = db.addJob(job_no=n, description='j%d' % n, params={'a': '1'}, environment={}, command='c', threads=1,
+                            log_file='j%d.log' % n)
+            db.updateJob(jid, status=st)
+        return bid
+
+    def states(self, path):
+        c = sqlite3.connect(path)
+        return [c.execute('SELECT id, status, reason FROM batches ORDER BY id').fetchall(),
+                c.execute('SELECT batch_id, job_no, status, reason FROM jobs ORDER BY batch_id, job_no').fetchall()]
+
+    def testWhoIsAlive(self):
+        state = self.bdb.runnerState
+        me = self.bdb.runnerIdentity()
+        s = self.sleeper()
+        live = self.bdb.runnerIdentity(s.pid)
+        self.assertEqual(live['pid'], s.pid)
+        self.assertIsNotNone(live['pid_start'])
+        self.assertEqual(state(live, me), (True, 'pid %d is running' % s.pid))
+        dead = _deadPid()
+        self.assertEqual(state(dict(live, pid=dead), me), (False, 'pid %d no longer running' % dead))
+        # the pid is alive but another process than the one that started the batch
+        self.assertEqual(state(dict(live, pid_start=live['pid_start'] - 1), me),
+                         (False, 'pid %d no longer running (the pid is now another process)' % s.pid))
+        # a row of version 1 (no start time): a live pid counts only if it is a yade-batch
+        self.assertEqual(state(dict(live, pid_start=None, boot_id=None, pid_ns=None), me)[0], False)
+        self.assertEqual(state(dict(live, boot_id='another-boot'), me),
+                         (False, 'the machine has restarted since it started'))
+        self.assertEqual(state(dict(live, host='elsewhere.example'), me), (None, 'it runs on host elsewhere.example'))
+        self.assertEqual(state(dict(live, pid_ns='pid:[1]'), me)[0], None)
+        # a killed runner its parent has not reaped yet (a zombie) is gone too
+        s.kill()
+        t0 = time.time()
+        while (self.bdb._procStat(s.pid) or ('?',))[0] != 'Z' and time.time() - t0 < 20:
+            time.sleep(.05)
+        self.assertEqual((self.bdb._procStat(s.pid) or ('?',))[0], 'Z')
+        self.assertTrue(self.bdb.processGone(s.pid))
+        self.assertEqual(state(live, me)[0], False)
+
+    def testRecoverOnlyTheDead(self):
+        path = os.path.join(self.dir, 'r.sqlite')
+        db = self.bdb.ResultsDB(path)
+        s = self.sleeper()
+        dead = _deadPid()
+        bDead = self.batch(db, pid=dead)
+        bLive = self.batch(db, **self.bdb.runnerIdentity(s.pid))
+        bOther = self.batch(db, host='elsewhere.example', pid=dead)
+        db.close()
+        db = self.bdb.ResultsDB(path)
+        out = []
+        self.assertEqual(self.bm.recoverStale(db, out.append), [bDead])
+        reason = 'runner killed (pid %d no longer running)' % dead
+        batches, jobs = self.states(path)
+        self.assertEqual(batches, [(bDead, 'interrupted', reason), (bLive, 'running', None), (bOther, 'running', None)])
+        self.assertEqual(jobs, [(bDead, 0, 'failed', reason), (bDead, 1, 'cancelled', 'not started: ' + reason),
+                                (bLive, 0, 'running', None), (bLive, 1, 'pending', None),
+                                (bOther, 0, 'running', None), (bOther, 1, 'pending', None)])
+        self.assertEqual(out[0], 'Results database: batch %d (pid %d, started 2020-01-01T00:00:00+00:00) was left running: '
+                                 '%s; 1 running job marked failed, 1 pending cancelled.' % (bDead, dead, reason))
+        self.assertEqual(out[1], 'Results database: batch %d is marked running, but it runs on host elsewhere.example: '
+                                 'not checked from here.' % bOther)
+        self.assertEqual(len(out), 2)
+        # done once: a second look changes nothing, and a batch closed meanwhile by another yade-batch is left alone
+        self.assertEqual(self.bm.recoverStale(db, lambda *a: None), [])
+        self.assertIsNone(db.recoverBatch(bDead, 'again'))
+        self.assertEqual(self.states(path)[0][0], (bDead, 'interrupted', reason))
+        db.close()
+
+    def testVersion1Database(self):
+        path = os.path.join(self.dir, 'v1.sqlite')
+        c = sqlite3.connect(path)
+        c.executescript(V1_SCHEMA)
+        dead = _deadPid()
+        c.execute("INSERT INTO batches (started, status, host, pid) VALUES ('2020-01-01', 'running', ?, ?)",
+                  (self.bdb.runnerIdentity()['host'], dead))
+        c.execute("INSERT INTO batches (started, finished, status, host, pid) VALUES ('2020', '2020', 'finished', 'h', 1)")
+        for n, st, bid in ((0, 'running', 1), (1, 'done', 1), (0, 'done', 2)):
+            c.execute("INSERT INTO jobs (batch_id, job_no, description, params, environment, command, threads, status, "
+                      "log_file) VALUES (?, ?, 'd', '{}', '{}', 'c', 1, ?, 'l')", (bid, n, st))
+        c.commit()
+        c.close()
+        db = self.bdb.ResultsDB(path)
+        c = sqlite3.connect(path)
+        self.assertEqual(c.execute('PRAGMA user_version').fetchone(), (self.bdb.SCHEMA_VERSION,))
+        for table, cols in self.bdb.ADDED_COLUMNS.items():
+            have = [r[1] for r in c.execute('PRAGMA table_info(%s)' % table)]
+            for name, _ in cols:
+                self.assertIn(name, have)
+        self.assertEqual(self.bm.recoverStale(db, lambda *a: None), [1])
+        reason = 'runner killed (pid %d no longer running)' % dead
+        self.assertEqual(self.states(path), [[(1, 'interrupted', reason), (2, 'finished', None)],
+                                             [(1, 0, 'failed', reason), (1, 1, 'done', None), (2, 0, 'done', None)]])
+        self.assertEqual(c.execute('SELECT jobs_done, jobs_failed FROM batches WHERE id = 1').fetchone(), (1, 1))
+        bid = db.startBatch(started='now', slots=1)  # and the file takes new batches
+        self.assertEqual(bid, 3)
+        db.close()
+        self.assertEqual(c.execute('PRAGMA integrity_check').fetchone(), ('ok',))
+
+    def testNotOurDatabase(self):
+        newer = os.path.join(self.dir, 'newer.sqlite')
+        c = sqlite3.connect(newer)
+        c.execute('PRAGMA user_version = 99')
+        c.close()
+        with self.assertRaisesRegex(self.bdb.DatabaseError, r'newer\.sqlite was written by a newer yade-batch \(schema '
+                                                            r'version 99; this one knows up to \d+\)'):
+            self.bdb.ResultsDB(newer)
+        foreign = os.path.join(self.dir, 'foreign.sqlite')
+        c = sqlite3.connect(foreign)
+        c.execute('CREATE TABLE jobs (x)')
+        c.close()
+        with self.assertRaisesRegex(self.bdb.DatabaseError, r'is an SQLite database, but not one of yade-batch'):
+            self.bdb.ResultsDB(foreign)
+        # yade-batch says so and starts nothing
+        _write(self.dir, 'ok.table', 'a\n1\n')
+        _write(self.dir, 's.py', 'readParamsFromTable(a=0)\n')
+        _write(self.dir, 'junk.sqlite', 'not a database at all, just text ' * 100)
+        for f, msg in (('newer.sqlite', 'written by a newer yade-batch'), ('junk.sqlite', 'not a database')):
+            rc, out, err = _run(['--disable-http', '--db', f, 'ok.table', 's.py'], self.dir)
+            self.assertEqual(rc, 2, out + err)
+            self.assertIn('yade-batch: cannot open the results database %s: ' % f, err)
+            self.assertIn(msg, err)
+            self.assertNotIn('started', out)
+
+
+WAIT_SCRIPT = '''\
+import os, time
+readParamsFromTable(n=0)
+from yade import plot
+O.bodies.append(sphere((0, 0, 0), .1))
+O.engines = [ForceResetter(), NewtonIntegrator(gravity=(0, 0, -10))]
+O.dt = 1e-4
+for i in range(5):
+    O.run(10, True)
+    plot.addData(i=O.iter, z=O.bodies[0].state.pos[2])
+t0 = time.time()
+while not os.path.exists('release') and time.time() - t0 < 60:
+    time.sleep(.1)
+'''
+
+
+class TestRunnerKilled(unittest.TestCase):
+    """A yade-batch killed with SIGKILL leaves its rows 'running'; the next yade-batch on the same database closes
+    them (the running job failed with what it had reported, the pending one cancelled, both with the reason) and
+    leaves alone the rows of another batch whose runner is alive."""
+
+    def setUp(self):
+        if not os.path.exists(BATCH):
+            self.skipTest('no yade-batch')
+        self.dir = tempfile.mkdtemp(prefix='yade-test-batch-')
+        self.started = []
+        self.orphan = None
+
+    def tearDown(self):
+        open(os.path.join(self.dir, 'release'), 'w').close()
+        for b in self.started:
+            if b.p.poll() is None:
+                b.p.send_signal(signal.SIGINT)
+                b.p.wait(30)
+            b.outFile.close()
+        from yade import batchdb
+        if self.orphan:  # the job of the killed batch ends by itself once released
+            t0 = time.time()
+            while not batchdb.processGone(self.orphan) and time.time() - t0 < 30:
+                time.sleep(.1)
+            if not batchdb.processGone(self.orphan):
+                os.kill(self.orphan, signal.SIGKILL)
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+    def testSecondBatchClosesTheRowsOfTheKilledOne(self):
+        _write(self.dir, 's.table', 'n\n1\n2\n')
+        for s in ('a.py', 'b.py'):
+            _write(self.dir, s, WAIT_SCRIPT)
+        _write(self.dir, 'c.py', 'print("quick")\n')
+        a = _Started(['-j', '1', '--disable-http', '--plot-update', '0.2', '--db', 'shared.sqlite', 's.table', 'a.py'],
+                     self.dir, 'a-output.txt')
+        self.started.append(a)
+        a.waitFor(r'#0 \(n=1\) started')
+        b = _Started(['-j', '1', '--disable-http', '--db', 'shared.sqlite', 's.table', 'b.py'], self.dir, 'b-output.txt')
+        self.started.append(b)
+        b.waitFor(r'#0 \(n=1\) started')
+        self.assertIn('Results database: shared.sqlite (batch 2)', b.output())
+        self.assertNotIn('was left running', b.output())  # batch 1 runs: its rows are not touched
+        c = sqlite3.connect(os.path.join(self.dir, 'shared.sqlite'), timeout=30)
+        apid, rdir = c.execute('SELECT pid, report_dir FROM batches WHERE id = 1').fetchone()
+        self.assertEqual(apid, a.p.pid)
+        # wait until the job of batch 1 has sent its 5 rows of plot data and its progress after them, then kill
+        # its runner
+        def reported():
+            try:
+                with open(os.path.join(rdir, 'job0.plot.json')) as f:
+                    rows = json.load(f)['rows']
+                with open(os.path.join(rdir, 'job0.progress.json')) as f:
+                    return rows, json.load(f)['iter']
+            except (OSError, ValueError, KeyError):
+                return None
+        t0 = time.time()
+        while reported() != (5, 50) and time.time() - t0 < 30:
+            time.sleep(.1)
+        self.assertEqual(reported(), (5, 50))
+        self.orphan = c.execute("SELECT pid FROM jobs WHERE batch_id = 1 AND job_no = 0").fetchone()[0]
+        a.p.kill()
+        a.p.wait(30)
+        self.assertEqual(c.execute('SELECT batch_id, job_no, status FROM jobs ORDER BY id').fetchall(),
+                         [(1, 0, 'running'), (1, 1, 'pending'), (2, 0, 'running'), (2, 1, 'pending')])
+        # the next batch on the database
+        rc, out, err = _run(['--disable-http', '--db', 'shared.sqlite', 'c.py'], self.dir)
+        self.assertEqual(rc, 0, out + err)
+        reason = 'runner killed (pid %d no longer running)' % apid
+        self.assertRegex(out, r'Results database: batch 1 \(pid %d, started [^)]+\) was left running: %s; 1 running job '
+                              r'marked failed, 1 pending cancelled\.' % (apid, re.escape(reason)))
+        self.assertIn('    the process %d of its jobs still runs, unsupervised (kill them, or let them end).' % self.orphan, out)
+        self.assertEqual(out.count('was left running'), 1)  # not batch 2, whose runner is alive
+        self.assertIn('Results database: shared.sqlite (batch 3)', out)
+        self.assertEqual(c.execute('SELECT id, status, reason, finished, jobs_done, jobs_failed FROM batches').fetchall(),
+                         [(1, 'interrupted', reason, None, 0, 1), (2, 'running', None, None, 0, 0),
+                          (3, 'finished', None, c.execute('SELECT finished FROM batches WHERE id = 3').fetchone()[0], 1, 0)])
+        rows = c.execute("SELECT job_no, status, reason, exit_status, plot_data_source, json_array_length(plot_data, '$.z'), "
+                         "iter, bodies FROM jobs WHERE batch_id = 1 ORDER BY job_no").fetchall()
+        self.assertEqual(rows, [(0, 'failed', "%s; the job's process %d was still running, unsupervised" % (reason, self.orphan),
+                                 None, 'snapshot', 5, 50, 1),
+                                (1, 'cancelled', 'not started: ' + reason, None, None, None, None, None)])
+        self.assertEqual(c.execute("SELECT count(*) FROM job_data d JOIN jobs j ON j.id = d.job_id WHERE j.batch_id = 1 "
+                                   "AND d.name = 'z'").fetchone(), (5,))
+        self.assertFalse(os.path.exists(rdir))  # the killed batch's report directory is cleaned up
+        # the live batch was not disturbed: released, it finishes its jobs normally
+        open(os.path.join(self.dir, 'release'), 'w').close()
+        self.assertEqual(b.wait(60), 0, b.output())
+        self.assertEqual(c.execute('SELECT status, reason FROM batches WHERE id = 2').fetchone(), ('finished', None))
+        self.assertEqual(c.execute('SELECT job_no, status, exit_status FROM jobs WHERE batch_id = 2 ORDER BY job_no').fetchall(),
+                         [(0, 'done', 0), (1, 'done', 0)])
+        self.assertEqual(c.execute('PRAGMA integrity_check').fetchone(), ('ok',))
 
 
 class TestOedometricBatch(unittest.TestCase):
