@@ -892,6 +892,8 @@ void exposeOmega() {
 	        .def("disableGdb", YADE_ACCESS(&pyOmega::disableGdb), "Revert SEGV and ABRT handlers to system defaults.");
 	// (deliberately not an access: the tests check that reaching the scene outside one while running is refused)
 	def("_unguardedBodyCount", +[]() { return long(scene().bodies->size()); });
+	// the message of an exception that stopped the loop and that no O.wait() re-raised yet ('' if none, or running)
+	def("_uncollectedLoopError", +[]() { return Omega::instance().isRunning() ? std::string() : Omega::instance().loopError; });
 	def("_setNumThreads", &setNumThreads);
 	def("_realType", &realType);
 	def("_insertInteraction", YADE_ACCESS(&insertInteraction), (arg("id1"), arg("id2"), arg("geom") = std::shared_ptr<IGeom>(), arg("phys") = std::shared_ptr<IPhys>()));

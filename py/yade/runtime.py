@@ -200,10 +200,17 @@ def main(argv):
             if opts.exitAfter:
                 return status
     if opts.exitAfter:
-        return status
+        return status or _loopFailed()
     _prompt(ns)
     print('Yade: normal exit.')
     return status
+
+
+def _loopFailed():
+    """1 if the simulation loop stopped on an exception that no O.wait() re-raised (it was printed when it happened):
+    `yade -x script.py` that started a run in the background and ended then fails, as a batch job shows."""
+    from yade import wrapper
+    return 1 if wrapper._uncollectedLoopError() else 0
 
 
 def _startBatchReporter():

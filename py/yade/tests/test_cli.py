@@ -113,6 +113,31 @@ class TestCommandLine(unittest.TestCase):
         self.assertIn('ITER 10', out)
 
 
+    def testLoopErrorNobodyCollectedFailsTheRun(self):
+        # a script that leaves a run in the background, whose loop then stops on an exception, ends with status 1
+        # (the error printed when it happened); one that collected it with O.wait() decides for itself
+        script = '''
+            import time
+            O.engines = [PyRunner(iterPeriod=1, initRun=True, command='raise ValueError("loop failed on purpose")')]
+            O.run()
+            while O.running:
+                time.sleep(.01)
+            %s
+            print('SCRIPT ENDED')
+        '''
+        rc, out, err = runYade(['-n', '-x', '@script'], script=script % 'pass')
+        self.assertEqual(rc, 1, out + err)
+        self.assertIn('SCRIPT ENDED', out)
+        self.assertIn('loop failed on purpose', err)
+        rc, out, err = runYade(['-n', '-x', '@script'], script=script % '''
+            try:
+                O.wait()
+            except RuntimeError as e:
+                print('COLLECTED', 'loop failed on purpose' in str(e))''')
+        self.assertEqual(rc, 0, out + err)
+        self.assertIn('COLLECTED True', out)
+
+
 class TestThreads(unittest.TestCase):
     def testResultsDoNotDependOnThreadCount(self):
         # the same deposition on 1 and 2 threads: only the order of force summation differs (round-off). Collisions
