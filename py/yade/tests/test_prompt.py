@@ -145,6 +145,7 @@ class TestAccessWaitsForStep(unittest.TestCase):
             [b.state.pos for b in O.bodies]
         parks = O._parks - p0
         O.pause()
+        self.assertGreater(parks, 0)
         self.assertLess(parks, 5 * 300 * 2 / 10, 'accesses of one burst each waited for a step of their own')
 
 
