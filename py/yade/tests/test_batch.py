@@ -161,17 +161,38 @@ print('gnuplot', plot.saveGnuplot(O.tags['id']))
 '''
 
 
-class TestBatchRun(unittest.TestCase):
+class _LiveBatch(unittest.TestCase):
+    """A batch started in a temporary folder for a class of tests, looked at while it runs (its jobs wait for the file
+    'release'), then released and finished."""
+
+    @classmethod
+    def startBatch(cls, files, args, executables=()):
+        if not os.path.exists(BATCH):
+            raise unittest.SkipTest('no yade-batch next to %s' % yadeExecutable())
+        cls.dir = tempfile.mkdtemp(prefix='yade-test-batch-')
+        for name, text in files.items():
+            _write(cls.dir, name, text)
+        for name in executables:
+            os.chmod(os.path.join(cls.dir, name), 0o755)
+        return _Started(args, cls.dir)
+
+    @classmethod
+    def finishBatch(cls, b):
+        open(os.path.join(cls.dir, 'release'), 'w').close()
+        cls.rc = b.wait(60)
+        cls.out = b.output()
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir, ignore_errors=True)
+
+
+class TestBatchRun(_LiveBatch):
     """One batch, looked at while it runs and after it has finished."""
 
     @classmethod
     def setUpClass(cls):
-        if not os.path.exists(BATCH):
-            raise unittest.SkipTest('no yade-batch next to %s' % yadeExecutable())
-        cls.dir = tempfile.mkdtemp(prefix='yade-test-batch-')
-        _write(cls.dir, 't.table', TABLE)
-        _write(cls.dir, 't.py', SCRIPT)
-        b = _Started(['-j', '2', '--plot-update', '0.5', '--gnuplot', 'merged.gnuplot', 't.table', 't.py'], cls.dir)
+        b = cls.startBatch({'t.table': TABLE, 't.py': SCRIPT}, ['-j', '2', '--plot-update', '0.5', '--gnuplot', 'merged.gnuplot', 't.table', 't.py'])
         cls.pages, cls.chromium = {}, {}
         try:
             cls.port = int(b.waitFor(r'http://localhost:(\d+) shows batch summary').group(1))
@@ -198,13 +219,7 @@ class TestBatchRun(unittest.TestCase):
                 r = _chromiumRun(['--window-size=1400,900', '--screenshot=' + shot, base + '/'])
                 cls.chromium['shot'] = shot
         finally:
-            open(os.path.join(cls.dir, 'release'), 'w').close()
-            cls.rc = b.wait(60)
-            cls.out = b.output()
-
-    @classmethod
-    def tearDownClass(cls):
-        shutil.rmtree(cls.dir, ignore_errors=True)
+            cls.finishBatch(b)
 
     def db(self):
         return sqlite3.connect(os.path.join(self.dir, 't.batch.sqlite'))
@@ -546,21 +561,15 @@ O.pause()
 '''
 
 
-class TestBatchEarlyDeaths(unittest.TestCase):
+class TestBatchEarlyDeaths(_LiveBatch):
     """A yade job killed (SIGKILL) before it sent any plot data, a job killed before its first report of any kind
     (its executable is a shell script that kills itself), and a long job: their rows, and the page with no plot and
     with a finish estimate."""
 
     @classmethod
     def setUpClass(cls):
-        if not os.path.exists(BATCH):
-            raise unittest.SkipTest('no yade-batch next to %s' % yadeExecutable())
-        cls.dir = tempfile.mkdtemp(prefix='yade-test-batch-')
-        _write(cls.dir, 'e.table', EARLY_TABLE % {'yade': yadeExecutable()})
-        _write(cls.dir, 'e.py', EARLY_SCRIPT)
-        k = _write(cls.dir, 'killer.sh', '#!/bin/sh\nkill -9 $$\n')
-        os.chmod(k, 0o755)
-        b = _Started(['-j', '3', '--plot-update', '0.5', 'e.table', 'e.py'], cls.dir)
+        b = cls.startBatch({'e.table': EARLY_TABLE % {'yade': yadeExecutable()}, 'e.py': EARLY_SCRIPT, 'killer.sh': '#!/bin/sh\nkill -9 $$\n'},
+                           ['-j', '3', '--plot-update', '0.5', 'e.table', 'e.py'], executables=['killer.sh'])
         cls.pages = {}
         try:
             base = 'http://127.0.0.1:%d' % int(b.waitFor(r'http://localhost:(\d+) shows batch summary').group(1))
@@ -577,13 +586,7 @@ class TestBatchEarlyDeaths(unittest.TestCase):
                 except urllib.error.HTTPError as e:
                     cls.pages[path] = (e.code, None, e.read().decode('utf-8'))
         finally:
-            open(os.path.join(cls.dir, 'release'), 'w').close()
-            cls.rc = b.wait(60)
-            cls.out = b.output()
-
-    @classmethod
-    def tearDownClass(cls):
-        shutil.rmtree(cls.dir, ignore_errors=True)
+            cls.finishBatch(b)
 
     def testRows(self):
         self.assertEqual(self.rc, 1, self.out)
