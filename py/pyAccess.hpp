@@ -13,9 +13,12 @@
 namespace yade { namespace py {
 
 // this thread's nesting of accesses (only the outermost one takes part in the protocol) and whether that one counts
-// in Omega::accessesInside
-inline thread_local int  accessDepth   = 0;
-inline thread_local bool accessCounted = false;
+// in Omega::accessesInside (initial-exec: the binding is linked into the program; no __tls_get_addr call per access)
+struct AccessNesting {
+	int  depth   = 0;
+	bool counted = false;
+};
+inline __attribute__((tls_model("initial-exec"))) thread_local AccessNesting accessNesting;
 
 // Called with the GIL held. Waits (GIL released) until the loop is parked between two steps or not active, and keeps
 // it so until destroyed; nested ones, and those in the thread that runs the steps (a PyRunner), do nothing.
@@ -24,11 +27,19 @@ class SceneAccess {
 
 public:
 	SceneAccess() {
-		if (accessDepth++ > 0) return;
+		AccessNesting& t = accessNesting;
+		if (t.depth++ > 0) return;
 		Omega& o = Omega::instance();
-		if (o.stepsHere()) return;
-		o.accessesInside++;  // (before looking: see Omega::parkState)
-		counted = accessCounted = true;
+		o.accessesInside++;  // (before looking: a loop starting now parks for it; see Omega::parkState)
+		if (!o.active()) {   // the common case at the prompt: nothing runs
+			counted = t.counted = true;
+			return;
+		}
+		if (o.stepsHere()) {  // a PyRunner: part of the step
+			o.accessesInside--;
+			return;
+		}
+		counted = t.counted = true;
 		while (o.active() && o.parkState.load() != Omega::isParked) {
 			o.accessRequests++;
 			o.accessesInside--;
@@ -42,8 +53,9 @@ public:
 		o.accessCount.fetch_add(1, std::memory_order_relaxed);
 	}
 	~SceneAccess() {
-		if (--accessDepth > 0 || !counted) return;
-		accessCounted = false;
+		AccessNesting& t = accessNesting;
+		if (--t.depth > 0 || !counted) return;
+		t.counted = false;
 		Omega& o      = Omega::instance();
 		o.accessesInside--;
 		o.accessEnded();
@@ -53,7 +65,7 @@ public:
 	// true while the calling thread may touch the scene: inside an access, running the steps, or nothing runs
 	static bool allowed() {
 		const Omega& o = Omega::instance();
-		return accessDepth > 0 || o.stepsHere() || !o.active();
+		return accessNesting.depth > 0 || o.stepsHere() || !o.active();
 	}
 };
 

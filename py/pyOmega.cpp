@@ -7,6 +7,9 @@
 #include "py/pySerializable.hpp"
 
 #include <omp.h>
+#include <boost/version.hpp>
+#include <sqlite3.h>
+#include <Eigen/Core>
 
 namespace yade { namespace py {
 
@@ -432,13 +435,13 @@ namespace {
 		}
 		void step() {
 			// (an access of this thread in progress, O.hold(), is no reason for the step to wait)
-			int own = accessCounted ? 1 : 0;
+			int own = accessNesting.counted ? 1 : 0;
 			GilRelease g;
 			o().step(own);
 		}
 		// waits in slices so that Ctrl-C (KeyboardInterrupt) pauses the simulation and returns to the prompt
 		void wait() {
-			if (accessCounted && o().isRunning() && !o().inLoopThread())
+			if (accessNesting.counted && o().isRunning() && !o().inLoopThread())
 				throw std::runtime_error("O.wait() inside O.hold() would never return: the simulation cannot take a step while it is held.");
 			for (;;) {
 				bool stopped;
@@ -731,6 +734,20 @@ namespace {
 		Omega::instance().setNumThreads(n);
 	}
 	std::string realType() { return realTypeName(); }
+	// the versions of the libraries this build was compiled against (and, where the library tells, runs with)
+	bp::dict compiledVersions() {
+		bp::dict d;
+		d["eigen"]    = std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." + std::to_string(EIGEN_MINOR_VERSION);
+		d["boost"]    = std::to_string(BOOST_VERSION / 100000) + "." + std::to_string(BOOST_VERSION / 100 % 1000) + "." + std::to_string(BOOST_VERSION % 100);
+		d["sqlite"]   = std::string(SQLITE_VERSION);
+		d["sqliteRuntime"] = std::string(sqlite3_libversion());
+		d["python"]   = std::string(PY_VERSION);
+		d["compiler"] = std::string("gcc ") + __VERSION__;
+		d["openmp"]   = std::to_string(_OPENMP);
+		d["real"]     = realTypeName();
+		d["digits10"] = int(std::numeric_limits<Real>::digits10);
+		return d;
+	}
 	// for tests of the container before there are functors to make contacts: adds an interaction directly
 	std::shared_ptr<Interaction> insertInteraction(long id1, long id2, const std::shared_ptr<IGeom>& g, const std::shared_ptr<IPhys>& p) {
 		SceneAccess l;
@@ -896,6 +913,7 @@ void exposeOmega() {
 	def("_uncollectedLoopError", +[]() { return Omega::instance().isRunning() ? std::string() : Omega::instance().loopError; });
 	def("_setNumThreads", &setNumThreads);
 	def("_realType", &realType);
+	def("_compiledVersions", &compiledVersions, "Versions of the libraries of this build: eigen, boost, sqlite (compiled) and sqliteRuntime, python, compiler, openmp (_OPENMP date), real (the precision's name), digits10.");
 	def("_insertInteraction", YADE_ACCESS(&insertInteraction), (arg("id1"), arg("id2"), arg("geom") = std::shared_ptr<IGeom>(), arg("phys") = std::shared_ptr<IPhys>()));
 }
 
