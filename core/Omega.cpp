@@ -20,6 +20,7 @@ Omega::~Omega() {
 std::shared_ptr<Scene> Omega::newScene() const {
 	auto s = std::make_shared<Scene>();
 	s->fillDefaultTags();
+	if (setUpNewScene) setUpNewScene(*s);
 	return s;
 }
 
@@ -112,7 +113,11 @@ void Omega::run(long nSteps) {
 	std::lock_guard<std::mutex> l(runMutex);
 	if (running) return;
 	if (thread.joinable()) thread.join();
-	if (nSteps > 0) scene()->stopAtIter = scene()->iter + nSteps;
+	// O.run(N) sets stopAtIter; O.run() clears that limit again (only the one O.run(N) set: a stopAtIter set by the
+	// user is honoured), so that it runs on until paused, and O.run(M) runs M more steps
+	Scene& s = *scene();
+	if (nSteps > 0) s.stopAtIter = s.runLimit = s.iter + nSteps;
+	else if (s.runLimit > 0 && s.stopAtIter == s.runLimit) s.stopAtIter = s.runLimit = 0;
 	loopError.clear();
 	stopRequested = false;
 	running       = true;

@@ -21,7 +21,8 @@ public:
 	int                                 currentScene = 0;
 	const std::shared_ptr<Scene>&       scene() const { return scenes[currentScene]; }
 	void                                setScene(const std::shared_ptr<Scene>& s);  // replaces the current one
-	std::shared_ptr<Scene>              newScene() const;                           // a fresh scene with default tags
+	std::shared_ptr<Scene>              newScene() const;                           // a fresh scene with default tags (and setUpNewScene)
+	std::function<void(Scene&)>         setUpNewScene;  // what else a new scene gets (the Python layer: the default engines)
 	std::string                         sceneFile;                                  // O.filename
 
 	// the loop

@@ -111,6 +111,7 @@ public:
 	std::vector<std::shared_ptr<Engine>> nextEngines;
 	bool                                 nextEnginesSet = false;
 	bool                                 dtSetByUser = false;
+	long                                 runLimit    = 0;  // the stopAtIter that O.run(N) set (0: none)
 
 	// runs the engines once and advances iter and time (or one engine with subStepping)
 	void moveToNextTimeStep();

@@ -467,11 +467,13 @@ namespace {
 			o().currentScene = 0;
 			o().sceneFile.clear();
 			o().resetTime();
+			updateLabels(scene().engines);
 		}
 		void resetThisScene() {
 			pause();
 			SceneAccess l;
 			o().setScene(o().newScene());
+			updateLabels(scene().engines);
 		}
 		void resetTime() { o().resetTime(); }
 		// in-memory snapshots (a deep copy through the attributes; files come with the saving issue)
@@ -576,6 +578,7 @@ namespace {
 			SceneAccess l;
 			for (auto& s : o().scenes)
 				s = o().newScene();
+			updateLabels(scene().engines);
 		}
 		void runEngine(const std::shared_ptr<Engine>& e) {
 			if (!e) throw TypeError("O.runEngine needs an Engine.");
@@ -762,6 +765,7 @@ namespace {
 }  // namespace
 
 void exposePkg();
+std::vector<std::shared_ptr<Engine>> defaultEngines();
 void exposeOmega() {
 	using namespace boost::python;
 	registerTranslator<TypeError>();
@@ -788,6 +792,10 @@ void exposeOmega() {
 	exposeSerializables(scope());
 	addCoreMethods();
 	exposePkg();
+	// new scenes get the default engines, the first one too; their labels are globals
+	Omega::instance().setUpNewScene = [](Scene& s) { s.engines = defaultEngines(); };
+	if (Omega::instance().scene()->engines.empty()) Omega::instance().scene()->engines = defaultEngines();
+	updateLabels(Omega::instance().scene()->engines);
 
 	class_<pyBodyContainer>("BodyContainer", "Access to the bodies of the simulation: ``O.bodies[id]``, ``len(O.bodies)``, iteration.", no_init)
 	        .def("__getitem__", YADE_ACCESS(&pyBodyContainer::get))

@@ -1,6 +1,7 @@
 // Python side of the engines, functors and scene measures: dispatcher introspection, functor methods and the
 // C++ part of yade.utils (module yade._utils).
 #include "core/Omega.hpp"
+#include "pkg/common/BoundFunctors.hpp"
 #include "pkg/common/Collider.hpp"
 #include "pkg/common/Engines.hpp"
 #include "pkg/common/Shapes.hpp"
@@ -200,6 +201,28 @@ namespace {
 		return l;
 	}
 }  // namespace
+
+// O.engines of a new scene (at start-up, after O.reset()): the original's default list (doc/decisions.md)
+std::vector<std::shared_ptr<Engine>> defaultEngines() {
+	auto coll = std::make_shared<InsertionSortCollider>();
+	coll->boundDispatcher->functors = { std::make_shared<Bo1_Sphere_Aabb>(), std::make_shared<Bo1_Facet_Aabb>(), std::make_shared<Bo1_Box_Aabb>() };
+	coll->boundDispatcher->postLoad("functors");
+	coll->label = "collider";
+	auto loop   = std::make_shared<InteractionLoop>();
+	loop->geomDispatcher->functors = { std::make_shared<Ig2_Sphere_Sphere_ScGeom>(), std::make_shared<Ig2_Facet_Sphere_ScGeom>(), std::make_shared<Ig2_Box_Sphere_ScGeom>() };
+	loop->physDispatcher->functors = { std::make_shared<Ip2_FrictMat_FrictMat_FrictPhys>() };
+	loop->lawDispatcher->functors  = { std::make_shared<Law2_ScGeom_FrictPhys_CundallStrack>() };
+	loop->geomDispatcher->postLoad("functors");
+	loop->physDispatcher->postLoad("functors");
+	loop->lawDispatcher->postLoad("functors");
+	loop->label                    = "interactionLoop";
+	auto ts                        = std::make_shared<GlobalStiffnessTimeStepper>();
+	ts->timeStepUpdateInterval     = 10;
+	ts->label                      = "timeStepper";
+	auto newton                    = std::make_shared<NewtonIntegrator>();
+	newton->label                  = "newton";
+	return { std::make_shared<ForceResetter>(), coll, loop, ts, newton };
+}
 
 void exposePkg() {
 	SerConverters<BoundDispatcher>::reg();

@@ -216,10 +216,22 @@ namespace {
 			Serializable& s = self(o);
 			if (!v) throw TypeError("Cannot delete attribute " + a->name + ".");
 			if (a->has(Attr::readonly)) throw AttributeError(s.getClassName() + "." + a->name + " is read-only.");
-			a->set(s, attrFromPython(v, *a, s.getClassName() + "." + a->name));
+			AttrValue nv = attrFromPython(v, *a, s.getClassName() + "." + a->name);
 			// (whatever the object: it may be a body's state or shape, which the scene's SphereKinematics copy)
 			SphereKinematics::bump();
-			if (a->has(Attr::triggerPostLoad)) s.postLoad(a->name);
+			if (!a->has(Attr::triggerPostLoad)) {
+				a->set(s, std::move(nv));
+				return 0;
+			}
+			// postLoad may refuse the value (an exception): the attribute keeps its previous one
+			AttrValue old = a->get(s);
+			a->set(s, std::move(nv));
+			try {
+				s.postLoad(a->name);
+			} catch (...) {
+				a->set(s, std::move(old));
+				throw;
+			}
 			return 0;
 		} catch (...) {
 			setPythonErrorFromCpp();

@@ -8,6 +8,10 @@ YADE_PLUGIN(Wall)
 YADE_PLUGIN(Box)
 YADE_PLUGIN(Aabb)
 
+void Sphere::postLoad(const std::string& attr) {
+	if (attr == "radius" && !(radius > 0)) throw ValueError("Sphere.radius must be positive (got " + std::to_string(static_cast<double>(radius)) + ").");
+}
+
 void Facet::postLoad(const std::string&) {
 	if (vertices.size() != 3) throw ValueError("Facet must have exactly 3 vertices (not " + std::to_string(vertices.size()) + ").");
 	if (!vertices[0].allFinite() || !vertices[1].allFinite() || !vertices[2].allFinite()) return;  // not set yet

@@ -8,9 +8,11 @@ namespace yade {
 class Sphere : public Shape {
 public:
 	YADE_CLASS_BASE_DOC_ATTRS(Sphere, Shape, "Geometry of spherical particle.",
-	        ((Real, radius, math::NaN(), 0, "Radius [m]")));
+	        ((Real, radius, math::NaN(), Attr::triggerPostLoad, "Radius [m]")));
 	Sphere() = default;
 	explicit Sphere(Real r) : radius(r) { }
+	// a radius set from Python must be positive, as utils.sphere requires (ValueError; the default NaN means unset)
+	void postLoad(const std::string& attr) override;
 };
 
 class Facet : public Shape {

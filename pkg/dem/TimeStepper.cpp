@@ -68,7 +68,11 @@ namespace shop {
 			auto* em  = dynamic_cast<const ElastMat*>(b->material.get());
 			if (!sph || !em) continue;
 			Real density = b->state->mass / (Real(4) / 3 * math::pi * math::pow3(sph->radius));
-			if (!(density > 0) || !(em->young > 0)) continue;
+			if (!(density > 0)) continue;
+			if (!(em->young > 0))
+				throw ValueError("PWaveTimeStep: body #" + std::to_string(b->id) + " has material " + (em->label.empty() ? "" : "'" + em->label + "' ") + "(id " +
+				                 std::to_string(em->id) + ", " + em->getClassName() + ") with young=" + std::to_string(static_cast<double>(em->young)) +
+				                 "; the P-wave time step needs a positive Young's modulus.");
 			dt = std::min(dt, sph->radius / std::sqrt(em->young / density));
 		}
 		return dt;

@@ -65,9 +65,7 @@ def _commonBodySetup(b, volume, geomInertia, material, pos, noBound=False, reset
     b.state.mass = mass
     b.state.inertia = geomInertia * b.mat.density
     b.state.pos = b.state.refPos = pos
-    b.bounded = not noBound
-    if not noBound:
-        b.bound = Aabb(color=(0, 1, 0))
+    b.bounded = not noBound  # (the bound itself is made by the collider: None until then, as in the original)
     if dynamic is not None:
         warnings.warn('dynamic=%s is deprecated, use fixed=%s instead' % (dynamic, not dynamic), DeprecationWarning, stacklevel=3)
         fixed = not dynamic
@@ -98,8 +96,8 @@ def box(center, extents, orientation=Quaternion((1, 0, 0), 0), dynamic=None, fix
     """Create box (cuboid) with given parameters. *extents* are half-sizes along x,y,z; *orientation* is assigned to
     the body's orientation, which corresponds to rotating the extents axes."""
     extents = Vector3(extents)
-    if not min(extents) > 0:
-        raise ValueError('box: extents must be positive (got %r).' % (extents,))
+    if not min(extents) >= 0:  # (a flat box, one extent zero, is a common wall in the original's scripts)
+        raise ValueError('box: extents must not be negative (got %r).' % (extents,))
     b = Body()
     b.shape = Box(extents=extents, color=color if color is not None else randomColor(), wire=wire, highlight=highlight)
     V = 8 * extents[0] * extents[1] * extents[2]

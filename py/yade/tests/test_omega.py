@@ -13,6 +13,7 @@ class TestOmega(unittest.TestCase):
         O.reset()
 
     def testTimeAndIter(self):
+        O.engines = []
         self.assertEqual(O.iter, 0)
         self.assertEqual(O.time, 0)
         self.assertEqual(O.dt, 1e-8)
@@ -48,7 +49,52 @@ class TestOmega(unittest.TestCase):
         self.assertEqual(O.iter, it)
         self.assertGreater(O.realtime, 0)
 
+    def testRunAfterRunN(self):
+        # O.run() after an O.run(N) that finished runs on until paused; O.run(M) runs M more steps; a stopAtIter the
+        # user set is honoured (documentation lines 291-306)
+        O.engines = [GlobalEngine()]
+        O.run(100, True)
+        self.assertEqual(O.iter, 100)
+        O.run()
+        t0 = time.time()
+        while O.iter < 300 and time.time() - t0 < 60:
+            time.sleep(.002)
+        self.assertTrue(O.running, 'O.run() after O.run(100) stopped at %d' % O.iter)
+        O.pause()
+        it = O.iter
+        self.assertGreaterEqual(it, 300)
+        O.run(50, True)
+        self.assertEqual(O.iter, it + 50)
+        O.stopAtIter = it + 80
+        O.run()
+        O.wait()
+        self.assertEqual(O.iter, it + 80)
+        self.assertEqual(O.stopAtIter, it + 80)
+        O.pause()
+
+    def testDefaultEngines(self):
+        # at start-up and after O.reset(): the original's default list, its labels as globals, O.dynDt on
+        names = [e.name for e in O.engines]
+        self.assertEqual(names, ['ForceResetter', 'InsertionSortCollider', 'InteractionLoop', 'GlobalStiffnessTimeStepper', 'NewtonIntegrator'])
+        coll, loop, ts, newton = O.engines[1:]
+        self.assertEqual([f.name for f in coll.boundDispatcher.functors], ['Bo1_Sphere_Aabb', 'Bo1_Facet_Aabb', 'Bo1_Box_Aabb'])
+        self.assertEqual([f.name for f in loop.geomDispatcher.functors], ['Ig2_Sphere_Sphere_ScGeom', 'Ig2_Facet_Sphere_ScGeom', 'Ig2_Box_Sphere_ScGeom'])
+        self.assertEqual([f.name for f in loop.physDispatcher.functors], ['Ip2_FrictMat_FrictMat_FrictPhys'])
+        self.assertEqual([f.name for f in loop.lawDispatcher.functors], ['Law2_ScGeom_FrictPhys_CundallStrack'])
+        self.assertEqual(ts.timeStepUpdateInterval, 10)
+        self.assertTrue(O.dynDt)
+        for label, e in (('collider', coll), ('interactionLoop', loop), ('timeStepper', ts), ('newton', newton)):
+            self.assertEqual(e.label, label)
+            self.assertEqual(getattr(builtins, label), e)
+        self.assertEqual(newton.gravity, (0, 0, 0))
+        O.engines = []
+        O.resetThisScene()
+        self.assertEqual(len(O.engines), 5)
+        self.assertNotEqual(builtins.newton, newton)  # the new scene's engine
+        self.assertEqual(builtins.newton, O.engines[-1])
+
     def testEnginesAndLabels(self):
+        O.engines = []
         self.assertEqual(O.engines, [])
         e = GlobalEngine(label='myEngineLabel')
         O.engines = [Engine(), e]

@@ -22,7 +22,7 @@ class TestBodyConstructors(unittest.TestCase):
         self.assertAlmostEqual(s.state.inertia[0], 1675.516081914556253, delta=1e-9)
         self.assertEqual(s.state.inertia[0], s.state.inertia[2])
         self.assertIsInstance(s.shape, Sphere)
-        self.assertIsInstance(s.bound, Aabb)
+        self.assertIsNone(s.bound)  # (made by the collider, as in the original)
         self.assertTrue(s.dynamic)
         self.assertFalse(s.aspherical)
         self.assertEqual(s.state.pos, Vector3(0, 0, 0))
@@ -102,6 +102,50 @@ class TestBodyConstructors(unittest.TestCase):
         self.assertTrue(b.aspherical)
         q = Quaternion((0, 0, 1), .3)
         self.assertEqual(utils.box((0, 0, 0), (1, 1, 1), orientation=q).state.ori, q)
+
+
+class TestWhatANewUserRanInto(unittest.TestCase):
+    """Issue 15, point 5: each found by running the original's scripts unchanged."""
+
+    def setUp(self):
+        O.reset()
+
+    def testBoundComesFromTheCollider(self):
+        s = utils.sphere((0, 0, 0), 1)
+        self.assertIsNone(s.bound)
+        O.bodies.append(s)
+        O.dt = 1e-6
+        O.step()  # (the default engines: the collider makes the bound)
+        self.assertIsInstance(s.bound, Aabb)
+        for k in range(3):
+            self.assertLessEqual(s.bound.min[k], -1)
+            self.assertGreaterEqual(s.bound.max[k], 1)
+        self.assertIsNone(utils.sphere((0, 0, 0), 1, fixed=True).bound)
+
+    def testFlatBox(self):
+        b = utils.box((0, 0, 0), (30, 0, 30), fixed=True)
+        self.assertEqual(b.shape.extents, Vector3(30, 0, 30))
+        self.assertEqual(b.state.mass, 0)
+        with self.assertRaisesRegex(ValueError, 'negative'):
+            utils.box((0, 0, 0), (1, -1, 1))
+
+    def testSphereRadiusCheckedAlike(self):
+        for bad in (-1, 0, float('nan')):
+            with self.assertRaisesRegex(ValueError, 'radius must be positive'):
+                Sphere(radius=bad)
+            with self.assertRaisesRegex(ValueError, 'radius must be positive'):
+                utils.sphere((0, 0, 0), bad)
+        s = Sphere(radius=1)
+        with self.assertRaises(ValueError):
+            s.radius = -2
+        self.assertEqual(s.radius, 1)  # a refused value leaves the previous one
+        self.assertTrue(math.isnan(Sphere().radius))  # (the documented default)
+
+    def testPWaveTimeStepNamesTheMaterial(self):
+        O.materials.append(FrictMat(young=0, density=1000, label='jelly'))
+        O.bodies.append(utils.sphere((0, 0, 0), 1, material='jelly'))
+        with self.assertRaisesRegex(ValueError, "'jelly'.*young=0"):
+            utils.PWaveTimeStep()
 
 
 class TestTimeSteps(unittest.TestCase):
