@@ -129,3 +129,10 @@ class TestGeom(unittest.TestCase):
             geom.facetSphere((0, 0, 0), 1, thetaResolution=2)
         with self.assertRaises(ValueError):
             geom.facetCone((0, 0, 0), 1, 1, 1, angleRange=(1, 0))
+
+
+class TestModulesOfLaterFeatures(unittest.TestCase):
+    def testImportErrorNamesTheFeature(self):
+        for mod, feature in (('gridpfacet', 'grids'), ('polyhedra_utils', 'polyhedra'), ('mpy', 'MPI')):
+            with self.assertRaisesRegex(ImportError, 'yade.%s needs %s' % (mod, feature)):
+                __import__('yade.' + mod)
