@@ -78,8 +78,8 @@ class TestCommandLine(unittest.TestCase):
     def testUnavailableOptionsSaySoAndFail(self):
         for opt in (['--check'], ['--performance'], ['--stdperformance'], ['--quickperformance'], ['--update', 'x.py']):
             rc, out, err = runYade(opt)
-            self.assertNotEqual(rc, 0, opt)
-            self.assertIn('not available', err, opt)
+            self.assertEqual(rc, 2, opt)
+            self.assertIn('not available in this version yet', err, opt)
 
     def testBadOptionFails(self):
         rc, out, err = runYade(['--no-such-option'])
@@ -92,26 +92,56 @@ class TestCommandLine(unittest.TestCase):
         rc, out, err = runYade(['-j', '2', '-x', '@script'], script='print("THREADS", O.numThreads)\n')
         self.assertEqual(rc, 0, err)
         self.assertIn('THREADS 2', out)
-        rc, out, err = runYade(['--cores', '0', '-x', '@script'], script='print("THREADS", O.numThreads)\n')
+        script = 'import os\nprint("THREADS", O.numThreads, "AFFINITY", sorted(os.sched_getaffinity(0)))\n'
+        rc, out, err = runYade(['--cores', '0', '-x', '@script'], script=script)
         self.assertEqual(rc, 0, err)
-        self.assertIn('THREADS 1', out)
+        self.assertIn('THREADS 1 AFFINITY [0]', out)
+        if len(os.sched_getaffinity(0)) >= 2:
+            cores = sorted(os.sched_getaffinity(0))[:2]
+            rc, out, err = runYade(['--cores', '%d,%d' % tuple(cores), '-x', '@script'], script=script)
+            self.assertEqual(rc, 0, err)
+            self.assertIn('THREADS 2 AFFINITY %s' % cores, out)
         rc, out, err = runYade(['-j', '0', '-x', '@script'], script='pass\n')
         self.assertNotEqual(rc, 0)
 
     def testRunsFromAnyDirectory(self):
-        rc, out, err = runYade(['-n', '-x', '@script'], script='import os; print("CWD", os.getcwd())\n')
-        self.assertEqual(rc, 0, err)
-        self.assertIn('CWD', out)
+        # started from a directory that has nothing of yade in it, by a relative script path: the package is found
+        # beside the executable, not in the working directory
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(d, 'run.py'), 'w') as f:
+                f.write('import os, yade\nprint("CWD", os.getcwd())\nprint("PKG", os.path.realpath(os.path.dirname(yade.__file__)))\n')
+            e = dict(os.environ)
+            e.pop('PYTHONPATH', None)
+            r = subprocess.run([yadeExecutable(), '-n', '-x', 'run.py'], cwd=d, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, timeout=120, env=e, universal_newlines=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn('CWD %s' % os.path.realpath(d), r.stdout.replace(d, os.path.realpath(d)))
+        pkg = os.path.realpath(os.path.join(os.path.dirname(yadeExecutable()), '..', 'lib', 'yade', 'py', 'yade'))
+        self.assertIn('PKG %s' % pkg, r.stdout)
 
     def testPythonExceptionInLoopReported(self):
-        rc, out, err = runYade(['-x', '@script'], script='''
-            O.engines = [GlobalEngine()]
-            O.run(10, True)
+        # an exception raised inside the loop (a PyRunner) stops it; its traceback is printed, O.run(n, True) re-raises
+        # it, and the script fails there unless it catches it
+        script = '''
+            def failing():
+                raise ZeroDivisionError('raised inside the loop at %d' % O.iter)
+            O.engines = [PyRunner(iterPeriod=1, initRun=True, command='if O.iter == 7: failing()')]
+            @BODY
             print('ITER', O.iter)
-        ''')
-        self.assertEqual(rc, 0, err)
-        self.assertIn('ITER 10', out)
-
+        '''
+        rc, out, err = runYade(['-x', '@script'], script=script.replace('@BODY', '''try:
+                O.run(10, True)
+            except RuntimeError as e:
+                print('RERAISED', 'ZeroDivisionError' in str(e), 'raised inside the loop at 7' in str(e))'''))
+        self.assertEqual(rc, 0, out + err)  # (caught by the script)
+        self.assertIn('RERAISED True True', out)
+        self.assertIn('ITER 7', out)
+        self.assertIn('the simulation loop stopped on an exception at iteration 7', err)
+        self.assertIn("failing()", err)  # the traceback
+        rc, out, err = runYade(['-x', '@script'], script=script.replace('@BODY', 'O.run(10, True)'))
+        self.assertEqual(rc, 1, out + err)  # not caught: the script fails there
+        self.assertNotIn('ITER', out)
+        self.assertIn('ZeroDivisionError: raised inside the loop at 7', err)
 
     def testLoopErrorNobodyCollectedFailsTheRun(self):
         # a script that leaves a run in the background, whose loop then stops on an exception, ends with status 1
