@@ -5,7 +5,7 @@ import time
 import unittest
 
 from yade import O
-from yade.wrapper import Engine, GlobalEngine, PartialEngine
+from yade.wrapper import Engine, GlobalEngine, PartialEngine, PyRunner
 
 
 class TestOmega(unittest.TestCase):
@@ -39,15 +39,44 @@ class TestOmega(unittest.TestCase):
         O.run()
         O.wait()
         self.assertEqual(O.iter, 500)
+        O.run()  # (the limit the user set is reached already: one step, then it stops)
+        O.wait()
+        self.assertEqual(O.iter, 501)
+        O.stopAtIter = 0
         O.run()
-        self.assertTrue(O.running or O.iter > 500)
-        time.sleep(.05)
+        self.assertTrue(O.running)
+        t0 = time.time()
+        while O.iter < 600 and time.time() - t0 < 60:
+            time.sleep(.002)
+        self.assertTrue(O.running)
         O.pause()
         self.assertFalse(O.running)
         it = O.iter
         time.sleep(.05)
         self.assertEqual(O.iter, it)
         self.assertGreater(O.realtime, 0)
+
+    def testLoopPromises(self):
+        # doc/decisions.md: O.dt positive and finite; O.dynDt=True names the missing TimeStepper; O.step() while
+        # running raises; an exception in the loop stops it and is re-raised (once) by O.wait()
+        for bad in (0, -1e-3, float('nan'), float('inf')):
+            with self.assertRaisesRegex(ValueError, 'positive finite'):
+                O.dt = bad
+        O.engines = []
+        with self.assertRaisesRegex(RuntimeError, 'TimeStepper'):
+            O.dynDt = True
+        O.engines = [PyRunner(iterPeriod=1, initRun=True, command='if O.iter == 3: raise KeyError("wrong key at 3")')]
+        O.run()
+        with self.assertRaisesRegex(RuntimeError, 'wrong key at 3'):
+            O.wait()
+        self.assertEqual(O.iter, 3)
+        self.assertFalse(O.running)
+        O.wait()  # (collected: not raised twice)
+        O.engines = [PyRunner(iterPeriod=1, command='import time; time.sleep(.001)')]
+        O.run()
+        with self.assertRaisesRegex(RuntimeError, 'pause'):
+            O.step()
+        O.pause()
 
     def testRunAfterRunN(self):
         # O.run() after an O.run(N) that finished runs on until paused; O.run(M) runs M more steps; a stopAtIter the
