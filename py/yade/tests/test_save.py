@@ -1,6 +1,7 @@
 """O.save / O.load: the whole scene kept, sharing preserved, restarts to the bit, bad files rejected cleanly."""
 import os
 import random
+import time
 import shutil
 import tempfile
 import unittest
@@ -208,19 +209,29 @@ class TestSaveLoad(unittest.TestCase):
         self.assertEqual(len(O.bodies), 15)
 
     def testSaveWhileRunningIsConsistent(self):
+        # saves taken while the loop runs are states between two steps: each, loaded and run on to the same iteration,
+        # gives to the bit what the run itself gave there (restarts are bit-exact; a save taken in the middle of a step
+        # would mix two steps' values and continue differently)
         frictionScene()
         O.run()
         try:
             for k in range(5):
                 O.save(self.path('run%d.yade' % k))
+                time.sleep(.01)
         finally:
             O.pause()
+        end = O.iter + 20
+        O.run(end - O.iter, True)
+        reference = stateOf()
+        seen = set()
         for k in range(5):
             O.load(self.path('run%d.yade' % k))
-            # a state between two steps: time and iter agree, every body is there
-            self.assertAlmostEqual(O.time, O.iter * O.dt, delta=1e-12 * max(1, O.iter))
+            seen.add(O.iter)
             self.assertEqual(len(O.bodies), 70)
             self.assertEqual(O.subStep, -1)
+            O.run(end - O.iter, True)
+            self.assertEqual(stateOf(), reference, 'the save at iteration %d continues differently' % O.iter)
+        self.assertGreater(len(seen), 1, 'all saves at the same iteration: the loop did not run meanwhile')
 
     def testKilledSaveKeepsThePreviousFile(self):
         import signal
