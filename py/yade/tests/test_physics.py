@@ -1,5 +1,6 @@
 """Physics checked against analytic results, with stated tolerances (documentation §2.1)."""
 import math
+import time
 import unittest
 
 from yade import O, pack, utils
@@ -378,12 +379,29 @@ class TestDispatch(unittest.TestCase):
         self.assertEqual(k.frictAngle(0, 1), .1)
 
     def testCreateInteraction(self):
-        O.bodies.append([utils.sphere((0, 0, 0), 1), utils.sphere((1000, 0, 0), 1)])
+        # spheres of radii 1 and 2, 1000 apart: a real interaction by force, with the documented geometry (the contact
+        # point in the middle of the empty space between the spheres, line 3178; penetration depth r1+r2-distance) and
+        # the Ip2's stiffnesses (kn = k1 k2/(k1+k2) with k_i = E_i D_i; ks likewise with poisson*k_i)
+        O.bodies.append([utils.sphere((0, 0, 0), 1), utils.sphere((1000, 0, 0), 2)])
         O.engines = standardEngines()
         i = utils.createInteraction(0, 1)
         self.assertTrue(i.isReal)
         self.assertIsInstance(i.geom, ScGeom)
         self.assertIsInstance(i.phys, FrictPhys)
+        g, p = i.geom, i.phys
+        self.assertAlmostEqual(g.penetrationDepth, 3 - 1000, delta=1e-12)
+        self.assertAlmostEqual((g.normal - Vector3(1, 0, 0)).norm(), 0, delta=1e-15)
+        self.assertAlmostEqual((g.contactPoint - Vector3((1 + 998) / 2., 0, 0)).norm(), 0, delta=1e-12)
+        self.assertEqual((g.refR1, g.refR2), (1, 2))
+        E, nu = O.bodies[0].mat.young, O.bodies[0].mat.poisson
+        k1, k2 = E * 2, E * 4
+        self.assertAlmostEqual(p.kn, k1 * k2 / (k1 + k2), delta=1e-6 * p.kn)
+        self.assertAlmostEqual(p.ks, nu * k1 * nu * k2 / (nu * k1 + nu * k2), delta=1e-6 * p.ks)
+        self.assertAlmostEqual(p.tangensOfFrictionAngle, math.tan(O.bodies[0].mat.frictionAngle), delta=1e-15)
+        with self.assertRaisesRegex(RuntimeError, 'already exists'):
+            utils.createInteraction(0, 1)
+        v = utils.createInteraction(1, 2, virtualI=True) if len(O.bodies) > 2 else None
+        self.assertIsNone(v)
 
 
 class TestLoop(unittest.TestCase):
@@ -405,8 +423,10 @@ class TestLoop(unittest.TestCase):
         self.assertEqual(__main__.calls, [56, 156])
         __main__.calls = []
         O.engines = [PyRunner(command='calls.append(O.time)', virtPeriod=2.5)]
+        t0 = O.time
         O.run(10, True)
-        self.assertEqual(len(__main__.calls), 3)
+        # (dt=1: the first call starts counting at t0, then it runs once 2.5 s of virtual time have passed, each time)
+        self.assertEqual(__main__.calls, [t0 + 3, t0 + 6, t0 + 9])
 
     def testExceptionInPyRunnerStopsTheRun(self):
         O.engines = [PyRunner(command='if O.iter==7: raise ValueError("boom at seven")', iterPeriod=1)]
@@ -427,14 +447,26 @@ class TestLoop(unittest.TestCase):
     def testAppendWhileRunning(self):
         O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
                      InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()], [Law2_ScGeom_FrictPhys_CundallStrack()]),
-                     NewtonIntegrator(gravity=(0, 0, -10))]
+                     NewtonIntegrator(gravity=(0, 0, -10), damping=0)]
         O.dt = 1e-4
         O.run()
+        added, iters = [], []
         for i in range(50):
-            O.bodies.append(utils.sphere((0, 0, 3 * i), 1))
+            b = utils.sphere((0, 0, 3 * i), 1)
+            added.append(O.bodies.append(b))
+            iters.append(O.iter)
+            time.sleep(.0005)  # (a moment for the loop: a burst of appends would be served between two steps)
         O.pause()
+        self.assertEqual(added, list(range(50)))
         self.assertEqual(len(O.bodies), 50)
+        self.assertGreater(len(set(iters)), 1, 'the loop did not run while the bodies were appended')
+        # each body falls from the iteration it was added at (free fall: the spheres are 3 apart, no contact yet)
+        it = O.iter
         O.run(10, True)
+        for b, born in zip(O.bodies, iters):
+            self.assertEqual(b.iterBorn, born)
+            n = O.iter - born  # steps it has fallen (semi-implicit Euler: z drop = g dt^2 n(n+1)/2)
+            self.assertAlmostEqual(b.state.pos[2], 3 * b.id - 10 * 1e-8 * n * (n + 1) / 2, delta=1e-12)
 
     def testTiming(self):
         O.engines = [ForceResetter(), NewtonIntegrator()]
@@ -849,10 +881,20 @@ class TestFastPath(unittest.TestCase):
         O.run(5, True)
         self.assertTrue(O.interactions[0, 2].isReal and O.interactions[1, 3].isReal)
         O.bodies.erase(0)
-        O.bodies[1].shape = Sphere(radius=.1)
         O.run(5, True)
         self.assertFalse(O.interactions.has(0, 2))
         self.assertEqual(O.forces.f(2).norm(), 0)
+        self.assertGreater(O.forces.f(3).norm(), 0)  # (still on its wall)
+        O.bodies[1].shape = Sphere(radius=.1)  # (apart from any other change: the shape alone must be seen)
+        O.run(5, True)
+        # the reshaped one, now a sphere of radius .1 at (0,0,3), is 5.09 away from sphere 3: their contact ended (a
+        # wall kernel left in use would still push sphere 3 down by the plane z=3 it overlaps by .05)
+        self.assertFalse(O.interactions.has(1, 3) and O.interactions[1, 3].isReal)
+        self.assertEqual(O.forces.f(3).norm(), 0)
+        v = O.bodies[3].state.vel
+        self.assertTrue(all(math.isfinite(x) for x in v))
+        O.run(5, True)
+        self.assertEqual(O.bodies[3].state.vel, v)  # no force: the velocity stays
 
     def testColliderSeesSe3AndBounded(self):
         # the other setters that change a body outside its attributes: State.se3, Body.bounded
