@@ -308,8 +308,20 @@ class TestEnergies(unittest.TestCase):
         O.run(2, True)
         rows = __main__.rows
         self.assertEqual(len(rows), 2)
+        # the documented values (-25.1327..., 7.5398..., 10.0530...) are these formulas: the mass m = 4/3 pi rho r^3,
+        # dt = r/sqrt(E/rho) (PWaveTimeStep), the first step's velocity v = (1-lambda) g dt (damped gravity), and the
+        # energies booked with the previous step's mid-step velocity (doc/decisions.md): gravity's work -m g v dt, the
+        # kinetic energy m v^2/2, the damping's work lambda m g v dt
+        mat = O.bodies[0].mat
+        m = 4 / 3. * math.pi * mat.density * 1 ** 3
+        dt = 1 / math.sqrt(mat.young / mat.density)
+        g, lam = 10., .4
+        v = (1 - lam) * g * dt
         self.assertEqual(rows[0]['gravWork'], 0)
-        self.assertAlmostEqual(rows[1]['gravWork'], -25.132741228718345, delta=1e-9)
+        self.assertAlmostEqual(rows[1]['gravWork'], -m * g * v * dt, delta=1e-12 * m)
+        self.assertAlmostEqual(rows[1]['kinTrans'], .5 * m * v * v, delta=1e-12 * m)
+        self.assertAlmostEqual(rows[1]['nonviscDamp'], lam * m * g * v * dt, delta=1e-12 * m)
+        self.assertAlmostEqual(rows[1]['gravWork'], -25.132741228718345, delta=1e-9)  # (the documentation's figures)
         self.assertAlmostEqual(rows[1]['kinTrans'], 7.5398223686155035, delta=1e-9)
         self.assertAlmostEqual(rows[1]['nonviscDamp'], 10.053096491487338, delta=1e-9)
         self.assertEqual(rows[1]['kinRot'], 0)
