@@ -49,13 +49,29 @@ TEST(Reflection, DispatchIndicesPerFamily) {
 }
 
 TEST(Reflection, CloneKeepsSharingInside) {
-	auto b     = std::make_shared<Body>();
-	b->shape   = std::make_shared<Sphere>(3);
-	b->material = std::make_shared<FrictMat>();
-	auto c     = std::dynamic_pointer_cast<Body>(b->clone());
+	// two bodies sharing one material, which the scene's list holds too: in the copy they share one material again,
+	// a new one (a copy does not point into the original, and does not split what was one object)
+	auto s  = std::make_shared<Scene>();
+	auto m  = std::make_shared<FrictMat>();
+	m->young = 123;
+	s->materials.push_back(m);
+	for (int i = 0; i < 2; i++) {
+		auto b      = std::make_shared<Body>();
+		b->shape    = std::make_shared<Sphere>(3 + i);
+		b->material = m;
+		s->bodies->insert(b);
+	}
+	auto c = std::dynamic_pointer_cast<Scene>(s->clone());
 	ASSERT_TRUE(c);
-	EXPECT_NE(c->shape, b->shape);
-	EXPECT_EQ(std::static_pointer_cast<Sphere>(c->shape)->radius, 3);
+	ASSERT_EQ(c->bodies->size(), 2u);
+	const auto& b0 = (*c->bodies)[0];
+	const auto& b1 = (*c->bodies)[1];
+	EXPECT_EQ(b0->material, b1->material);
+	EXPECT_EQ(b0->material, c->materials[0]);
+	EXPECT_NE(b0->material, m);
+	EXPECT_EQ(std::static_pointer_cast<FrictMat>(b0->material)->young, 123);
+	EXPECT_NE(b0->shape, (*s->bodies)[0]->shape);
+	EXPECT_EQ(std::static_pointer_cast<Sphere>(b1->shape)->radius, 4);
 }
 
 TEST(State, BlockedDofsAsString) {
