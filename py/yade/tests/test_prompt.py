@@ -28,22 +28,25 @@ class TestAccessWaitsForStep(unittest.TestCase):
         O.pause()
 
     def testAccessesNeverMeetAStep(self):
-        O.engines = slowStepEngines()
+        # each step moves body 0 to x=1 at its start and back to 0 at its end, sleeping between (GIL released): an
+        # access reads it at 0 only if it never overlaps a step. (Each read below is one access; what comes after it in
+        # Python is not, and may well meet a step.)
+        builtins.inStep = False
+        O.engines = [GlobalEngine(), PyRunner(iterPeriod=1, command='import time\nO.bodies[0].state.pos = (1, 0, 0)\ntime.sleep(.005)\nO.bodies[0].state.pos = (0, 0, 0)')]
+        O.bodies[0].state.pos = (0, 0, 0)
+        st = O.bodies[0].state
         O.run()
         seen = []
         t0 = time.time()
         while time.time() - t0 < .3:
-            len(O.bodies)                        # a container
-            seen.append(builtins.inStep)
-            O.bodies[1].state.pos                 # attributes
-            seen.append(builtins.inStep)
-            O.forces.f(0)
-            seen.append(builtins.inStep)
+            seen.append(st.pos[0])                # an attribute
+            seen.append(O.bodies[0].state.pos[0] if len(O.bodies) else 0)
+            seen.append(st.dict()['pos'][0])      # dict()
         it = O.iter
         O.pause()
         self.assertGreater(it, 5)                 # the loop ran meanwhile
         self.assertGreater(len(seen), 30)
-        self.assertEqual(seen.count(True), 0, 'an access from Python ran while a step was in progress')
+        self.assertEqual(len([x for x in seen if x != 0]), 0, 'an access from Python ran while a step was in progress')
         self.assertGreater(O._parks, 0)
 
     def testHoldKeepsTheLoopBetweenSteps(self):
