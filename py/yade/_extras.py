@@ -53,3 +53,7 @@ for _d in ('BoundDispatcher', 'IGeomDispatcher', 'IPhysDispatcher', 'LawDispatch
     getattr(wrapper, _d).__init__ = _dispatcherInit
 wrapper.PyRunner.__init__ = _pyRunnerInit
 del _d
+
+# the package's Python warnings go through the per-class log levels (yade.log) from the start, so that `yade -f N`
+# and yade.log.setLevel govern them
+from . import _log  # noqa: E402,F401
