@@ -2,7 +2,7 @@
 from yade import O
 from yade import _utils
 
-__all__ = ['stats', 'reset']
+__all__ = ['stats', 'reset', 'runtime']
 
 
 def _name(e):
@@ -28,12 +28,20 @@ def stats():
         pct = (100. * t / total) if total else 0.
         print('%-48s%9d%19dus%15.2f%%' % (_name(e), c, t // 1000, pct))
         for f in _functorsOf(e):
-            for label, ns, n in f.timingDeltas.data:
-                fp = (100. * ns / t) if t else 0.
-                print('  %-46s%9d%19dus%15.2f%%' % (_name(f) + ('' if label == 'go' else ' ' + label), n, ns // 1000, fp))
+            data = f.timingDeltas.data
+            fns, fn = sum(ns for _, ns, _ in data), sum(n for _, _, n in data)
+            print('  %-46s%9d%19dus%15.2f%%' % (_name(f), fn, fns // 1000, (100. * fns / t) if t else 0.))
+            if len(data) > 1:  # the checkpoints of a functor, relative to its time, and their total
+                for label, ns, n in data + [('TOTAL', fns, fn)]:
+                    print('    %-44s%9d%19dus%15.2f%%' % (label, n, ns // 1000, (100. * ns / fns) if fns else 0.))
     print('%-48s%9s%19dus%15.2f%%' % ('TOTAL', '', total // 1000, 100.))
     if not O.timingEnabled:
         print('(timing is off: set O.timingEnabled=True to collect it)')
+
+
+def runtime():
+    """Return total running time (same as last line in the output of stats()) in nanoseconds."""
+    return sum(t for _, t, _ in _utils._timingEngines())
 
 
 def reset():
