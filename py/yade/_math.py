@@ -3,7 +3,8 @@
 One code path serves every precision: each function is computed with mpmath in a private context whose precision
 is the significand of ``Real`` (53 bits for double, 64 for long double, 113 for float128). With ``Real = double``
 the results are returned as Python ``float``/``complex`` (exact: the context rounds to 53 bits); with a wider
-``Real`` they are mpmath numbers of that context, so no digit is lost on the Python side. Arguments of real
+``Real`` they are ``mpmath.mpf``/``mpmath.mpc`` holding the value exactly, and importing the module raises the
+precision of ``mpmath.mp`` to that of ``Real`` (if lower), so no digit is lost on the Python side. Arguments of real
 functions keep C++ semantics: a result outside the real domain is NaN (``sqrt(-1)``), a pole is ±inf.
 Decimal strings are accepted as arguments only when ``Real`` is wider than double (as by the original).
 mpmath has no negative zero, so results that C++ gives as -0.0 are +0.0 here. Only ``RealHP<1>`` exists (``RealHPConfig.isEnabledRealHP`` is False).
@@ -23,8 +24,11 @@ __all__ = []  # filled by _export below
 _BITS, _DIGITS10 = config.highPrecisionBits, config.highPrecisionDecimalPlaces
 _MAXEXP, _MINEXP = config._maxExponent, config._minExponent
 _HP = config.highPrecisionMpmath
+_REAL = config.realType
 _ctx = mpmath.MPContext()
 _ctx.prec = _BITS
+if _HP and mpmath.mp.prec < _BITS:  # Python's arithmetic on the results keeps the digits of Real
+    mpmath.mp.prec = _BITS
 
 
 def _export(f):
@@ -43,7 +47,7 @@ def _num(x, name, strings=None):
     if isinstance(x, str):
         if not (_HP if strings is None else strings):
             raise TypeError('yade.math.%s: a decimal string argument (%r) needs a Real wider than double '
-                            '(this build: %s); use yade.math.toHP1(%r) or a float' % (name, x, config.realType, x))
+                            '(this build: %s); use yade.math.toHP1(%r) or a float' % (name, x, _REAL, x))
         try:
             return _ctx.mpf(x.strip())
         except (ValueError, TypeError):
@@ -79,9 +83,9 @@ def _int(x, name):
 def _out(v):
     """A context number as the Python value of Real/Complex: float/complex for double, mpf/mpc otherwise."""
     if isinstance(v, _ctx.mpc):
-        return complex(v) if not _HP else v
+        return complex(v) if not _HP else mpmath.mp.make_mpc((v.real._mpf_, v.imag._mpf_))
     v = _ctx.mpf(v)
-    return float(v) if not _HP else v
+    return float(v) if not _HP else mpmath.mp.make_mpf(v._mpf_)  # mpmath's own class, the value exactly
 
 
 _NAN, _INF = _ctx.nan, _ctx.inf
@@ -242,7 +246,7 @@ def _lgamma(v):
         return _INF
     if v <= 0 and v == _integral(v, 'floor'):
         return _INF
-    return _ctx.log(_ctx.fabs(_ctx.gamma(v)))
+    return _ctx.re(_ctx.loggamma(v))  # log|gamma(v)| (loggamma is complex for negative v), rounded once
 
 
 def _tgamma(v):
@@ -547,7 +551,7 @@ def smallest_positive():
 def dummy_precision():
     """dummy_precision(): Eigen's NumTraits<Real>::dummy_precision(), the tolerance of its fuzzy comparisons
     (1e-12 for double, 1e-15 for long double, 10**-floor(0.9*digits10) otherwise)."""
-    return _out(_ctx.mpf({'double': '1e-12', 'long double': '1e-15'}.get(config.realType, '1e-%d' % int(0.9 * _DIGITS10))))
+    return _out(_ctx.mpf({'double': '1e-12', 'long double': '1e-15'}.get(_REAL, '1e-%d' % int(0.9 * _DIGITS10))))
 
 
 @_export
@@ -604,7 +608,7 @@ def _encode(v):
     """The IEEE bits of v in the format of Real (x87 extended in 16 bytes for long double), the most significant
     first."""
     expBits, frac, explicit, total = {'double': (11, 52, False, 64), 'long double': (15, 63, True, 128),
-                                      'float128': (15, 112, False, 128)}[config.realType]
+                                      'float128': (15, 112, False, 128)}[_REAL]
     bias = 2 ** (expBits - 1) - 1
     s = 1 if v < 0 else 0
     if _ctx.isnan(v):
@@ -628,7 +632,7 @@ def _encode(v):
 def getRawBits(x):
     """getRawBits(x): the bits of Real x in memory, the most significant first (sign, exponent, significand)."""
     v = _real(x, 'getRawBits')
-    if config.realType == 'double':  # a float's own bits (mpmath would lose the sign of a zero or a NaN)
+    if _REAL == 'double':  # a float's own bits (mpmath would lose the sign of a zero or a NaN)
         return format(struct.unpack('<Q', struct.pack('<d', x if isinstance(x, float) else float(v)))[0], 'b').rjust(64, '0')
     return _encode(v)
 
@@ -661,14 +665,14 @@ def isThisSystemLittleEndian():
 @_export
 def getDemangledName():
     """getDemangledName(): the C++ type name of RealHP<1>."""
-    return {'double': 'double', 'long double': 'long double', 'float128': 'boost::multiprecision::float128'}[config.realType]
+    return {'double': 'double', 'long double': 'long double', 'float128': 'boost::multiprecision::float128'}[_REAL]
 
 
 @_export
 def getDemangledNameComplex():
     """getDemangledNameComplex(): the C++ type name of ComplexHP<1>."""
     return {'double': 'std::complex<double>', 'long double': 'std::complex<long double>',
-            'float128': 'boost::multiprecision::complex128'}[config.realType]
+            'float128': 'boost::multiprecision::complex128'}[_REAL]
 
 
 def _cppOnly(name, what):
@@ -695,7 +699,7 @@ class RealHPConfig:
     extraStringDigits10 = 4
     """How many extra digits to use when converting to decimal strings (does not affect double)."""
     isFloat128Broken = False
-    isFloat128Present = config.realType == 'float128'
+    isFloat128Present = _REAL == 'float128'
     isEnabledRealHP = False
     """RealHP<N> is available only for N = 1."""
     workaroundSlowBoostBinFloat = 1

@@ -27,12 +27,23 @@ def _bodies(ids, shapeClass, mask, what):
         candidates = [b for b in O.bodies if b is not None]
     else:
         candidates = []
-        for i in ids:
-            b = i if isinstance(i, Body) else (O.bodies[i] if isinstance(i, int) and not isinstance(i, bool) else None)
-            if b is None:
-                raise ValueError('yade.bodiesHandling.%s: %r is not the id of an existing body, nor a body' % (what, i))
-            candidates.append(b)
+        candidates = [_body(i, what) for i in ids]
     return [b for b in candidates if isinstance(b.shape, shapeClass) and _passes(b, mask)]
+
+
+def _body(i, what):
+    """The body *i* (a body or the id of one)."""
+    if isinstance(i, Body):
+        return i
+    b = None
+    if isinstance(i, int) and not isinstance(i, bool):
+        try:
+            b = O.bodies[i]
+        except IndexError:
+            pass
+    if b is None:
+        raise IndexError('yade.bodiesHandling.%s: %r is neither a body nor the id of an existing one' % (what, i))
+    return b
 
 
 def _extent(points, what):
@@ -97,8 +108,8 @@ def facetsDimensions(idFacets=[], mask=-1):
 def sphereDuplicate(idSphere):
     """The functions makes a copy of sphere (an id or a body): a new body, not yet in O.bodies, with the same
     material, radius, position, orientation, velocities, mask and appearance."""
-    b = idSphere if isinstance(idSphere, Body) else (O.bodies[idSphere] if isinstance(idSphere, int) and not isinstance(idSphere, bool) else None)
-    if b is None or not isinstance(b.shape, Sphere):
+    b = _body(idSphere, 'sphereDuplicate')
+    if not isinstance(b.shape, Sphere):
         raise ValueError('yade.bodiesHandling.sphereDuplicate: %r is not a sphere (or the id of one)' % (idSphere,))
     s = utils.sphere(b.state.pos, b.shape.radius, material=b.material, wire=b.shape.wire, color=b.shape.color,
                      highlight=b.shape.highlight, mask=b.mask)

@@ -23,8 +23,7 @@ def toHP1(arg):
     number or decimal string is accepted."""
     if usesHP() and isinstance(arg, float):
         raise RuntimeError('yade.math.toHP1(%r): a Python float has only 15 significant digits, fewer than Real (%s, %d '
-                           'digits); pass the number as a decimal string, e.g. toHP1("%r")' % (arg, config.realType,
-                                                                                               config.highPrecisionDecimalPlaces, arg))
+                           'digits); pass the number as a decimal string, e.g. toHP1("%r")' % (arg, _math._REAL, _math._DIGITS10, arg))
     return _toHP1(arg)
 
 
@@ -38,9 +37,17 @@ Real1 = Real
 Real1.__doc__ = Real.__doc__
 
 
+def _scaledByPi(arg, name, toDegrees):
+    """arg·180/π or arg·π/180, rounded once to Real."""
+    x, ctx = _math._real(arg, name), _math._ctx
+    with ctx.extraprec(2 * ctx.prec):
+        v = x * 180 / ctx.pi if toDegrees else x * ctx.pi / 180
+    return _math._out(v)
+
+
 def degrees(arg):
     """*arg* in radians converted to degrees, using yade.math.Real precision."""
-    return _math._out(_math._real(arg, 'degrees') * 180 / _math._ctx.pi)
+    return _scaledByPi(arg, 'degrees', True)
 
 
 degreesHP1 = degrees
@@ -49,7 +56,7 @@ degreesHP1 = degrees
 def radians(arg):
     """*arg* in degrees converted to radians with the full precision of Real (Python's math.radians works in
     double only)."""
-    return _math._out(_math._real(arg, 'radians') * _math._ctx.pi / 180)
+    return _scaledByPi(arg, 'radians', False)
 
 
 radiansHP1 = radians
@@ -70,7 +77,7 @@ def linspace(a, b, num):
 
 def usesHP():
     """True if yade uses a Real with more than the 15 digits (53 bits) of double."""
-    return config.highPrecisionMpmath
+    return _math._HP
 
 
 def needsMpmathAtN(N):
