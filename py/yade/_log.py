@@ -125,7 +125,7 @@ def getMaxLevel():
 def isEnabled(name, level):
     """Whether a message of *level* from logger *name* passes the filter (what the LOG_* macros test)."""
     lvl = _State.levels.get(name)
-    return level == NOFILTER or level <= (getDefaultLogLevel() if lvl is None else lvl)
+    return level <= (getDefaultLogLevel() if lvl is None else lvl)  # NOFILTER (0) always passes
 
 
 def _stream(name):

@@ -411,8 +411,6 @@ def sphericalHarmonic(l, m, theta, phi):
     l, m = _int(l, 'sphericalHarmonic'), _int(m, 'sphericalHarmonic')
     if l < 0:
         raise ValueError('yade.math.sphericalHarmonic: l must be non-negative, not %d' % l)
-    if m.__abs__() > l:
-        return _out(_ctx.mpc(0))
     return _out(_ctx.mpc(_ctx.spherharm(l, m, _real(theta, 'sphericalHarmonic'), _real(phi, 'sphericalHarmonic'))))
 
 

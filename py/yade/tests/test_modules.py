@@ -40,6 +40,7 @@ def _loadMathAt(realType):
             if name == '_math':
                 sys.modules['yade._math'] = yade._math = m  # what math.py imports
             spec.loader.exec_module(m)
+            m._testPrecAfterImport = mpmath.mp.prec
             mods.append(m)
         return mods
     finally:
@@ -131,6 +132,7 @@ class TestMathDouble(unittest.TestCase):
         th, ph = .3, .4
         y21 = -math.sqrt(15 / (8 * math.pi)) * math.sin(th) * math.cos(th) * complex(math.cos(ph), math.sin(ph))
         self.assertAlmostEqual(abs(m.sphericalHarmonic(2, 1, th, ph) - y21), 0, delta=1e-15)
+        self.assertEqual(m.sphericalHarmonic(1, 2, th, ph), 0)  # |m| > l
         # Eigen's fuzzy comparisons
         self.assertTrue(m.isApprox(1, 1 + 1e-13, 1e-12))
         self.assertFalse(m.isApprox(1, 1 + 1e-11, 1e-12))
@@ -181,7 +183,7 @@ class TestMathDouble(unittest.TestCase):
         self.assertEqual(m.getRawBits(1.), '0011111111110000' + '0' * 48)
         # the encoder that long double and float128 builds use, checked on doubles against the processor's bits
         _m = sys.modules['yade._math']
-        for x in (1., -2.5, 1e-310, 1.23, math.inf):
+        for x in (1., -2.5, 1e-310, 1.23, math.inf, math.nan):
             self.assertEqual(_m._encode(_m._ctx.mpf(x)), format(struct.unpack('<Q', struct.pack('<d', x))[0], 'b').rjust(64, '0'), x)
         self.assertEqual(m.isThisSystemLittleEndian(), sys.byteorder == 'little')
 
@@ -213,6 +215,7 @@ class TestMathPrecisions(unittest.TestCase):
         self.addCleanup(setattr, mpmath.mp, 'prec', mpmath.mp.prec)
         mpmath.mp.prec = 113  # as importing yade._math sets it in such a build
         self.assertTrue(m.usesHP())
+        self.assertEqual(_m._testPrecAfterImport, 113)  # Python's mpmath arithmetic keeps the digits of Real
         self.assertTrue(m.needsMpmathAtN(1))
         self.assertEqual((m.getDigits10(1), m.getDigits2(1)), (33, 113))
         self.assertEqual(m.epsilon(), mpmath.mpf(2) ** -112)
@@ -247,6 +250,8 @@ class TestMathPrecisions(unittest.TestCase):
         # x87 extended in 16 bytes: padding, sign, 15 exponent bits, the explicit integer bit, 63 fraction bits
         self.assertEqual(m.getRawBits(1), '0' * 48 + '0' + '0' + '1' * 14 + '1' + '0' * 63)
         self.assertEqual(m.getRawBits(-2), '0' * 48 + '1' + '1' + '0' * 13 + '0' + '1' + '0' * 63)
+        self.assertEqual(m.getRawBits(math.nan), '0' * 48 + '0' + '1' * 15 + '11' + '0' * 62)  # the quiet NaN
+        self.assertEqual(m.getRawBits(math.inf), '0' * 48 + '0' + '1' * 15 + '1' + '0' * 63)
         with mpmath.workprec(64):
             self.assertEqual(m.dummy_precision(), mpmath.mpf('1e-15'))
         self.assertEqual(m.fmod(-7, 3), -1)
@@ -504,6 +509,7 @@ class TestBodiesHandling(unittest.TestCase):
         self.assertEqual((d['center'], d['extends']), (Vector3(1.25, 0, .25), Vector3(4.5, 2, 2.5)))
         self.assertAlmostEqual(d['volume'], 4 / 3. * math.pi * (1 + .5 ** 3), delta=1e-12)
         self.assertAlmostEqual(d['mass'], 1000 * 4 / 3. * math.pi * (1 + .5 ** 3), delta=1e-9)
+        self.assertEqual(bh.spheresPackDimensions([1, 0])['minId'], Vector3(0, 0, 0))  # found after the first
         self.assertEqual(bh.spheresPackDimensions(mask=2)['number'], 1)
         self.assertEqual(bh.spheresPackDimensions([O.bodies[1], 0], mask=1)['number'], 1)
         self.assertRaises(ValueError, bh.spheresPackDimensions, [2])  # a facet only: nothing to measure
@@ -516,6 +522,16 @@ class TestBodiesHandling(unittest.TestCase):
         for k, v in (('min', (0, 0, 5)), ('max', (1, 2, 6)), ('center', (.5, 1, 5.5)), ('extends', (1, 2, 1))):
             self.assertAlmostEqual((d[k] - Vector3(v)).norm(), 0, delta=1e-14, msg=k)
         self.assertEqual(d['minId'], Vector3(2, 2, 2))
+        # the vertices are relative to the facet's position and orientation
+        f = O.bodies[2]
+        corners = [f.state.pos + v for v in f.shape.vertices]
+        q = Quaternion((0, 0, 1), math.pi / 2)
+        f.state.ori = q
+        turned = [f.state.pos + q * (c - f.state.pos) for c in corners]
+        d = bh.facetsDimensions([2])
+        for k in range(3):
+            self.assertAlmostEqual(d['min'][k], min(c[k] for c in turned), delta=1e-14)
+            self.assertAlmostEqual(d['max'][k], max(c[k] for c in turned), delta=1e-14)
 
     def testSpheresModify(self):
         from yade import bodiesHandling as bh
@@ -577,8 +593,8 @@ class TestPost2d(unittest.TestCase):
         self.assertEqual((list(d['x']), list(d['y']), list(d['val']), list(d['radii'])), ([0, 3], [0, 5], [10, 5], [1, .5]))
         self.assertEqual(d['bbox'], ((0, 0), (3, 5)))
         self.assertEqual(len(post2d.data(lambda b: 1, f, onlyDynamic=False)['x']), 3)
-        d = post2d.data(lambda b: b.state.vel, f)  # a 3-vector: projected by flattener.planar
-        self.assertEqual((d['type'], list(d['valX']), list(d['valY'])), ('rawVector', [0, 1], [0, 2]))
+        d = post2d.data(lambda b: b.state.vel, post2d.AxisFlatten(False, axis=1))  # a 3-vector: flattener.planar
+        self.assertEqual((d['type'], list(d['valX']), list(d['valY'])), ('rawVector', [0, 1], [0, 3]))
         d = post2d.data(lambda b: None if b.id == 0 else 1., f)
         self.assertEqual(list(d['x']), [3])
         self.assertRaises(ValueError, post2d.data, lambda b: None, f)
