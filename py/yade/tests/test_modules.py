@@ -13,6 +13,7 @@ import unittest
 import warnings
 
 import mpmath
+import numpy
 
 import yade
 from yade import O, config, utils, wrapper
@@ -599,6 +600,20 @@ class TestPost2d(unittest.TestCase):
         self.assertEqual(list(d['x']), [3])
         self.assertRaises(ValueError, post2d.data, lambda b: None, f)
 
+    def testInteractions(self):
+        from yade import post2d
+        O.reset()
+        O.bodies.append([utils.sphere((0, 0, 0), 1), utils.sphere((0, 0, 1.9), 1)])
+        O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
+                     InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()], [Law2_ScGeom_FrictPhys_CundallStrack()]),
+                     NewtonIntegrator()]
+        O.dt = 1e-6
+        O.step()
+        fn = O.interactions[0, 1].phys.normalForce.norm()
+        d = post2d.data(lambda i: i.phys.normalForce.norm(), post2d.AxisFlatten(False, 0), intr=True, radius=lambda i: .1)
+        # at the contact point (0, 0, 0.95) projected along x; the radius from the callable
+        self.assertEqual((list(d['x']), list(d['y']), list(d['val']), list(d['radii'])), ([0], [.95], [fn], [.1]))
+
     def testSmoothData(self):
         from yade import post2d
         f = post2d.AxisFlatten(False, axis=2)
@@ -636,17 +651,34 @@ class TestPost2d(unittest.TestCase):
         import matplotlib
         matplotlib.use('Agg')
         import matplotlib.pyplot as plt
+        from matplotlib.collections import PatchCollection
+        from matplotlib.image import AxesImage
+        from matplotlib.quiver import Quiver
+        self.assertRaises(ValueError, post2d.plot, {'type': 'other'})
         f = post2d.AxisFlatten(False, axis=2)
         fig = plt.figure()
         try:
-            for kw in ({}, {'stDev': 1.}):
-                for ex in (lambda b: b.shape.radius, lambda b: b.state.vel):
-                    ax, mappable = post2d.plot(post2d.data(ex, f, **kw), axes=fig.gca())
-                    self.assertIs(ax, fig.gca())
-                    self.assertIsNotNone(mappable)
+            ax = fig.gca()
+            d = post2d.data(lambda b: b.shape.radius, f)
+            a, mp = post2d.plot(d, axes=ax)  # circles of the particles' radii coloured by the value
+            self.assertIs(a, ax)
+            self.assertIsInstance(mp, PatchCollection)
+            self.assertEqual(list(mp.get_array()), [1, .5])
+            self.assertEqual(len(mp.get_paths()), 2)
+            for kw in ({}, {'stDev': 3., 'div': (3, 4)}):  # vectors: arrows coloured by the magnitude
+                d = post2d.data(lambda b: b.state.vel, f, **kw)
+                a, mp = post2d.plot(d, axes=ax)
+                self.assertIsInstance(mp, Quiver)
+                self.assertTrue(numpy.array_equal(numpy.ma.filled(mp.U, numpy.nan).ravel(), numpy.ravel(d['valX']), equal_nan=True))
+                self.assertTrue(numpy.array_equal(numpy.ma.filled(mp.get_array(), numpy.nan).ravel(),
+                                                  numpy.hypot(d['valX'], d['valY']).ravel(), equal_nan=True))
+            d = post2d.data(lambda b: b.shape.radius, f, stDev=1., div=(3, 4))
+            a, mp = post2d.plot(d, axes=ax, cbar=True)  # an image of the grid
+            self.assertIsInstance(mp, AxesImage)
+            self.assertEqual(mp.get_array().shape, (4, 3))
+            self.assertEqual(tuple(mp.get_extent()), (0., 3., 0., 5.))
         finally:
             plt.close(fig)
-        self.assertRaises(ValueError, post2d.plot, {'type': 'other'})
 
 
 class TestTiming(unittest.TestCase):
