@@ -36,6 +36,14 @@ def _export(f):
     return f
 
 
+def _define(name, f, doc):
+    """Make the generated function *f* the module's function *name*."""
+    f.__name__ = f.__qualname__ = name
+    f.__doc__ = doc
+    globals()[name] = f
+    __all__.append(name)
+
+
 # ------------------------------------------------------------------ conversions in and out
 
 def _isComplex(x):
@@ -122,10 +130,7 @@ def _realOrComplex(name, fn, doc, realFn=None):
         if isinstance(v, _ctx.mpc):
             return _out(_ctx.mpc(fn(v)))
         return _out(_realResult(realFn(v) if realFn else fn(v)))
-    f.__name__ = f.__qualname__ = name
-    f.__doc__ = '%s(x): %s of a Real argument (Real result, NaN outside its domain) or of a Complex one.' % (name, doc)
-    globals()[name] = f
-    __all__.append(name)
+    _define(name, f, '%s(x): %s of a Real argument (Real result, NaN outside its domain) or of a Complex one.' % (name, doc))
 
 
 def _atanhReal(v):
@@ -224,10 +229,7 @@ def _realFn(name, fn, doc, nargs=1):
         if len(args) != nargs:
             raise TypeError('yade.math.%s takes %d argument%s (%d given)' % (name, nargs, '' if nargs == 1 else 's', len(args)))
         return _out(_realResult(fn(*[_real(a, name) for a in args])))
-    f.__name__ = f.__qualname__ = name
-    f.__doc__ = '%s: %s' % (name, doc)
-    globals()[name] = f
-    __all__.append(name)
+    _define(name, f, '%s: %s' % (name, doc))
 
 
 def _integral(v, how):
@@ -498,14 +500,9 @@ def _precision(p, name):
 
 def _constant(name, value, doc):
     def f(Precision=_BITS):
-        """%s([Precision]): %s (in Real; the precision of Real is fixed in this build, Precision is accepted only
-        for compatibility)."""
-        _precision(Precision, name)
+        _precision(Precision, name)  # the precision of Real is fixed in this build: accepted for compatibility
         return _out(+value)
-    f.__name__ = f.__qualname__ = name
-    f.__doc__ = '%s([Precision=%d]): %s, in Real.' % (name, _BITS, doc)
-    globals()[name] = f
-    __all__.append(name)
+    _define(name, f, '%s([Precision=%d]): %s, in Real.' % (name, _BITS, doc))
 
 
 for _name, _value, _doc in (('Pi', _ctx.pi, 'the constant pi'), ('Euler', _ctx.euler, 'the Euler-Mascheroni constant'),
@@ -677,10 +674,7 @@ def _cppOnly(name, what):
     def f(*args, **kw):
         raise NotImplementedError('yade.math.%s: %s; this build has no C++ math module (yade.math computes with mpmath '
                                   'in the precision of Real)' % (name, what))
-    f.__name__ = f.__qualname__ = name
-    f.__doc__ = '%s: not available in this build (%s).' % (name, what)
-    globals()[name] = f
-    __all__.append(name)
+    _define(name, f, '%s: not available in this build (%s).' % (name, what))
 
 
 for _name, _what in (('getEigenFlags', "it lists the Eigen flags of the C++ types"),
