@@ -363,7 +363,7 @@ def _loadDefaultConfig():
             message(ERROR, _OWN, 'the log configuration %s was not loaded: %s' % (fname, e))
 
 
-for _n in ('yade', _OWN) + tuple(n for n in os.listdir(_PACKAGE) if n.endswith('.py')):
+for _n in (_OWN,) + tuple(n for n in os.listdir(_PACKAGE) if n.endswith('.py')):
     _State.known.add(_n)
 del _n
 _routeWarnings()

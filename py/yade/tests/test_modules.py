@@ -359,6 +359,38 @@ class TestLog(unittest.TestCase):
             warnings.warn('not from yade')
         self.assertIn('UserWarning: not from yade', err.getvalue())
 
+    def testColorsOnATerminal(self):
+        log = self.log
+
+        class Terminal(io.StringIO):
+            def isatty(self):
+                return True
+        out = Terminal()
+        old, sys.stdout = sys.stdout, out
+        try:
+            log.setOutputStream('cout', True)
+            log.logger('X').warn('coloured')
+            log.setUseColors(False)
+            log.logger('X').warn('plain')
+        finally:
+            sys.stdout = old
+        lines = out.getvalue().splitlines()
+        self.assertTrue(lines[0].startswith('\033[33mWARN  X:') and lines[0].endswith('coloured\033[0m'), lines[0])
+        self.assertTrue(lines[1].startswith('WARN  X:') and lines[1].endswith(': plain'), lines[1])
+
+    def testCommandLineLevel(self):
+        import subprocess
+        from yade.tests import yadeExecutable
+        with tempfile.TemporaryDirectory() as d:
+            script = os.path.join(d, 's.py')
+            with open(script, 'w') as f:
+                f.write('import warnings\nwarnings.simplefilter("always")\nfrom yade import utils, log\n'
+                        'utils.sphere((0, 0, 0), 1, dynamic=False)\nprint("default level", log.getDefaultLogLevel())\n')
+            for opt, shown in (('-f3', True), ('-f2', False)):
+                r = subprocess.run([yadeExecutable(), opt, '-n', '-x', script], capture_output=True, text=True, timeout=60, cwd=d)
+                self.assertIn('default level %s' % opt[2], r.stdout)
+                self.assertEqual('WARN  utils.py' in r.stderr, shown, r.stderr)
+
     def testOnceAndTimed(self):
         log, _log = self.log, self._log
         log.setLevel('Default', log.TRACE)
