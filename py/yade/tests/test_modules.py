@@ -384,8 +384,8 @@ class TestLog(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             script = os.path.join(d, 's.py')
             with open(script, 'w') as f:
-                f.write('import warnings\nwarnings.simplefilter("always")\nfrom yade import utils, log\n'
-                        'utils.sphere((0, 0, 0), 1, dynamic=False)\nprint("default level", log.getDefaultLogLevel())\n')
+                f.write('import warnings\nwarnings.simplefilter("always")\nfrom yade import utils\n'  # (yade.log not imported)
+                        'utils.sphere((0, 0, 0), 1, dynamic=False)\nfrom yade import log\nprint("default level", log.getDefaultLogLevel())\n')
             for opt, shown in (('-f3', True), ('-f2', False)):
                 r = subprocess.run([yadeExecutable(), opt, '-n', '-x', script], capture_output=True, text=True, timeout=60, cwd=d)
                 self.assertIn('default level %s' % opt[2], r.stdout)
