@@ -51,6 +51,17 @@ def _loadMathAt(realType):
         mpmath.mp.prec = savedPrec
 
 
+# every function and class §2.4.8 lists (yade.math and yade._math)
+_DOCUMENTED_MATH = '''Catalan Euler Log2 Pi RealHPConfig Var abs acos acosh arg asin asinh atan atan2 atanh cbrt ceil conj cos cosh
+cylBesselJ dummy_precision epsilon erf erfc exp exp2 expm1 fabs factorial floor fma fmod frexp fromBits getDecomposedReal
+getDemangledName getDemangledNameComplex getEigenFlags getEigenStorageOrders getFloatDistanceULP getRawBits getRealHPErrors
+highest hypot ilogb imag isApprox isApproxOrLessThan isEqualFuzzy isMuchSmallerThan isThisSystemLittleEndian isfinite
+isinf isnan laguerre ldexp lgamma log log10 log1p log2 logb lowest max min modf polar pow proj random real remainder remquo
+rint round roundTrip sgn sign sin sinh smallest_positive sphericalHarmonic sqrt squaredNorm tan tanh testArray
+testConstants testLoopRealHP tgamma toDouble toHP1 toInt toLong toLongDouble trunc'''.split()
+_DOCUMENTED_MATH_PY = 'Real Real1 degrees degreesHP1 getRealHPCppDigits10 getRealHPPythonDigits10 linspace needsMpmathAtN radians radiansHP1 usesHP HP1'.split()
+
+
 class TestMathDouble(unittest.TestCase):
     """yade.math in this build (Real = double: every result a Python float)."""
 
@@ -60,6 +71,21 @@ class TestMathDouble(unittest.TestCase):
         cls.m = yade.math
         if wrapper._realType() != 'double':
             raise unittest.SkipTest('the build is not double: TestMathPrecisions covers it')
+
+    def testEveryDocumentedNameExists(self):
+        m = self.m
+        import yade._math
+        for name in _DOCUMENTED_MATH:
+            self.assertTrue(hasattr(yade._math, name) and hasattr(m, name) and hasattr(m.HP1, name), name)
+            self.assertIn(name, m.__all__)
+        for name in _DOCUMENTED_MATH_PY:
+            self.assertTrue(hasattr(m, name), name)
+        for name in ('getDigits10', 'getDigits2', 'getSupportedByEigenCgal', 'getSupportedByMinieigen', 'extraStringDigits10',
+                     'isFloat128Broken', 'isEnabledRealHP', 'isFloat128Present', 'workaroundSlowBoostBinFloat'):
+            self.assertTrue(hasattr(m.RealHPConfig, name), name)
+        for name in ('AddCost', 'ComplexAddCost', 'ComplexMulCost', 'ComplexReadCost', 'IsComplex', 'IsInteger', 'IsSigned',
+                     'MulCost', 'ReadCost', 'RequireInitialization', 'toHP1', 'Var'):
+            self.assertTrue(hasattr(m.HP1, name), name)
 
     def testDocumentedDecomposition(self):
         m = self.m
