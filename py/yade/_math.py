@@ -310,9 +310,9 @@ for _name, _fn, _doc, _n in (
 
 @_export
 def remquo(x, y):
-    """remquo(x, y): (remainder(x, y), the sign and the last 3 bits (at least) of the quotient x/y rounded to nearest)."""
+    """remquo(x, y): (remainder(x, y), the sign and the last 3 bits of the quotient x/y rounded to nearest, as glibc)."""
     r, n = _fmod(_real(x, 'remquo'), _real(y, 'remquo'), True)
-    return (_out(r), (-1 if n < 0 else 1) * (n.__abs__() % 2 ** 31))
+    return (_out(r), (-1 if n < 0 else 1) * (n.__abs__() % 8))
 
 
 @_export

@@ -146,7 +146,14 @@ class TestMathDouble(unittest.TestCase):
         self.assertEqual((m.round(2.5), m.round(-2.5), m.rint(2.5), m.rint(3.5), m.trunc(-2.7), m.floor(-.5), m.ceil(-.5)),
                          (3., -3., 2., 4., -2., -1., 0.))
         self.assertEqual((m.fmod(-7, 3), m.fmod(7, -3), m.remainder(7, 2), m.remainder(5, 2)), (-1., 1., -1., 1.))
-        self.assertEqual(m.remquo(7, 2), (-1., 4))
+        import ctypes  # remquo against the C library's
+        libm = ctypes.CDLL('libm.so.6')
+        libm.remquo.restype, libm.remquo.argtypes = ctypes.c_double, [ctypes.c_double, ctypes.c_double, ctypes.POINTER(ctypes.c_int)]
+        for x, y in ((7, 2), (100, 3), (-7, 2), (-100, 3), (1e10, 3), (5.5, -1.25)):
+            q = ctypes.c_int()
+            r = libm.remquo(x, y, ctypes.byref(q))
+            self.assertEqual(m.remquo(x, y), (r, q.value), (x, y))
+            self.assertEqual((m.remainder(x, y), m.fmod(x, y)), (math.remainder(x, y), math.fmod(x, y)))
         self.assertEqual(m.fmod(1e300, 3.), math.fmod(1e300, 3.))
         self.assertEqual(m.fma(.1, 10, -1), float(fractions.Fraction(.1) * 10 - 1))  # rounded once: not 0.
         self.assertEqual((m.frexp(8), m.ldexp(.5, 4), m.modf(-2.5), m.ilogb(8), m.logb(.3), m.ilogb(0)), ((.5, 4), 8., (-.5, -2.), 3, -2., -2 ** 31))
@@ -200,6 +207,8 @@ class TestMathDouble(unittest.TestCase):
         v = m.Var()
         v.val, v.cpl = 3, 1 + 2j
         self.assertEqual((v.val, v.cpl), (3., 1 + 2j))
+        self.assertIsInstance(v.val, float)
+        self.assertRaises(TypeError, setattr, v, 'val', 'x')
 
     def testUlpsAndRawBits(self):
         m = self.m
