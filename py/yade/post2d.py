@@ -277,14 +277,20 @@ def _smooth(v, x, y, gx, gy, lo, cell, stDev, relThreshold, perArea):
         numpy.add.at(out, (iy, ix), v)
         area = (cell[0] or 1.) * (cell[1] or 1.)
         return out / area
-    # normalised 2d gaussian, cut off at relThreshold*stDev
-    d2 = (gx[None, :, None] - x[None, None, :]) ** 2 + (gy[:, None, None] - y[None, None, :]) ** 2
-    w = numpy.exp(-d2 / (2 * stDev ** 2)) / (2 * math.pi * stDev ** 2)
-    w[d2 > (relThreshold * stDev) ** 2] = 0.
-    s = (w * v[None, None, :]).sum(axis=2)
+    # normalised 2d gaussian, cut off at relThreshold*stDev: each point adds to the cells within the cut-off only
+    cut = relThreshold * stDev
+    s, sw = numpy.zeros((len(gy), len(gx))), numpy.zeros((len(gy), len(gx)))
+    for px, py, pv in zip(x, y, v):
+        i0, i1 = numpy.searchsorted(gx, px - cut), numpy.searchsorted(gx, px + cut, side='right')
+        j0, j1 = numpy.searchsorted(gy, py - cut), numpy.searchsorted(gy, py + cut, side='right')
+        if i0 >= i1 or j0 >= j1:
+            continue
+        d2 = (gx[None, i0:i1] - px) ** 2 + (gy[j0:j1, None] - py) ** 2
+        w = numpy.where(d2 <= cut ** 2, numpy.exp(-d2 / (2 * stDev ** 2)) / (2 * math.pi * stDev ** 2), 0.)
+        s[j0:j1, i0:i1] += w * pv
+        sw[j0:j1, i0:i1] += w
     if perArea == 1:  # the weighted sum over the integral of the weight function (a value per unit area)
         return s / (1 - math.exp(-relThreshold ** 2 / 2))
-    sw = w.sum(axis=2)
     with numpy.errstate(invalid='ignore', divide='ignore'):
         return numpy.where(sw > 0, s / numpy.where(sw > 0, sw, 1), numpy.nan)
 

@@ -684,7 +684,7 @@ class TestPost2d(unittest.TestCase):
     def testSmoothData(self):
         from yade import post2d
         f = post2d.AxisFlatten(False, axis=2)
-        sd, t = .8, 3.
+        sd, t = .8, 2.9  # cut-off 2.32: cells (±2.125, ±1.1) from a point are in its box, not in its disc
         d = post2d.data(lambda b: b.shape.radius * 10, f, stDev=sd, relThreshold=t, div=(4, 5), margin=(1, 2))
         self.assertEqual(d['type'], 'smoothScalar')
         self.assertEqual(d['bbox'], ((-1, -2), (4, 7)))
