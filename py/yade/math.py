@@ -6,7 +6,6 @@ the Python helpers that keep scripts working in high precision: ``Real``/``toHP1
 with a wider ``Real`` an mpmath number of that precision. ``yade.math.HP1`` holds the same functions; higher
 ``HPn`` do not exist in this build (``RealHPConfig.isEnabledRealHP`` is False).
 """
-from yade import config
 from yade._math import *  # noqa: F401,F403
 from yade import _math
 from yade._math import RealHPConfig, HP1, toHP1 as _toHP1

@@ -18,6 +18,8 @@ import numpy
 import yade
 from yade import O, config, utils, wrapper
 from yade.minieigenHP import Quaternion, Vector3
+from yade.wrapper import (Bo1_Sphere_Aabb, ForceResetter, Ig2_Sphere_Sphere_ScGeom, InsertionSortCollider, InteractionLoop,
+                          Ip2_FrictMat_FrictMat_FrictPhys, Law2_ScGeom_FrictPhys_CundallStrack, NewtonIntegrator)
 
 # the documentation's example: mth.HP1.getDecomposedReal(1.23)['bits']
 _BITS_1_23 = '10011101011100001010001111010111000010100011110101110'
@@ -49,6 +51,16 @@ def _loadMathAt(realType):
             setattr(config, k, v)
         sys.modules['yade._math'] = yade._math = savedMod
         mpmath.mp.prec = savedPrec
+
+
+def _twoSpheresInContact():
+    """A new scene: two overlapping spheres and the engines of a DEM step."""
+    O.reset()
+    O.bodies.append([utils.sphere((0, 0, 0), 1), utils.sphere((0, 0, 1.9), 1)])
+    O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
+                 InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()], [Law2_ScGeom_FrictPhys_CundallStrack()]),
+                 NewtonIntegrator()]
+    O.dt = 1e-6
 
 
 # every function and class §2.4.8 lists (yade.math and yade._math)
@@ -669,12 +681,7 @@ class TestPost2d(unittest.TestCase):
 
     def testInteractions(self):
         from yade import post2d
-        O.reset()
-        O.bodies.append([utils.sphere((0, 0, 0), 1), utils.sphere((0, 0, 1.9), 1)])
-        O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
-                     InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()], [Law2_ScGeom_FrictPhys_CundallStrack()]),
-                     NewtonIntegrator()]
-        O.dt = 1e-6
+        _twoSpheresInContact()
         O.step()
         fn = O.interactions[0, 1].phys.normalForce.norm()
         d = post2d.data(lambda i: i.phys.normalForce.norm(), post2d.AxisFlatten(False, 0), intr=True, radius=lambda i: .1)
@@ -755,12 +762,8 @@ class TestTiming(unittest.TestCase):
 
     def testRuntimeStatsReset(self):
         from yade import timing
-        O.reset()
-        O.bodies.append([utils.sphere((0, 0, 0), 1), utils.sphere((0, 0, 1.9), 1)])
-        O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
-                     InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()], [Law2_ScGeom_FrictPhys_CundallStrack()]),
-                     NewtonIntegrator(label='newton')]
-        O.dt = 1e-5
+        _twoSpheresInContact()
+        O.engines[-1].label = 'newton'
         O.timingEnabled = True
         O.run(5, True)
         self.assertEqual(timing.runtime(), sum(e.execTime for e in O.engines))
