@@ -75,8 +75,6 @@ def setLevel(className, level):
     name ``Default`` changes the default filter level."""
     _checkName(className, 'setLevel')
     _checkLevel(level, 'setLevel')
-    if level > _MAX_LOG_LEVEL:
-        message(WARN, _OWN, 'log level %d is higher than MAX_LOG_LEVEL=%d of this build' % (level, _MAX_LOG_LEVEL))
     if className == _DEFAULT:
         _State.default = level
     else:
