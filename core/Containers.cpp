@@ -26,15 +26,17 @@ Body::id_t BodyContainer::insert(const std::shared_ptr<Body>& b, long iter, Real
 	return b->id;
 }
 
-Body::id_t BodyContainer::insertAtId(const std::shared_ptr<Body>& b, Body::id_t id) {
+Body::id_t BodyContainer::insertAtId(const std::shared_ptr<Body>& b, Body::id_t id, long iter, Real time) {
 	if (!b) throw TypeError("Cannot insert None as a body.");
 	if (id < 0) throw IndexError("Body id out of range.");
 	if (b->id >= 0)
 		throw IndexError("Body already has id " + std::to_string(b->id) + " set; appending such body (for the second time) is not allowed.");
 	if (size_t(id) < body.size() && body[id]) throw IndexError("Body id " + std::to_string(id) + " is already used.");
 	if (size_t(id) >= body.size()) body.resize(id + 1);
-	b->id    = id;
-	body[id] = b;
+	b->id       = id;
+	b->iterBorn = iter;
+	b->timeBorn = time;
+	body[id]    = b;
 	bodiesChanged();
 	return id;
 }

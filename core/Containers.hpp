@@ -20,7 +20,7 @@ public:
 	// checked access: IndexError "Body id out of range." (negative ids count from the end when allowNegative)
 	const std::shared_ptr<Body>& at(long id, bool allowNegative = false) const;
 	Body::id_t                   insert(const std::shared_ptr<Body>& b, long iter = -1, Real time = -1);  // IndexError if b->id is set
-	Body::id_t                   insertAtId(const std::shared_ptr<Body>& b, Body::id_t id);
+	Body::id_t                   insertAtId(const std::shared_ptr<Body>& b, Body::id_t id, long iter = -1, Real time = -1);
 	bool                         erase(Body::id_t id);
 	void                         clear() { body.clear(), bodiesChanged(); }
 	iterator                     begin() { return body.begin(); }

@@ -124,7 +124,7 @@ namespace {
 		}
 		long insertAtId(const std::shared_ptr<Body>& b, long id) {
 			SceneAccess l;
-			return scene().bodies->insertAtId(b, Body::id_t(id));
+			return scene().bodies->insertAtId(b, Body::id_t(id), scene().iter, scene().time);
 		}
 	};
 

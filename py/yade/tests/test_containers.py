@@ -69,8 +69,12 @@ class TestBodies(unittest.TestCase):
         self.assertIsNone(O.bodies[0])
         with self.assertRaises(IndexError):
             O.bodies.insertAtId(utils.sphere((0, 0, 0), 1), 5)
+        O.engines = []
+        O.dt = .25
+        O.run(7, True)  # (iterBorn and timeBorn are the iteration and time at which a body was appended)
         self.assertEqual(O.bodies.append(utils.sphere((0, 0, 0), 1)), 6)
-        self.assertEqual(O.bodies[6].iterBorn, 0)
+        self.assertEqual((O.bodies[6].iterBorn, O.bodies[6].timeBorn), (7, 1.75))
+        self.assertEqual((O.bodies[5].iterBorn, O.bodies[5].timeBorn), (0, 0))
 
 
 class TestMaterials(unittest.TestCase):
