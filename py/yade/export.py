@@ -9,7 +9,7 @@ import sys
 from yade import O
 from yade.minieigenHP import Vector3
 from yade.wrapper import Sphere
-from yade.ymport import _dataLines, _fileError, _missing, _number
+from yade.ymport import _fileError, _missing, _number
 
 __all__ = ['text', 'textExt', 'textClumps', 'textPolyhedra', 'gmshGeo', 'text2vtk', 'text2vtkSection', 'VTKExporter', 'VTKWriter']
 
@@ -153,7 +153,8 @@ def gmshGeo(filename, comment='', mask=-1, accuracy=-1):
         p0, c0, s0 = 7 * k, 12 * k, 8 * k  # numbers used by the previous spheres (points, arcs, octants)
         c, r = b.state.pos, b.shape.radius
         pts = [c] + [c + Vector3(*d) * r for d in _POLES]
-        lines += ['Point(%d) = {%s, %s};\n' % (p0 + i + 1, ', '.join(_num(x) for x in p), _num(accuracy)) for i, p in enumerate(pts)]
+        lines += ['Point(%d) = {%s, %s};\n' % (p0 + i + 1, ', '.join(_num(x) for x in p), _num(accuracy))
+                  for i, p in enumerate(pts)]
         lines += ['Circle(%d) = {%d, %d, %d};\n' % (c0 + i + 1, p0 + s + 1, p0 + 1, p0 + e + 1) for i, (s, e) in enumerate(_ARCS)]
         for i, loop in enumerate(_OCTANTS):
             arcs = ', '.join(str(a + c0 if a > 0 else a - c0) for a in loop)
@@ -171,25 +172,29 @@ def _readTextExt(fileName):
     """Format, column names (after x y z r) and rows of numbers of a file written by :func:`textExt`."""
     fmt, header, rows = 'x_y_z_r', [], []
     with open(fileName) as f:
-        first = f.readline().split()
-    if first[:1] == ['#format'] and len(first) == 2:
-        fmt = first[1]
-    if fmt not in _FORMATS:
-        raise _fileError(fileName, 1, 'unknown format %r (supported: %s).' % (fmt, ', '.join(map(repr, _FORMATS))))
-    with open(fileName) as f:
         for n, line in enumerate(f, 1):
-            s = line.strip()
-            if s.startswith('#') and n > 1:
-                header = s[1:].split()  # the last comment line names the attrs columns
-    width = None
-    for n, tok in _dataLines(fileName):
-        row = [_number(fileName, n, t) for t in tok]
-        if width is None:
-            width = len(row)
-        if len(row) != width or width < (5 if fmt == 'x_y_z_r_matId' else 4):
-            raise _fileError(fileName, n, 'expected %d columns (as the first row), got %d.' % (max(width, 4), len(row)))
-        rows.append(row)
-    extra = (width or 4) - 4
+            tok = line.split()
+            if not tok:
+                continue
+            if tok[0].startswith('#'):
+                if n == 1 and tok[0] == '#format' and len(tok) == 2:
+                    fmt = tok[1]
+                    if fmt not in _FORMATS:
+                        raise _fileError(fileName, n, 'unknown format %r (supported: %s).'
+                                         % (fmt, ', '.join(map(repr, _FORMATS))))
+                else:
+                    header = ' '.join(tok)[1:].split()  # the last comment line names the attrs columns
+                continue
+            row = [_number(fileName, n, t) for t in tok]
+            if rows and len(row) != len(rows[0]):
+                raise _fileError(fileName, n, 'expected %d columns (as the first row), got %d.' % (len(rows[0]), len(row)))
+            least = 5 if fmt == 'x_y_z_r_matId' else 4
+            if len(row) < least:
+                raise _fileError(fileName, n, 'expected at least %d columns (%s), got %d.'
+                                 % (least, fmt.replace('_', ' '), len(row)))
+            rows.append(row)
+    width = len(rows[0]) if rows else 4
+    extra = width - 4
     if fmt == 'x_y_z_r':
         names = []
     elif fmt == 'x_y_z_r_matId':
@@ -205,7 +210,8 @@ def _readTextExt(fileName):
 
 
 def _writeVtkPoints(outFileName, comment, points, scalars):
-    """A legacy VTK file (ASCII UNSTRUCTURED_GRID): one VTK_VERTEX cell for each point, and the point data *scalars* [(name, values)]."""
+    """A legacy VTK file (ASCII UNSTRUCTURED_GRID): one VTK_VERTEX cell for each point, and the point data *scalars*
+    [(name, values)]."""
     n = len(points)
     out = ['# vtk DataFile Version 3.0\n', (' '.join(str(comment).split()) or 'comment')[:255] + '\n', 'ASCII\n',
            'DATASET UNSTRUCTURED_GRID\n', 'POINTS %d double\n' % n]

@@ -47,7 +47,8 @@ def _number(fileName, lineNo, token, kind=float):
     try:
         return kind(token.replace('D', 'E').replace('d', 'e')) if kind is float else kind(token)
     except ValueError:
-        raise _fileError(fileName, lineNo, 'expected %s, got %r.' % ('a number' if kind is float else 'an integer', token)) from None
+        what = 'a number' if kind is float else 'an integer'
+        raise _fileError(fileName, lineNo, 'expected %s, got %r.' % (what, token)) from None
 
 
 def _numbers(fileName, lineNo, tokens, count, what, kind=float):
@@ -206,7 +207,8 @@ def _stlTriangles(fileName, data):
     try:
         text = data.decode('ascii')
     except UnicodeDecodeError:
-        raise ValueError('%s: starts with "solid" but is neither ASCII STL nor binary STL of the right size.' % fileName) from None
+        raise ValueError('%s: starts with "solid" but is neither ASCII STL nor binary STL of the right size.'
+                         % fileName) from None
     tris, current = [], None
     for n, line in enumerate(text.splitlines(), 1):
         tok = line.split()
@@ -372,7 +374,7 @@ def _unvDatasets(fileName):
 
 
 def _unvMesh(fileName):
-    """Nodes ({label: (x,y,z)}, in file order) and triangles ([(line, label, label, label)]) of a universal file."""
+    """Nodes ({label: (x,y,z)}, in file order) and triangles ([(line of the node labels, 3 labels)]) of a universal file."""
     nodes, tris = {}, []
     for number, recs in _unvDatasets(fileName):
         if number == 2411:
@@ -388,14 +390,14 @@ def _unvMesh(fileName):
                 label, fe, _, _, _, count = _numbers(fileName, n, tok, 6, 'element label, FE descriptor, physical and '
                                                      'material property, color, number of nodes', int)
                 i += 2 if fe in _UNV_BEAMS else 1
-                ids = []
+                ids, first = [], recs[i][0] if i < len(recs) else n
                 while len(ids) < count:
                     if i == len(recs):
                         raise _fileError(fileName, n, 'dataset 2412: element %d lists fewer than its %d nodes.' % (label, count))
                     ids += [_number(fileName, recs[i][0], t, int) for t in recs[i][1]]
                     i += 1
                 if count == 3 and fe not in _UNV_BEAMS:
-                    tris.append((n, ids[0], ids[1], ids[2]))
+                    tris.append((first, ids[0], ids[1], ids[2]))
     return nodes, tris
 
 
