@@ -201,8 +201,6 @@ def _readTextExt(fileName):
         names = ['matId']
     elif len(header) == extra:
         names = header
-    elif len(header) == extra + 4 and header[:4] == ['x', 'y', 'z', 'r']:
-        names = header[4:]
     else:
         raise ValueError('%s: the last comment line must name the %d attrs columns (one word each), it has %d words.'
                          % (fileName, extra, len(header)))

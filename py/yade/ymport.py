@@ -464,29 +464,9 @@ def _igesRecords(fileName):
 
 
 def _igesFields(text, pd, rd):
-    """Parameters of an entity's record (Hollerith strings nHxxx read as such), up to the record delimiter."""
-    fields, i = [], 0
-    while i <= len(text):
-        j = i
-        while j < len(text) and text[j] == ' ':
-            j += 1
-        k = j
-        while k < len(text) and text[k].isdigit():
-            k += 1
-        if k > j and k < len(text) and text[k] == 'H':  # Hollerith string: skip its characters
-            end = k + 1 + int(text[j:k])
-            fields.append(text[k + 1:end])
-            i = end
-        else:
-            end = i
-            while end < len(text) and text[end] not in (pd, rd):
-                end += 1
-            fields.append(text[i:end].strip())
-            i = end
-        if i >= len(text) or text[i] == rd:
-            break
-        i += 1
-    return fields
+    """Parameters of an entity's record, up to the record delimiter. (Strings, nHxxx, come last in the entities
+    read here, so a delimiter inside one never shifts the numbers.)"""
+    return [f.strip() for f in text.split(rd, 1)[0].split(pd)]
 
 
 def iges(fileName, shift=(0, 0, 0), scale=1.0, returnConnectivityTable=False, **kw):
