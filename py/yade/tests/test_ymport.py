@@ -89,7 +89,7 @@ class TestSphereText(_FilesTest):
     def testExportThenImportGivesTheSameSpheres(self):
         random.seed(3)
         O.bodies.append([utils.sphere((random.uniform(-1, 1), random.uniform(-1, 1), random.random() * 1e-7),
-                                      random.uniform(.01, .1), mask=1 + i % 2) for i in range(20)])
+                                      random.uniform(.01, .1), mask=1 + i % 3) for i in range(20)])
         O.bodies.append(utils.facet([(0, 0, 0), (1, 0, 0), (0, 1, 0)]))  # not a sphere: skipped
         O.bodies.append(utils.sphere((5, 5, 5), 1, mask=2))
         O.bodies.erase(3)
@@ -276,6 +276,9 @@ class TestMeshes(_FilesTest):
         10        20        40        30
          5        91         2         1         7         3
         20        40        30
+         6        24         2         1         7         3
+         0         1         1
+        10        30        40
     -1
 '''
 
@@ -303,13 +306,14 @@ class TestMeshes(_FilesTest):
         self.assertFileError(p, 16, ymport.unv, p)
 
     @staticmethod
-    def igesFile(nodes, elements):
+    def igesFile(nodes, elements, pd=',', rd=';', cid=',0'):
         """A fixed-format IGES file (80 columns: data, section letter S/G/D/P/T in column 73, sequence number) of Node
-        (134) and Finite Element (136) entities; the parameter data of an entity (columns 1-64, its directory entry
-        pointer in 66-72) may span several lines."""
+        (134: X, Y, Z[, coordinate system]) and Finite Element (136: topology, N, N node pointers, name) entities; the
+        parameter data of an entity (columns 1-64, its directory entry pointer in 66-72) may span several lines; the
+        global section's first two parameters give the parameter (pd) and record (rd) delimiters."""
         def line(data, letter, seq):
-            return '%-72s%s%7d\n' % (data, letter, seq)
-        params = ['134,%s,%s,%s,0;' % v for v in nodes]
+            return '%-72s%s%7d\n' % (data.replace(',', pd).replace(';', rd), letter, seq)
+        params = ['134,%s,%s,%s%s;' % (v + (cid,)) for v in nodes]
         params += ['136,%d,%d,%s,%s;' % (top, len(ids), ','.join(str(2 * i + 1) for i in ids), name)
                    for top, ids, name in elements]
         out = [line('Hand-written test mesh', 'S', 1)]
@@ -321,7 +325,7 @@ class TestMeshes(_FilesTest):
             de = 2 * k + 1
             d.append(line('%8d%8d%8d%8d%8d%8d%8d%8d%8s' % (int(prm[:3]), len(p) + 1, 0, 0, 0, 0, 0, 0, '00000000'), 'D', de))
             d.append(line('%8d%8d%8d%8d%8d%8s%8s%8s%8d' % (int(prm[:3]), 0, 0, len(chunks), 0, '', '', '', 0), 'D', de + 1))
-            p += ['%-64s %7d%s%7d\n' % (c, de, 'P', len(p) + j + 1) for j, c in enumerate(chunks)]
+            p += ['%-64s %7d%s%7d\n' % (c.replace(',', pd).replace(';', rd), de, 'P', len(p) + j + 1) for j, c in enumerate(chunks)]
         out += d + p
         out.append(line('S%7dG%7dD%7dP%7d' % (1, 2, len(d), len(p)), 'T', 1))
         return ''.join(out)
@@ -342,6 +346,9 @@ class TestMeshes(_FilesTest):
         p = self.write('bad.igs', self.igesFile(nodes, [(2, (0, 1, 7), '4HTRI3')]))
         with self.assertRaisesRegex(ValueError, 'node 15, which is not in the file'):
             ymport.iges(p)
+        # other delimiters, nodes without their coordinate system
+        p = self.write('delim.igs', self.igesFile(nodes, elements, pd='/', rd='!', cid=''))
+        self.assertEqual(ymport.iges(p, returnConnectivityTable=True)[1:], (points, table))
         p = self.write('short.igs', 'not an iges file\n')
         self.assertFileError(p, 1, ymport.iges, p)
 
@@ -441,7 +448,8 @@ class TestBadInput(_FilesTest):
 
 class TestVtkAndGmsh(_FilesTest):
     def _spheres(self):
-        O.bodies.append([utils.sphere((0, 0, 0), 1), utils.sphere((.5, .25, 0), .25), utils.sphere((3, 0, 0), 1)])
+        O.bodies.append([utils.sphere((0, 0, 0), 1), utils.sphere((.5, .25, 0), .25), utils.sphere((3, 0, 0), 1),
+                         utils.sphere((-3, 0, 0), 1)])
         p = self.path('s.txt')
         export.textExt(p, 'x_y_z_r_attrs', comment='a few\n#id x2', attrs=['b.id', 'b.state.pos[0]*2'])
         return p
@@ -453,21 +461,22 @@ class TestVtkAndGmsh(_FilesTest):
             lines = f.read().splitlines()
         # legacy VTK: version line, title, ASCII, dataset, then the points and their cells
         self.assertEqual(lines[:6], ['# vtk DataFile Version 3.0', 'my spheres', 'ASCII', 'DATASET UNSTRUCTURED_GRID',
-                                     'POINTS 3 double', '0.0 0.0 0.0'])
-        self.assertEqual(lines[8:17], ['CELLS 3 6', '1 0', '1 1', '1 2', 'CELL_TYPES 3', '1', '1', '1', 'POINT_DATA 3'])
-        self.assertEqual(lines[17:19], ['SCALARS radius double 1', 'LOOKUP_TABLE default'])
+                                     'POINTS 4 double', '0.0 0.0 0.0'])
+        self.assertEqual(lines[9:20], ['CELLS 4 8', '1 0', '1 1', '1 2', '1 3', 'CELL_TYPES 4', '1', '1', '1', '1', 'POINT_DATA 4'])
+        self.assertEqual(lines[20:22], ['SCALARS radius double 1', 'LOOKUP_TABLE default'])
         if meshio is None:
             self.skipTest('meshio is not installed')
         m = meshio.read(out)
-        self.assertEqual(m.points.tolist(), [[0, 0, 0], [.5, .25, 0], [3, 0, 0]])
+        self.assertEqual(m.points.tolist(), [[0, 0, 0], [.5, .25, 0], [3, 0, 0], [-3, 0, 0]])
         self.assertEqual(m.cells[0].type, 'vertex')
         self.assertEqual(sorted(m.point_data), ['id', 'radius', 'x2'])
-        self.assertEqual(m.point_data['radius'].ravel().tolist(), [1, .25, 1])
-        self.assertEqual(m.point_data['x2'].ravel().tolist(), [0, 1, 6])
+        self.assertEqual(m.point_data['radius'].ravel().tolist(), [1, .25, 1, 1])
+        self.assertEqual(m.point_data['x2'].ravel().tolist(), [0, 1, 6, -6])
 
     def testText2vtkSection(self):
         p, out = self._spheres(), self.path('c.vtk')
-        # the plane x=0.5 (normal given unnormalised) cuts sphere 0 at distance .5 and sphere 1 through its centre
+        # the plane x=0.5 (normal given unnormalised) cuts sphere 0 at distance .5 and sphere 1 through its centre,
+        # not spheres 2 and 3 (at distances 2.5 and -3.5)
         export.text2vtkSection(p, out, point=(.5, 7, 7), normal=(2, 0, 0))
         with open(out) as f:
             lines = f.read().splitlines()
