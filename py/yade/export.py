@@ -9,7 +9,7 @@ import sys
 from yade import O
 from yade.minieigenHP import Vector3
 from yade.wrapper import Sphere
-from yade.ymport import _fileError, _missing, _number
+from yade.ymport import _fileError, _missing, _number, _textLines
 
 __all__ = ['text', 'textExt', 'textClumps', 'textPolyhedra', 'gmshGeo', 'text2vtk', 'text2vtkSection', 'VTKExporter', 'VTKWriter']
 
@@ -171,28 +171,27 @@ def gmshGeo(filename, comment='', mask=-1, accuracy=-1):
 def _readTextExt(fileName):
     """Format, column names (after x y z r) and rows of numbers of a file written by :func:`textExt`."""
     fmt, header, rows = 'x_y_z_r', [], []
-    with open(fileName) as f:
-        for n, line in enumerate(f, 1):
-            tok = line.split()
-            if not tok:
-                continue
-            if tok[0].startswith('#'):
-                if n == 1 and tok[0] == '#format' and len(tok) == 2:
-                    fmt = tok[1]
-                    if fmt not in _FORMATS:
-                        raise _fileError(fileName, n, 'unknown format %r (supported: %s).'
-                                         % (fmt, ', '.join(map(repr, _FORMATS))))
-                else:
-                    header = ' '.join(tok)[1:].split()  # the last comment line names the attrs columns
-                continue
-            row = [_number(fileName, n, t) for t in tok]
-            if rows and len(row) != len(rows[0]):
-                raise _fileError(fileName, n, 'expected %d columns (as the first row), got %d.' % (len(rows[0]), len(row)))
-            least = 5 if fmt == 'x_y_z_r_matId' else 4
-            if len(row) < least:
-                raise _fileError(fileName, n, 'expected at least %d columns (%s), got %d.'
-                                 % (least, fmt.replace('_', ' '), len(row)))
-            rows.append(row)
+    for n, line in _textLines(fileName):
+        tok = line.split()
+        if not tok:
+            continue
+        if tok[0].startswith('#'):
+            if n == 1 and tok[0] == '#format' and len(tok) == 2:
+                fmt = tok[1]
+                if fmt not in _FORMATS:
+                    raise _fileError(fileName, n, 'unknown format %r (supported: %s).'
+                                     % (fmt, ', '.join(map(repr, _FORMATS))))
+            else:
+                header = ' '.join(tok)[1:].split()  # the last comment line names the attrs columns
+            continue
+        row = [_number(fileName, n, t) for t in tok]
+        if rows and len(row) != len(rows[0]):
+            raise _fileError(fileName, n, 'expected %d columns (as the first row), got %d.' % (len(rows[0]), len(row)))
+        least = 5 if fmt == 'x_y_z_r_matId' else 4
+        if len(row) < least:
+            raise _fileError(fileName, n, 'expected at least %d columns (%s), got %d.'
+                             % (least, fmt.replace('_', ' '), len(row)))
+        rows.append(row)
     width = len(rows[0]) if rows else 4
     extra = width - 4
     if fmt == 'x_y_z_r':

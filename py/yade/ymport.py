@@ -6,6 +6,7 @@ the unused keyword arguments) ready for ``O.bodies.append``. Coordinates read fr
 *scale*. A missing file raises the usual ``FileNotFoundError`` naming it; a malformed file raises ``ValueError``
 starting with ``file:line:``.
 """
+import math
 import struct
 import warnings
 
@@ -27,15 +28,24 @@ def _missing(function, feature):
 
 # --- reading helpers (shared with yade.export) ---
 
+def _textLines(fileName):
+    """(line number, text) of each line of a text file; bytes that are not UTF-8 text are an error naming the line."""
+    with open(fileName, 'rb') as f:
+        for n, raw in enumerate(f, 1):
+            try:
+                yield n, raw.decode('utf-8')
+            except UnicodeDecodeError:
+                raise _fileError(fileName, n, 'not a text file (bytes that are not UTF-8 text).') from None
+
+
 def _dataLines(fileName, comment='#'):
     """(line number, tokens) of every line that is neither blank nor a comment (text after *comment* is dropped)."""
-    with open(fileName) as f:
-        for n, line in enumerate(f, 1):
-            if comment:
-                line = line.split(comment, 1)[0]
-            tokens = line.split()
-            if tokens:
-                yield n, tokens
+    for n, line in _textLines(fileName):
+        if comment:
+            line = line.split(comment, 1)[0]
+        tokens = line.split()
+        if tokens:
+            yield n, tokens
 
 
 def _fileError(fileName, lineNo, message):
@@ -43,12 +53,15 @@ def _fileError(fileName, lineNo, message):
 
 
 def _number(fileName, lineNo, token, kind=float):
-    """*token* as a float (Fortran's 1.0D+00 accepted) or an int, else a ValueError naming the file and line."""
+    """*token* as a finite float (Fortran's 1.0D+00 accepted) or an int, else a ValueError naming the file and line."""
     try:
-        return kind(token.replace('D', 'E').replace('d', 'e')) if kind is float else kind(token)
+        value = kind(token.replace('D', 'E').replace('d', 'e')) if kind is float else kind(token)
     except ValueError:
-        what = 'a number' if kind is float else 'an integer'
-        raise _fileError(fileName, lineNo, 'expected %s, got %r.' % (what, token)) from None
+        value = None
+    if value is None or not math.isfinite(value):
+        what = 'a (finite) number' if kind is float else 'an integer'
+        raise _fileError(fileName, lineNo, 'expected %s, got %r.' % (what, token))
+    return value
 
 
 def _numbers(fileName, lineNo, tokens, count, what, kind=float):
@@ -346,8 +359,7 @@ _UNV_BEAMS = (11, 21, 22, 23, 24)
 
 def _unvDatasets(fileName):
     """(dataset number, [(line number, tokens)]) of each dataset (between two lines '-1') of a universal file."""
-    with open(fileName) as f:
-        lines = [(n, line.split()) for n, line in enumerate(f, 1)]
+    lines = [(n, line.split()) for n, line in _textLines(fileName)]
     i = 0
     while i < len(lines):
         n, tok = lines[i]
@@ -438,16 +450,15 @@ def unv(fileName, shift=(0, 0, 0), scale=1.0, returnConnectivityTable=False, **k
 def _igesRecords(fileName):
     """Global-section delimiters and the parameter data of each entity: {DE pointer: (first line, text)}."""
     sections = {'S': [], 'G': [], 'D': [], 'P': [], 'T': []}
-    with open(fileName) as f:
-        for n, line in enumerate(f, 1):
-            line = line.rstrip('\r\n')
-            if not line.strip():
-                continue
-            if len(line) < 73 or line[72] not in sections:
-                if len(line) >= 73 and line[72] == 'C':
-                    raise ValueError('%s: compressed IGES files are not supported.' % fileName)
-                raise _fileError(fileName, n, 'not an IGES line (80 columns, section letter S/G/D/P/T in column 73).')
-            sections[line[72]].append((n, line))
+    for n, line in _textLines(fileName):
+        line = line.rstrip('\r\n')
+        if not line.strip():
+            continue
+        if len(line) < 73 or line[72] not in sections:
+            if len(line) >= 73 and line[72] == 'C':
+                raise ValueError('%s: compressed IGES files are not supported.' % fileName)
+            raise _fileError(fileName, n, 'not an IGES line (80 columns, section letter S/G/D/P/T in column 73).')
+        sections[line[72]].append((n, line))
     g = ''.join(line[:72] for _, line in sections['G'])
     delims = [',', ';']
     for k in range(2):  # the first two global parameters: the parameter and record delimiters, as 1Hx
