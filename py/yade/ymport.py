@@ -81,7 +81,10 @@ def _transform(shift, scale, orientation=None):
 
 
 def _facets(fileName, triangles, **kw):
-    """utils.facet of each triangle (3 vertices); a triangle of zero area is skipped with a warning."""
+    """utils.facet of each triangle (3 vertices); a triangle of zero area is skipped with a warning, and a file
+    without triangles gives a warning too (e.g. a volume mesh without its surface)."""
+    if not triangles:
+        warnings.warn('%s: no triangles in the file; no facets created.' % fileName, stacklevel=3)
     ret = []
     for i, tri in enumerate(triangles):
         a, b, c = tri

@@ -241,6 +241,10 @@ class TestMeshes(_FilesTest):
         p = self.write('bad.mesh', 'MeshVersionFormatted 1\nDimension 3\nVertices\n3\n0 0 0 0\n1 0 0 0\n0 1 0 0\nTriangles\n1\n'
                        '1 2 4 0\nEnd\n')
         self.assertFileError(p, 10, ymport.gmsh, p)
+        p = self.write('volume.mesh', 'MeshVersionFormatted 1\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n'
+                       '0 0 1 0\nTetrahedra\n1\n1 2 3 4 0\nEnd\n')
+        with self.assertWarnsRegex(UserWarning, 'volume.mesh: no triangles in the file'):
+            self.assertEqual(ymport.gmsh(p), [])
         p = self.write('short.mesh', 'MeshVersionFormatted 1\nDimension 3\nVertices\n3\n0 0 0 0\n1 0 0 0\n')
         with self.assertRaisesRegex(ValueError, 'ends inside the Vertices section'):
             ymport.gmsh(p)
