@@ -110,7 +110,7 @@ class VTKExporter(object):
     creating one raises NotImplementedError."""
 
     def __init__(self, baseName, startSnap=0):
-        raise _missing('export.VTKExporter', 'VTK output')
+        raise _missing('export.VTKExporter', 'VTK output', are=False)
 
 
 class VTKWriter(object):
@@ -119,7 +119,7 @@ class VTKWriter(object):
     NotImplementedError."""
 
     def __init__(self, baseName='snapshot', startSnap=0):
-        raise _missing('export.VTKWriter', 'VTK output')
+        raise _missing('export.VTKWriter', 'VTK output', are=False)
 
 
 # --- GMSH ---

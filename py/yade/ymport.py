@@ -20,10 +20,10 @@ __all__ = ['text', 'textExt', 'textClumps', 'textFacets', 'textPolyhedra', 'stl'
 _NOATTRS = []
 
 
-def _missing(function, feature):
-    """The error of a function whose feature this version does not have yet."""
-    return NotImplementedError('yade.%s needs %s, which %s not available in this version yet.'
-                               % (function, feature, 'are' if feature.endswith('s') else 'is'))
+def _missing(function, feature, are=True, hint=''):
+    """The error of a function whose feature (plural if *are*) this version does not have yet."""
+    return NotImplementedError('yade.%s needs %s, which %s not available in this version yet.%s'
+                               % (function, feature, 'are' if are else 'is', hint and ' ' + hint))
 
 
 # --- reading helpers (shared with yade.export) ---
@@ -279,7 +279,7 @@ def stl(file, dynamic=None, fixed=True, wire=True, color=None, highlight=False, 
 def gts(meshfile, shift=Vector3(0, 0, 0), scale=1.0, **kw):
     """Read given meshfile in gts format. Needs the GTS library, which is not available in this version yet:
     raises NotImplementedError."""
-    raise _missing('ymport.gts', 'the GTS library (triangulated surfaces)')
+    raise _missing('ymport.gts', 'the GTS library (triangulated surfaces)', are=False)
 
 
 # entity counts of the sections of a .mesh file that are read; every other section's entries are skipped
@@ -612,4 +612,5 @@ def gengeoFile(fileName='file.geo', shift=Vector3(0, 0, 0), scale=1.0, orientati
 def gengeo(mntable, shift=Vector3(0, 0, 0), scale=1.0, **kw):
     """Imports geometry from LSMGenGeo library and creates spheres. Needs the GenGeo library, which is not
     supported in this version yet: raises NotImplementedError (use gengeoFile with a saved .geo file)."""
-    raise _missing('ymport.gengeo', 'the GenGeo library (python3-demgengeo)')
+    raise _missing('ymport.gengeo', 'support for the GenGeo library (its mntable objects)', are=False,
+                   hint='Save the packing to a .geo file and use ymport.gengeoFile.')

@@ -453,7 +453,9 @@ class TestBadInput(_FilesTest):
                                     (lambda: export.VTKWriter('f'), 'export.VTKWriter', 'VTK output')):
             with self.assertRaises(NotImplementedError) as cm:
                 call()
-            self.assertRegex(str(cm.exception), r'^yade\.%s needs .*%s.*not available in this version yet\.$' % (name, feature))
+            self.assertRegex(str(cm.exception), r'^yade\.%s needs .*%s.*, which (is|are) not available in this version yet\.'
+                             % (name, feature))
+            self.assertEqual(' are ' in str(cm.exception), feature in ('clumps', 'polyhedra'), str(cm.exception))
 
 
 class TestVtkAndGmsh(_FilesTest):
