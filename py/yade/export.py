@@ -35,7 +35,8 @@ def _spheres(mask):
 
 
 def _commentLines(comment, prefix='#'):
-    """*comment* as comment lines (nothing for an empty comment); the user's '\\n#' go on as they are."""
+    """Each line of *comment* as '<prefix> line' (the '#' that the user starts the next lines with, writing '\\n#'
+    as documented, is not doubled); nothing for an empty comment."""
     if not comment:
         return ''
     return ''.join(prefix + ' ' + line.lstrip('#').lstrip() + '\n' for line in comment.split('\n'))
