@@ -296,6 +296,9 @@ def _meshSections(fileName):
         if key == 'End':
             ended = True
             break
+        if key == '$MeshFormat':
+            raise _fileError(fileName, n, "this is GMSH's own .msh format; ymport.gmsh reads the .mesh format "
+                             '(INRIA/Medit), which GMSH also writes (File > Export, *.mesh).')
         if not key[0].isalpha():
             raise _fileError(fileName, n, 'expected a keyword (Vertices, Triangles, ...), got %r.' % key)
         args = tok[1:]

@@ -245,6 +245,10 @@ class TestMeshes(_FilesTest):
                        '0 0 1 0\nTetrahedra\n1\n1 2 3 4 0\nEnd\n')
         with self.assertWarnsRegex(UserWarning, 'volume.mesh: no triangles in the file'):
             self.assertEqual(ymport.gmsh(p), [])
+        # GMSH's own format (MSH 2.2: $MeshFormat, version, type, data size) is not the .mesh format
+        p = self.write('m.msh', '$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n0\n$EndNodes\n')
+        with self.assertRaisesRegex(ValueError, r'm\.msh:1: this is GMSH.s own \.msh format'):
+            ymport.gmsh(p)
         p = self.write('short.mesh', 'MeshVersionFormatted 1\nDimension 3\nVertices\n3\n0 0 0 0\n1 0 0 0\n')
         with self.assertRaisesRegex(ValueError, 'ends inside the Vertices section'):
             ymport.gmsh(p)
