@@ -10,7 +10,7 @@ import tempfile
 import unittest
 import warnings
 
-from yade import O, export, utils, ymport
+from yade import O, config, export, utils, ymport
 from yade.minieigenHP import Quaternion, Vector3
 from yade.wrapper import Facet, FrictMat, Sphere
 
@@ -611,6 +611,33 @@ class TestModulesInScripts(unittest.TestCase):
         ''')
         self.assertEqual(rc, 0, err)
         self.assertIn("OK Vector3(1,2,3) 0.5 []", out)
+
+
+examples = os.path.join(getattr(config, 'sourceDir', ''), 'examples', 'test', 'paraview-spheres-solid-section')
+
+
+@unittest.skipUnless(os.path.isdir(examples), 'the examples are not next to this build')
+class TestExample(unittest.TestCase):
+    def testExportTextExample(self):
+        # the example the documentation names for text2vtk and text2vtkSection runs, and writes what it says
+        from yade.tests.test_cli import runYade
+        with open(os.path.join(examples, 'export_text.py')) as f:
+            script = f.read()
+        rc, out, err = runYade(['-n', '-x', '@script'], script=script + """
+print('CHECK spheres', len(O.bodies))
+print('CHECK rows', len([l for l in open('spheres.txt') if not l.startswith('#')]))
+print('CHECK cut', len([b for b in O.bodies if abs(b.state.pos[2]) < b.shape.radius]))
+print('CHECK vtk', open('spheres.vtk').read().splitlines()[4])
+print('CHECK section', open('section.vtk').read().splitlines()[4])
+""")
+        self.assertEqual(rc, 0, err)
+        got = dict(line[6:].split(' ', 1) for line in out.splitlines() if line.startswith('CHECK '))
+        n = int(got['spheres'])
+        self.assertGreater(n, 100)
+        self.assertEqual(int(got['rows']), n)
+        self.assertEqual(got['vtk'], 'POINTS %d double' % n)
+        self.assertEqual(got['section'], 'POINTS %s double' % got['cut'])
+        self.assertLess(int(got['cut']), n)
 
 
 if __name__ == '__main__':
