@@ -7,6 +7,7 @@ import random
 import shutil
 import struct
 import tempfile
+import textwrap
 import unittest
 import warnings
 
@@ -613,25 +614,45 @@ class TestModulesInScripts(unittest.TestCase):
         self.assertIn("OK Vector3(1,2,3) 0.5 []", out)
 
 
-examples = os.path.join(getattr(config, 'sourceDir', ''), 'examples', 'test', 'paraview-spheres-solid-section')
+examples = os.path.join(getattr(config, 'sourceDir', ''), 'examples', 'test')
+
+
+def runExample(path, more):
+    """Run the example (its own __file__) followed by the code *more*; the lines 'CHECK name value' it prints."""
+    from yade.tests.test_cli import runYade
+    path = os.path.join(examples, path)
+    rc, out, err = runYade(['-n', '-x', '@script'], script='__file__ = %r\nexec(compile(open(__file__).read(), __file__, "exec"))\n'
+                           % path + textwrap.dedent(more))
+    if rc:
+        raise AssertionError('%s failed (status %d):\n%s' % (path, rc, err))
+    return dict(line[6:].split(' ', 1) for line in out.splitlines() if line.startswith('CHECK '))
 
 
 @unittest.skipUnless(os.path.isdir(examples), 'the examples are not next to this build')
-class TestExample(unittest.TestCase):
+class TestExamples(unittest.TestCase):
+    def testUnvRead(self):
+        # the facets of the unv plate (4 triangles of a 2 x 2 square at z=0) hold the spheres falling on them
+        got = runExample('unv-read/unvRead.py', """
+            O.run(6000, True)
+            print('CHECK bodies', [type(b.shape).__name__ for b in O.bodies])
+            print('CHECK spheres', ' '.join('%.6f %.6f %.6f' % tuple(b.state.pos) for b in O.bodies if isinstance(b.shape, Sphere)))
+        """)
+        self.assertEqual(got['bodies'], str(['Facet'] * 4 + ['Sphere'] * 3))
+        pos = [float(x) for x in got['spheres'].split()]
+        for i, x in enumerate((-.5, 0, .5)):
+            self.assertAlmostEqual(pos[3 * i], x, places=6)
+            self.assertAlmostEqual(pos[3 * i + 1], x / 2, places=6)
+            self.assertAlmostEqual(pos[3 * i + 2], .1, delta=1e-3)  # resting on the plate: the radius above it
+
     def testExportTextExample(self):
         # the example the documentation names for text2vtk and text2vtkSection runs, and writes what it says
-        from yade.tests.test_cli import runYade
-        with open(os.path.join(examples, 'export_text.py')) as f:
-            script = f.read()
-        rc, out, err = runYade(['-n', '-x', '@script'], script=script + """
-print('CHECK spheres', len(O.bodies))
-print('CHECK rows', len([l for l in open('spheres.txt') if not l.startswith('#')]))
-print('CHECK cut', len([b for b in O.bodies if abs(b.state.pos[2]) < b.shape.radius]))
-print('CHECK vtk', open('spheres.vtk').read().splitlines()[4])
-print('CHECK section', open('section.vtk').read().splitlines()[4])
-""")
-        self.assertEqual(rc, 0, err)
-        got = dict(line[6:].split(' ', 1) for line in out.splitlines() if line.startswith('CHECK '))
+        got = runExample('paraview-spheres-solid-section/export_text.py', """
+            print('CHECK spheres', len(O.bodies))
+            print('CHECK rows', len([l for l in open('spheres.txt') if not l.startswith('#')]))
+            print('CHECK cut', len([b for b in O.bodies if abs(b.state.pos[2]) < b.shape.radius]))
+            print('CHECK vtk', open('spheres.vtk').read().splitlines()[4])
+            print('CHECK section', open('section.vtk').read().splitlines()[4])
+        """)
         n = int(got['spheres'])
         self.assertGreater(n, 100)
         self.assertEqual(int(got['rows']), n)
