@@ -6,6 +6,7 @@ import os
 import random
 import shutil
 import struct
+import subprocess
 import tempfile
 import textwrap
 import unittest
@@ -563,6 +564,25 @@ class TestVtkAndGmsh(_FilesTest):
         export.gmshGeo(p, accuracy=.05)
         with open(p) as f:
             self.assertIn('Point(1) = {1.0, 2.0, 3.0, 0.05};', f.read())
+
+    @unittest.skipUnless(shutil.which('gmsh') and meshio, 'needs gmsh and meshio')
+    def testGmshMeshesTheGeoFile(self):
+        # GMSH itself reads the file and fills each sphere with tetrahedra
+        O.bodies.append([utils.sphere((1, 2, 3), .5), utils.sphere((0, 0, 0), .25)])
+        p, out = self.path('s.geo'), self.path('s.msh')
+        export.gmshGeo(p, accuracy=.1)
+        r = subprocess.run(['gmsh', '-3', p, '-o', out, '-format', 'msh22'], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           universal_newlines=True, timeout=120)
+        self.assertEqual(r.returncode, 0, r.stdout)
+        self.assertNotIn('Error', r.stdout)
+        m = meshio.read(out)
+        tets = numpy.concatenate([c.data for c in m.cells if c.type == 'tetra'])
+        a, b, c, d = (m.points[tets[:, i]] for i in range(4))
+        volume = abs(numpy.einsum('ij,ij->i', numpy.cross(b - a, c - a), d - a)).sum() / 6
+        self.assertAlmostEqual(volume / (4 / 3. * math.pi * (.5 ** 3 + .25 ** 3)), 1, delta=.03)
+        near = [min(numpy.linalg.norm(p - numpy.array(cen)) - rad for cen, rad in (((1, 2, 3), .5), ((0, 0, 0), .25)))
+                for p in m.points[numpy.unique(tets)]]
+        self.assertLess(max(near), 1e-9)  # every node in one of the spheres
 
 
 class TestSignatures(unittest.TestCase):
