@@ -613,7 +613,27 @@ def gengeoFile(fileName='file.geo', shift=Vector3(0, 0, 0), scale=1.0, orientati
 
 
 def gengeo(mntable, shift=Vector3(0, 0, 0), scale=1.0, **kw):
-    """Imports geometry from LSMGenGeo library and creates spheres. Needs the GenGeo library, which is not
-    supported in this version yet: raises NotImplementedError (use gengeoFile with a saved .geo file)."""
-    raise _missing('ymport.gengeo', 'support for the GenGeo library (its mntable objects)', are=False,
-                   hint='Save the packing to a .geo file and use ymport.gengeoFile.')
+    """Imports geometry from LSMGenGeo library and creates spheres. Since 2012 the package is available in
+    Debian/Ubuntu (now as python3-gengeo).
+
+    :param mntable: **mntable** object, which creates by LSMGenGeo library (e.g. ``gengeo.MNTable3D``); its spheres
+        of group 0 (the library's default group) are imported
+    :param [float,float,float] shift: [X,Y,Z] parameter moves the specimen.
+    :param float scale: factor scales the given data.
+    :param \\*\\*kw: (unused keyword arguments) is passed to :func:`yade.utils.sphere`
+    :returns: list of spheres.
+
+    LSMGenGeo library allows one to create pack of spheres with given [Rmin:Rmax] with null stress inside the
+    specimen. Can be useful for Mining Rock simulation.
+    """
+    try:
+        spheres = mntable.getSphereListFromGroup(0)
+    except AttributeError:
+        raise TypeError('ymport.gengeo: mntable must be a GenGeo neighbour table (gengeo.MNTable3D, ...), not %s.'
+                        % type(mntable).__name__) from None
+    xf = _transform(shift, scale)
+    ret = []
+    for s in spheres:
+        c = s.Centre()
+        ret.append(utils.sphere(xf((c.X(), c.Y(), c.Z())), s.Radius() * scale, **kw))
+    return ret

@@ -1,6 +1,8 @@
 """yade.ymport and yade.export: each format read from a file written by another program (meshio) or by hand from the
 format's published specification, the documented shift/scale/orientation and keyword arguments, round trips, bad
 input, and the functions whose feature is not there yet."""
+import contextlib
+import io
 import math
 import os
 import random
@@ -21,6 +23,10 @@ try:
     import numpy
 except ImportError:
     meshio = None
+try:
+    import gengeo
+except ImportError:
+    gengeo = None
 
 
 def globalVertices(b):
@@ -391,6 +397,35 @@ class TestGengeoFile(_FilesTest):
         self.assertEqual(bs[0].shape.color, Vector3(1, 0, 0))
         self.assertEqual([b.state.pos for b in ymport.gengeoFile(p)], [Vector3(.5, 0, 0), Vector3(0, .5, 0)])
 
+    @unittest.skipUnless(gengeo, 'needs the GenGeo library (python3-gengeo)')
+    def testFromTheGengeoLibraryAndItsFile(self):
+        mn, mx = gengeo.Vector3(0, 0, 0), gengeo.Vector3(2, 2, 2)
+        stdout = os.dup(1)  # the library prints its progress on the process's stdout
+        try:
+            with open(os.devnull, 'w') as null:
+                os.dup2(null.fileno(), 1)
+                table = gengeo.MNTable3D(mn, mx, 1.25, 1)
+                gengeo.InsertGenerator3D(.2, .5, 1000, 100, 1e-6).generatePacking(gengeo.BoxWithPlanes3D(mn, mx), table, 0, 1)
+        finally:
+            os.dup2(stdout, 1)
+            os.close(stdout)
+        ref = [((s.Centre().X(), s.Centre().Y(), s.Centre().Z()), s.Radius()) for s in table.getSphereListFromGroup(0)]
+        self.assertGreater(len(ref), 3)
+        bs = ymport.gengeo(table, shift=(1, 0, 0), scale=2, color=(0, 1, 0))
+        self.assertEqual([(b.state.pos, b.shape.radius) for b in bs],
+                         [(Vector3(2 * x + 1, 2 * y, 2 * z), 2 * r) for (x, y, z), r in ref])
+        self.assertEqual(bs[0].shape.color, Vector3(0, 1, 0))
+        # the library's own .geo file (10 significant digits)
+        p = self.path('table.geo')
+        table.write(p, 1)
+        bs = ymport.gengeoFile(p)
+        self.assertEqual(len(bs), len(ref))
+        for b, (c, r) in zip(bs, ref):
+            self.assertVec(b.state.pos, c, places=8)
+            self.assertAlmostEqual(b.shape.radius, r, places=8)
+        with self.assertRaisesRegex(TypeError, 'MNTable3D'):
+            ymport.gengeo(object())
+
     def testBadInput(self):
         p = self.write('few.geo', self.geo.replace('Simple\n2\n', 'Simple\n3\n'))
         with self.assertRaisesRegex(ValueError, '3 particles announced, 2 found'):
@@ -452,7 +487,6 @@ class TestBadInput(_FilesTest):
         for call, name, feature in ((lambda: ymport.textClumps('f'), 'ymport.textClumps', 'clumps'),
                                     (lambda: ymport.textPolyhedra('f', 0), 'ymport.textPolyhedra', 'polyhedra'),
                                     (lambda: ymport.gts('f'), 'ymport.gts', 'GTS'),
-                                    (lambda: ymport.gengeo(None), 'ymport.gengeo', 'GenGeo'),
                                     (lambda: export.textClumps('f'), 'export.textClumps', 'clumps'),
                                     (lambda: export.textPolyhedra('f'), 'export.textPolyhedra', 'polyhedra'),
                                     (lambda: export.VTKExporter('f'), 'export.VTKExporter', 'VTK output'),
@@ -575,7 +609,8 @@ class TestVtkAndGmsh(_FilesTest):
                            universal_newlines=True, timeout=120)
         self.assertEqual(r.returncode, 0, r.stdout)
         self.assertNotIn('Error', r.stdout)
-        m = meshio.read(out)
+        with contextlib.redirect_stdout(io.StringIO()):  # meshio 5's msh reader prints an empty line
+            m = meshio.read(out)
         tets = numpy.concatenate([c.data for c in m.cells if c.type == 'tetra'])
         a, b, c, d = (m.points[tets[:, i]] for i in range(4))
         volume = abs(numpy.einsum('ij,ij->i', numpy.cross(b - a, c - a), d - a)).sum() / 6
