@@ -276,10 +276,61 @@ def stl(file, dynamic=None, fixed=True, wire=True, color=None, highlight=False, 
                    material=material)
 
 
+def _gtsTriangles(fileName):
+    """Vertices (3 tuples per face) of a GTS surface file: a line 'nv ne nf [class names]', then nv vertices
+    'x y z', ne edges 'v1 v2' and nf faces 'e1 e2 e3' (1-based numbers of vertices and edges); text after # is a
+    comment. A face's corners are ordered as the GTS library does: the other end of e1, the vertex e1 shares with e2,
+    the other end of e2."""
+    lines = _dataLines(fileName)
+    first = next(lines, None)
+    if first is None:
+        raise ValueError('%s: empty file; a GTS file starts with "vertices edges faces".' % fileName)
+    n, tok = first
+    counts = _numbers(fileName, n, tok, 3, 'numbers of vertices, edges and faces', int)
+    sections = []
+    for count, name, what, width, kind in zip(counts, ('vertices', 'edges', 'faces'), ('x y z', 'v1 v2', 'e1 e2 e3'), (3, 2, 3),
+                                              (float, int, int)):
+        entries = []
+        for _ in range(count):
+            entry = next(lines, None)
+            if entry is None:
+                raise ValueError('%s: %d %s announced, the file ends after %d.' % (fileName, count, name, len(entries)))
+            entries.append((entry[0], _numbers(fileName, entry[0], entry[1], width, what, kind)))
+        sections.append(entries)
+    vertices, edges, faces = sections
+
+    def item(table, i, n, what):
+        if not 1 <= i <= len(table):
+            raise _fileError(fileName, n, '%s number %d out of range 1..%d.' % (what, i, len(table)))
+        return table[i - 1][1]
+
+    for n, ends in edges:
+        for i in ends:
+            item(vertices, i, n, 'vertex')
+    tris = []
+    for n, (e1, e2, e3) in faces:
+        (a, b), (c, d), (e, f) = item(edges, e1, n, 'edge'), item(edges, e2, n, 'edge'), item(edges, e3, n, 'edge')
+        shared = {a, b} & {c, d}
+        if len(shared) != 1 or {a, b} | {c, d} != {e, f} | shared or len({a, b, c, d}) != 3:
+            raise _fileError(fileName, n, 'edges %d %d %d do not form a triangle.' % (e1, e2, e3))
+        v = shared.pop()
+        corners = (a if b == v else b, v, c if d == v else d)
+        tris.append(tuple(vertices[i - 1][1] for i in corners))
+    return tris
+
+
 def gts(meshfile, shift=Vector3(0, 0, 0), scale=1.0, **kw):
-    """Read given meshfile in gts format. Needs the GTS library, which is not available in this version yet:
-    raises NotImplementedError."""
-    raise _missing('ymport.gts', 'the GTS library (triangulated surfaces)', are=False)
+    """Read given meshfile in gts format (the text file of the GNU Triangulated Surface library; the library itself
+    is not needed).
+
+    :param string meshfile: name of the input file.
+    :param [float,float,float] shift: [X,Y,Z] parameter moves the specimen.
+    :param float scale: factor scales the given data.
+    :param \\*\\*kw: (unused keyword arguments) is passed to :func:`yade.utils.facet`
+    :returns: list of facets.
+    """
+    xf = _transform(shift, scale)
+    return _facets(meshfile, [tuple(xf(v) for v in t) for t in _gtsTriangles(meshfile)], **kw)
 
 
 # entity counts of the sections of a .mesh file that are read; every other section's entries are skipped

@@ -223,6 +223,55 @@ class TestMeshes(_FilesTest):
         self.assertEqual(len(w), 1)
         self.assertIn('#2 has zero area', str(w[0].message))
 
+    # a GTS surface (vertices 'x y z', edges 'v1 v2', faces 'e1 e2 e3', numbers from 1): the 4 faces of a tetrahedron,
+    # whose edges meet in each of the 4 ways; the GTS library orders a face's corners as: the other end of e1, the
+    # vertex shared by e1 and e2, the other end of e2
+    gtsText = ('# a tetrahedron\n4 6 4 GtsSurface GtsFace GtsEdge GtsVertex\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n'
+               '1 2\n2 3\n3 1\n1 4\n2 4\n3 4\n1 2 3\n4 5 1\n3 6 4\n6 2 5\n')
+    gtsCorners = [(1, 2, 3), (1, 4, 2), (1, 3, 4), (4, 3, 2)]
+
+    @staticmethod
+    def corners(facets, places=9):
+        """The facets' global vertices, rounded, each triangle starting at its smallest vertex (same orientation)."""
+        ret = []
+        for b in facets:
+            v = [tuple(round(x, places) + 0. for x in p) for p in globalVertices(b)]
+            k = v.index(min(v))
+            ret.append(tuple(v[k:] + v[:k]))
+        return sorted(ret)
+
+    def testGtsByHand(self):
+        p = self.write('t.gts', self.gtsText)
+        vs = [Vector3(0, 0, 0), Vector3(1, 0, 0), Vector3(0, 1, 0), Vector3(0, 0, 1)]
+        bs = ymport.gts(p, shift=(0, 0, 1), scale=2, color=(1, 0, 0))
+        self.assertEqual(len(bs), 4)
+        for b, c in zip(bs, self.gtsCorners):
+            self.assertFacet(b, [vs[i - 1] * 2 + Vector3(0, 0, 1) for i in c])
+            self.assertEqual(b.shape.color, Vector3(1, 0, 0))
+        if shutil.which('gts2stl'):  # the GTS library's own reading of the file, through its converter to STL
+            q = self.path('t.stl')
+            with open(p) as src, open(q, 'w') as dst:
+                subprocess.run(['gts2stl'], stdin=src, stdout=dst, check=True, timeout=60)
+            self.assertEqual(self.corners(ymport.stl(q)), self.corners(ymport.gts(p)))
+
+    @unittest.skipUnless(shutil.which('stl2gts') and meshio, 'needs stl2gts (libgts-bin) and meshio')
+    def testGtsFromTheGtsLibrary(self):
+        stl, p = self._meshio('m.stl', file_format='stl', binary=False), self.path('m.gts')
+        with open(stl) as src, open(p, 'w') as dst:
+            subprocess.run(['stl2gts'], stdin=src, stdout=dst, check=True, timeout=60)
+        self.assertEqual(self.corners(ymport.gts(p)), self.corners(ymport.stl(stl)))
+
+    def testGtsBadInput(self):
+        lines = self.gtsText.splitlines(True)
+        p = self.write('v.gts', ''.join(lines[:6] + ['1 9\n'] + lines[7:]))
+        self.assertFileError(p, 7, ymport.gts, p)
+        p = self.write('f.gts', ''.join(lines[:12] + ['1 2 4\n'] + lines[13:]))
+        e = self.assertFileError(p, 13, ymport.gts, p)
+        self.assertIn('do not form a triangle', str(e))
+        p = self.write('short.gts', ''.join(lines[:13]))
+        with self.assertRaisesRegex(ValueError, '4 faces announced, the file ends after 1'):
+            ymport.gts(p)
+
     def testGmshMeshFromMeshio(self):
         p = self._meshio('m.mesh', file_format='medit')
         rot = Quaternion((0, 0, 1), math.pi / 2)
@@ -440,7 +489,7 @@ class TestGengeoFile(_FilesTest):
 class TestBadInput(_FilesTest):
     def testMissingFileNamesIt(self):
         p = self.path('nonexistent.file')
-        for call in (ymport.text, ymport.textExt, ymport.textFacets, ymport.stl, ymport.gmsh, ymport.unv, ymport.iges,
+        for call in (ymport.text, ymport.textExt, ymport.textFacets, ymport.stl, ymport.gmsh, ymport.gts, ymport.unv, ymport.iges,
                      ymport.gengeoFile, lambda f: ymport.ele(f, f), lambda f: export.text2vtk(f, self.path('o.vtk'))):
             with self.assertRaises(FileNotFoundError) as cm:
                 call(p)
@@ -486,7 +535,6 @@ class TestBadInput(_FilesTest):
     def testMissingFeaturesSaySo(self):
         for call, name, feature in ((lambda: ymport.textClumps('f'), 'ymport.textClumps', 'clumps'),
                                     (lambda: ymport.textPolyhedra('f', 0), 'ymport.textPolyhedra', 'polyhedra'),
-                                    (lambda: ymport.gts('f'), 'ymport.gts', 'GTS'),
                                     (lambda: export.textClumps('f'), 'export.textClumps', 'clumps'),
                                     (lambda: export.textPolyhedra('f'), 'export.textPolyhedra', 'polyhedra'),
                                     (lambda: export.VTKExporter('f'), 'export.VTKExporter', 'VTK output'),
