@@ -221,9 +221,9 @@ def _stlTriangles(fileName, data):
         raise ValueError('%s: not an STL file (neither "solid ..." text nor binary with %s triangles).'
                          % (fileName, 'a matching number of' if len(data) >= 84 else 'a header and'))
     try:
-        text = data.decode('ascii')
+        text = data.decode('utf-8')
     except UnicodeDecodeError:
-        raise ValueError('%s: starts with "solid" but is neither ASCII STL nor binary STL of the right size.'
+        raise ValueError('%s: starts with "solid" but is neither text (ASCII STL) nor binary STL of the right size.'
                          % fileName) from None
     tris, current = [], None
     for n, line in enumerate(text.splitlines(), 1):

@@ -49,7 +49,7 @@ class _FilesTest(unittest.TestCase):
 
     def write(self, name, content, mode='w'):
         p = self.path(name)
-        with open(p, mode) as f:
+        with open(p, mode, encoding=None if 'b' in mode else 'utf-8') as f:
             f.write(content)
         return p
 
@@ -212,7 +212,7 @@ class TestMeshes(_FilesTest):
         self.assertTrue(b.dynamic)
 
     def testStlAsciiByHandSkipsZeroAreaTriangles(self):
-        p = self.write('a.stl', 'solid part\n  facet normal 0 0 1\n    outer loop\n      vertex 0 0 0\n      vertex 1 0 0\n'
+        p = self.write('a.stl', 'solid pièce\n  facet normal 0 0 1\n    outer loop\n      vertex 0 0 0\n      vertex 1 0 0\n'
                        '      vertex 0 1 0\n    endloop\n  endfacet\n  facet normal 0 0 0\n    outer loop\n'
                        '      vertex 0 0 0\n      vertex 1 0 0\n      vertex 2 0 0\n    endloop\n  endfacet\nendsolid part\n')
         with warnings.catch_warnings(record=True) as w:
@@ -521,6 +521,9 @@ class TestBadInput(_FilesTest):
             ymport.stl(p)
         p = self.write('g.stl', b'\x00\x01' * 100, 'wb')
         with self.assertRaisesRegex(ValueError, 'not an STL file'):
+            ymport.stl(p)
+        p = self.write('s.stl', b'solid x\n\xff\xfe' * 20, 'wb')
+        with self.assertRaisesRegex(ValueError, 'neither text .* nor binary STL of the right size'):
             ymport.stl(p)
 
     def testUnknownFormat(self):
