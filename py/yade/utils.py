@@ -1,10 +1,15 @@
 """Heap of functions that don't (yet) fit anywhere else: body construction, time steps, helpers."""
+import functools
 import math
+import operator
+import os
 import random
+import threading
 import warnings
 
-from yade.minieigenHP import Quaternion, Vector3
-from yade.wrapper import Aabb, Body, Box, ElastMat, Facet, FrictMat, Material, Sphere, Wall
+from yade.minieigenHP import Matrix3, Quaternion, Vector2, Vector3
+from yade.wrapper import (Aabb, Body, Box, Collider, ElastMat, Facet, FrictMat, FrictPhys, Material, NormShearPhys, ScGeom,
+                          Sphere, Wall)
 
 from yade import O as _O
 
@@ -13,11 +18,31 @@ from yade.tables import TableParamReader
 from yade._utils import (PWaveTimeStep, calm, createInteraction, getSpheresMass, getSpheresVolume, kineticEnergy, momentum,
                          scalarOnColorScale, unbalancedForce)
 
-__all__ = ['sphere', 'facet', 'wall', 'box', 'defaultMaterial', 'randomColor', 'PWaveTimeStep', 'SpherePWaveTimeStep',
-           'NormalRestitution2DampingRate', 'typedEngine', 'aabbExtrema', 'aabbDim', 'aabbWalls', 'inscribedCircleCenter',
-           'unbalancedForce', 'kineticEnergy', 'avgNumInteractions', 'createInteraction', 'getSpheresVolume', 'getSpheresMass',
-           'momentum', 'calm', 'scalarOnColorScale', 'facetBox', 'runningInBatch', 'waitIfBatch', 'readParamsFromTable',
-           'TableParamReader', 'saveVars', 'loadVars']
+# the names a script finds (the documented yade.utils and yade._utils functions)
+__all__ = ['aabbDim', 'aabbExtrema', 'aabbExtrema2d', 'aabbWalls', 'angularMomentum', 'approxSectionArea',
+           'avgNumInteractions', 'bodyNumInteractionsHistogram', 'bodyStressTensors', 'box', 'calm', 'cart2spher',
+           'clumpTemplate', 'coordsAndDisplacements', 'createInteraction', 'defaultMaterial', 'distApproxRose',
+           'distApproxSE', 'distIniClump', 'distIniSE', 'encodeVideoFromFrames', 'fabricTensor', 'facet', 'facetBox',
+           'facetCylinder', 'flipCell', 'forcesOnCoordPlane', 'forcesOnPlane', 'fractionalBox', 'getBodyIdsContacts',
+           'getCapillaryStress', 'getDepthProfiles', 'getDepthProfiles_center', 'getDynamicStress', 'getSpheresMass',
+           'getSpheresVolume', 'getSpheresVolume2D', 'getStress', 'getStressAndTangent', 'getStressProfile',
+           'getStressProfile_contact', 'getTotalDynamicStress', 'getViscoelasticFromSpheresInteraction', 'growParticle',
+           'growParticles', 'highlightNone', 'initMPI', 'inscribedCircleCenter', 'insideClump',
+           'interactionAnglesHistogram', 'intrsOfEachBody', 'kineticEnergy', 'levelSetBody', 'loadVars',
+           'lsSimpleShape', 'makeVideo', 'maxOverlapRatio', 'momentum', 'negPosExtremeIds', 'nGP',
+           'NormalRestitution2DampingRate', 'normalShearStressTensors', 'numIntrsOfEachBody', 'perpendicularArea',
+           'phiIniCppPy', 'phiIniPy', 'plotDirections', 'plotNumInteractionsHistogram', 'pointInsidePolygon',
+           'polyhedron', 'porosity', 'psd', 'ptInAABB', 'PWaveTimeStep', 'randomColor', 'randomizeColors',
+           'randomOrientation', 'RayleighWaveTimeStep', 'readParamsFromTable', 'replaceCollider', 'runningInBatch',
+           'saveVars', 'scalarOnColorScale', 'setBodyAngularVelocity', 'setBodyColor', 'setBodyOrientation',
+           'setBodyPosition', 'setBodyVelocity', 'setContactFriction', 'setNewVerticesOfFacet', 'setRefSe3',
+           'shiftBodies', 'spher2cart', 'sphere', 'SpherePWaveTimeStep', 'spiralProject', 'stressTensorOfPeriodicCell',
+           'sumFacetNormalForces', 'sumForces', 'sumTorques', 'TableParamReader', 'tetra',
+           'TetrahedronCentralInertiaTensor', 'TetrahedronInertiaTensor', 'TetrahedronSignedVolume',
+           'TetrahedronVolume', 'TetrahedronWithLocalAxesPrincipal', 'tetraPoly', 'totalForceInVolume',
+           'trackPerfomance', 'typedEngine', 'unbalancedForce', 'uniaxialTestFeatures', 'vmData', 'voidratio2D',
+           'voxelPorosity', 'voxelPorosityTriaxial', 'waitIfBatch', 'wall', 'wireAll', 'wireNone', 'wireNoSpheres',
+           'xMirror']
 
 
 def defaultMaterial():
@@ -187,37 +212,157 @@ def NormalRestitution2DampingRate(en):
     return -math.log(en) / math.sqrt(en ** 2 + math.pi ** 2)
 
 
-def typedEngine(name):
-    """Return first engine from current O.engines, identified by its type (as string)."""
-    for e in _O.engines:
-        if e.__class__.__name__ == name:
-            return e
-    return None
+# ----------------------------------------------------------------------------------------------------------------
+# helpers: one consistent view of the scene, checked arguments
+# ----------------------------------------------------------------------------------------------------------------
+def _held(f):
+    """Make *f* one access to the scene (``with O.hold()``): it sees one state between two steps, also while the
+    simulation runs in the background, and its many reads of bodies and interactions take no turns with the loop."""
+    @functools.wraps(f)
+    def held(*args, **kw):
+        with _O.hold():
+            return f(*args, **kw)
+    return held
 
 
+def _index(value, what, fn):
+    """*value* as an int (numpy integers accepted); TypeError naming *what* otherwise."""
+    if isinstance(value, bool):
+        raise TypeError('%s: %s must be an int, not bool.' % (fn, what))
+    try:
+        return operator.index(value)
+    except TypeError:
+        raise TypeError('%s: %s must be an int, not %s.' % (fn, what, type(value).__name__)) from None
+
+
+def _body(bodyId, fn):
+    """The body with this id; TypeError for a non-integer id, IndexError for an id with no body."""
+    i = _index(bodyId, 'the body id', fn)
+    b = _O.bodies[i] if 0 <= i < len(_O.bodies) else None
+    if b is None:
+        raise IndexError('%s: there is no body #%d.' % (fn, i))
+    return b
+
+
+def _ids(ids, fn):
+    """A list of checked body ids from an iterable of ids."""
+    if isinstance(ids, (str, bytes)):
+        raise TypeError('%s: ids must be a sequence of body ids, not %s.' % (fn, type(ids).__name__))
+    try:
+        seq = list(ids)
+    except TypeError:
+        raise TypeError('%s: ids must be a sequence of body ids, not %s.' % (fn, type(ids).__name__)) from None
+    return [_body(i, fn).id for i in seq]
+
+
+def _vec3(v, what, fn):
+    if isinstance(v, Vector3):
+        return Vector3(v)
+    try:
+        if len(v) != 3:
+            raise ValueError
+        return Vector3(*[float(x) for x in v])
+    except (TypeError, ValueError):
+        raise TypeError('%s: %s must be a Vector3 (3 numbers), not %r.' % (fn, what, v)) from None
+
+
+def _axis(axis, fn):
+    a = _index(axis, 'axis', fn)
+    if a not in (0, 1, 2):
+        raise ValueError('%s: axis must be 0, 1 or 2 (got %d).' % (fn, a))
+    return a
+
+
+def _finite(x, what, fn):
+    try:
+        x = float(x)
+    except (TypeError, ValueError):
+        raise TypeError('%s: %s must be a number, not %r.' % (fn, what, x)) from None
+    if not math.isfinite(x):
+        raise ValueError('%s: %s must be finite (got %r).' % (fn, what, x))
+    return x
+
+
+def _spheres(bodies, mask=-1):
+    return [b for b in bodies if b is not None and isinstance(b.shape, Sphere) and (mask == -1 or b.mask & mask)]
+
+
+def _sphereExtrema(spheres, centers=False):
+    inf = float('inf')
+    lo, hi = [inf] * 3, [-inf] * 3
+    for b in spheres:
+        p, r = b.state.pos, (0 if centers else b.shape.radius)
+        for k in range(3):
+            lo[k] = min(lo[k], p[k] - r)
+            hi[k] = max(hi[k], p[k] + r)
+    return Vector3(*lo), Vector3(*hi)
+
+
+def _phys(i):
+    """The NormShearPhys of a real interaction, or None."""
+    return i.phys if isinstance(i.phys, NormShearPhys) else None
+
+
+def _aabbVolume(fn):
+    """The volume deduced from aabbDim() (aperiodic scenes), checked."""
+    d = aabbDim()
+    v = d[0] * d[1] * d[2]
+    if not (math.isfinite(v) and v > 0):
+        raise ValueError('%s: no volume given and none can be deduced from utils.aabbDim() (there are no spheres, or they '
+                         'span no volume); pass volume=... .' % fn)
+    return v
+
+
+def _bodyVolume(b):
+    """Volume of a sphere or a box body (0 for other shapes)."""
+    if isinstance(b.shape, Sphere):
+        return 4. / 3. * math.pi * b.shape.radius ** 3
+    if isinstance(b.shape, Box):
+        e = b.shape.extents
+        return 8 * e[0] * e[1] * e[2]
+    return 0.
+
+
+def _matrix(rows):
+    return Matrix3(*[float(x) for row in rows for x in row])
+
+
+def _outerAdd(acc, a, b, w=1.):
+    """acc (3×3 list of lists) += w·a bᵀ."""
+    for r in range(3):
+        ar = w * a[r]
+        row = acc[r]
+        for c in range(3):
+            row[c] += ar * b[c]
+
+
+def _zeros33():
+    return [[0.] * 3 for _ in range(3)]
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# bounding boxes and geometry
+# ----------------------------------------------------------------------------------------------------------------
+@_held
 def aabbExtrema(cutoff=0.0, centers=False):
-    """Return coordinates of box enclosing all spherical bodies.
+    """Return coordinates of box enclosing all spherical bodies
 
     :param bool centers: do not take sphere radii in account, only their centroids
     :param float∈〈0…1〉 cutoff: relative dimension by which the box will be cut away at its boundaries.
+    :return: [lower corner, upper corner] as [Vector3,Vector3]; with no spheres, (inf,inf,inf) and (-inf,-inf,-inf).
     """
+    cutoff = _finite(cutoff, 'cutoff', 'aabbExtrema')
     if cutoff < 0 or cutoff > 1:
-        raise ValueError('cutoff must be in 0…1.')
-    inf = float('inf')
-    lo, hi = Vector3(inf, inf, inf), Vector3(-inf, -inf, -inf)
-    for b in _O.bodies:
-        if not isinstance(b.shape, Sphere):
-            continue
-        r = 0 if centers else b.shape.radius
-        for i in range(3):
-            lo[i] = min(lo[i], b.state.pos[i] - r)
-            hi[i] = max(hi[i], b.state.pos[i] + r)
+        raise ValueError('aabbExtrema: cutoff must be in 0…1 (got %r).' % cutoff)
+    lo, hi = _sphereExtrema(_spheres(list(_O.bodies)), centers)
+    if cutoff == 0:
+        return [lo, hi]
     dim = hi - lo
     return [lo + cutoff * dim, hi - cutoff * dim]
 
 
 def aabbDim(cutoff=0., centers=False):
-    """Return dimensions of the axis-aligned box containing all spheres (see :func:`aabbExtrema`)."""
+    """Return dimensions of the axis-aligned bounding box, optionally with relative part *cutoff* cut away."""
     a = aabbExtrema(cutoff, centers)
     return a[1] - a[0]
 
@@ -245,6 +390,227 @@ def aabbWalls(extrema=None, thickness=0, oversizeFactor=1.5, **kw):
     return walls
 
 
+def aabbExtrema2d(pts):
+    """Return 2d bounding box for a sequence of 2-tuples."""
+    try:
+        pts = [(float(p[0]), float(p[1])) for p in pts]
+    except (TypeError, ValueError, IndexError):
+        raise TypeError('aabbExtrema2d: pts must be a sequence of 2-tuples of numbers.') from None
+    if not pts:
+        raise ValueError('aabbExtrema2d: pts is empty.')
+    xs, ys = [p[0] for p in pts], [p[1] for p in pts]
+    return Vector2(min(xs), min(ys)), Vector2(max(xs), max(ys))
+
+
+def fractionalBox(fraction=1.0, minMax=None):
+    """Return (min,max) that is the original minMax box (or aabb of the whole simulation if not specified) linearly
+    scaled around its center to the fraction factor"""
+    fraction = _finite(fraction, 'fraction', 'fractionalBox')
+    if minMax is None:
+        minMax = aabbExtrema()
+    mn, mx = _vec3(minMax[0], 'minMax[0]', 'fractionalBox'), _vec3(minMax[1], 'minMax[1]', 'fractionalBox')
+    center, half = .5 * (mn + mx), (.5 * fraction) * (mx - mn)
+    return (center - half, center + half)
+
+
+@_held
+def perpendicularArea(axis, consider=lambda b: True):
+    """Return area perpendicular to given axis (0=x,1=y,2=z) generated by bodies for which the function consider
+    returns True (defaults to returning True always) and which is of the type :yref:`Sphere`: the area of the
+    rectangle enclosing the spheres (radii included) in the plane perpendicular to *axis*."""
+    axis = _axis(axis, 'perpendicularArea')
+    lo, hi = _sphereExtrema([b for b in _spheres(list(_O.bodies)) if consider(b)])
+    d = hi - lo
+    if not math.isfinite(d[0]):
+        return 0.
+    return d[(axis + 1) % 3] * d[(axis + 2) % 3]
+
+
+def ptInAABB(p, minPt, maxPt):
+    """Return True/False whether the point p is within box given by its min and max corners"""
+    fn = 'ptInAABB'
+    p, lo, hi = _vec3(p, 'the point', fn), _vec3(minPt, 'the min corner', fn), _vec3(maxPt, 'the max corner', fn)
+    return all(lo[k] <= p[k] <= hi[k] for k in range(3))
+
+
+def pointInsidePolygon(pt, vertices):
+    """Return True/False whether the 2d point *pt* (a 2-tuple) is inside the polygon given by the sequence of its 2d
+    *vertices* (even-odd rule: a ray from the point crosses the border an odd number of times)."""
+    try:
+        x, y = float(pt[0]), float(pt[1])
+        poly = [(float(v[0]), float(v[1])) for v in vertices]
+    except (TypeError, ValueError, IndexError):
+        raise TypeError('pointInsidePolygon: the point must be a 2-tuple and the polygon a sequence of 2-tuples.') from None
+    if len(poly) < 3:
+        raise ValueError('pointInsidePolygon: a polygon needs at least 3 vertices (got %d).' % len(poly))
+    inside = False
+    for k in range(len(poly)):
+        (x1, y1), (x2, y2) = poly[k - 1], poly[k]
+        if (y1 > y) != (y2 > y) and x < x1 + (y - y1) * (x2 - x1) / (y2 - y1):
+            inside = not inside
+    return inside
+
+
+def spher2cart(spher):
+    """Return the cartesian coordinates (x,y,z) of the point given by its spherical coordinates (r,θ,φ) as a Vector3:
+    r the distance from the origin, θ the polar angle from the +z axis, φ the azimuth from the +x axis in the xy plane
+    (x = r sinθ cosφ, y = r sinθ sinφ, z = r cosθ)."""
+    r, theta, phi = _vec3(spher, '(r,theta,phi)', 'spher2cart')
+    return Vector3(r * math.sin(theta) * math.cos(phi), r * math.sin(theta) * math.sin(phi), r * math.cos(theta))
+
+
+def cart2spher(cart):
+    """Return the spherical coordinates (r,θ,φ) of the cartesian point (x,y,z), as a Vector3 (see :func:`spher2cart`):
+    r ≥ 0, θ ∈ [0,π], φ ∈ (−π,π]; the origin gives (0,0,0)."""
+    x, y, z = _vec3(cart, '(x,y,z)', 'cart2spher')
+    r = math.sqrt(x * x + y * y + z * z)
+    if r == 0:
+        return Vector3(0, 0, 0)
+    return Vector3(r, math.acos(max(-1., min(1., z / r))), math.atan2(y, x))
+
+
+def xMirror(half):
+    """Mirror a sequence of 2d points around the x axis (changing sign on the y coord). The sequence should start up
+    and then it will wrap from y downwards (or vice versa). A last point lying on the x axis (its own mirror image) is
+    not duplicated."""
+    try:
+        pts = [(float(p[0]), float(p[1])) for p in half]
+    except (TypeError, ValueError, IndexError):
+        raise TypeError('xMirror: half must be a sequence of 2d points.') from None
+    mirrored = pts[:-1] if pts and pts[-1][1] == 0 else pts
+    return pts + [(x, -y) for x, y in reversed(mirrored)]
+
+
+def _tetraVertices(vertices, fn):
+    try:
+        vs = [_vec3(v, 'a vertex', fn) for v in vertices]
+    except TypeError:
+        raise TypeError('%s: the argument must be a sequence of 4 Vector3.' % fn) from None
+    if len(vs) != 4:
+        raise ValueError('%s: a tetrahedron has 4 vertices (got %d).' % (fn, len(vs)))
+    return vs
+
+
+def TetrahedronSignedVolume(vertices):
+    """Signed volume of the tetrahedron given by its 4 vertices: (v₁−v₀)·((v₂−v₀)×(v₃−v₀))/6, positive when v₁, v₂,
+    v₃ turn counterclockwise seen from the side opposite to v₀."""
+    v = _tetraVertices(vertices, 'TetrahedronSignedVolume')
+    return (v[1] - v[0]).dot((v[2] - v[0]).cross(v[3] - v[0])) / 6.
+
+
+def TetrahedronVolume(vertices):
+    """Volume of the tetrahedron given by its 4 vertices (absolute value of :func:`TetrahedronSignedVolume`)."""
+    return abs(TetrahedronSignedVolume(vertices))
+
+
+def TetrahedronInertiaTensor(vertices):
+    """Inertia tensor (unit density) of the tetrahedron given by its 4 vertices, with respect to the origin of the
+    coordinates: I = tr(C)·1 − C with the second moment C = ∫ x xᵀ dV = V/20 (Σᵢ vᵢvᵢᵀ + (Σᵢ vᵢ)(Σᵢ vᵢ)ᵀ)."""
+    v = _tetraVertices(vertices, 'TetrahedronInertiaTensor')
+    vol = TetrahedronVolume(v)
+    s = v[0] + v[1] + v[2] + v[3]
+    C = _zeros33()
+    for p in v:
+        _outerAdd(C, p, p, vol / 20.)
+    _outerAdd(C, s, s, vol / 20.)
+    tr = C[0][0] + C[1][1] + C[2][2]
+    return _matrix([[(tr if r == c else 0.) - C[r][c] for c in range(3)] for r in range(3)])
+
+
+def TetrahedronCentralInertiaTensor(vertices):
+    """Inertia tensor (unit density) of the tetrahedron given by its 4 vertices, with respect to its centroid."""
+    v = _tetraVertices(vertices, 'TetrahedronCentralInertiaTensor')
+    c = (v[0] + v[1] + v[2] + v[3]) / 4.
+    return TetrahedronInertiaTensor([p - c for p in v])
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# colours, display flags, random orientation
+# ----------------------------------------------------------------------------------------------------------------
+def randomOrientation():
+    """Returns (uniformly distributed) random orientation. Taken from Eigen::Quaternion::UnitRandom() source code.
+    Uses standard Python random.random() function(s), you can random.seed() it"""
+    u1, u2, u3 = random.random(), 2 * math.pi * random.random(), 2 * math.pi * random.random()
+    a, b = math.sqrt(1 - u1), math.sqrt(u1)
+    return Quaternion(a * math.sin(u2), a * math.cos(u2), b * math.sin(u3), b * math.cos(u3))
+
+
+@_held
+def randomizeColors(onlyDynamic=False):
+    """Assign random colors to :yref:`Shape::color`.
+
+    If onlyDynamic is true, only dynamic bodies will have the color changed."""
+    for b in list(_O.bodies):
+        if b is not None and b.shape is not None and (b.dynamic or not onlyDynamic):
+            b.shape.color = randomColor()
+
+
+def _setShapeFlag(attr, value, which):
+    with _O.hold():
+        for b in list(_O.bodies):
+            if b is not None and b.shape is not None and which(b):
+                setattr(b.shape, attr, value)
+
+
+def wireAll():
+    """Set :yref:`Shape::wire` on all bodies to True, rendering them with wireframe only."""
+    _setShapeFlag('wire', True, lambda b: True)
+
+
+def wireNone():
+    """Set :yref:`Shape::wire` on all bodies to False, rendering them as solids."""
+    _setShapeFlag('wire', False, lambda b: True)
+
+
+def wireNoSpheres():
+    """Set :yref:`Shape::wire` to True on non-spherical bodies (:yref:`Facets<Facet>`, :yref:`Walls<Wall>`)."""
+    _setShapeFlag('wire', True, lambda b: not isinstance(b.shape, Sphere))
+
+
+def highlightNone():
+    """Reset :yref:`highlight<Shape::highlight>` on all bodies."""
+    _setShapeFlag('highlight', False, lambda b: True)
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# engines, process
+# ----------------------------------------------------------------------------------------------------------------
+def typedEngine(name):
+    """Return first engine from current O.engines, identified by its type (as string)."""
+    for e in _O.engines:
+        if e.__class__.__name__ == name:
+            return e
+    return None
+
+
+def replaceCollider(colliderEngine):
+    """Replaces collider (:yref:`Collider`) engine with the engine supplied. Raises error if no collider is in
+    engines."""
+    if not isinstance(colliderEngine, Collider):
+        raise TypeError('replaceCollider: the new engine must be a Collider, not %s.' % type(colliderEngine).__name__)
+    with _O.hold():
+        engines = _O.engines
+        for k, e in enumerate(engines):
+            if isinstance(e, Collider):
+                engines[k] = colliderEngine
+                _O.engines = engines
+                return
+    raise RuntimeError('replaceCollider: there is no Collider in O.engines to replace.')
+
+
+def vmData():
+    """Return memory usage data from Linux's /proc/[pid]/status, line VmData (in kB, as an int)."""
+    with open('/proc/%d/status' % os.getpid()) as f:
+        for line in f:
+            if line.startswith('VmData:'):
+                return int(line.split()[1])
+    raise RuntimeError('vmData: /proc/%d/status has no VmData line.' % os.getpid())
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# interactions of bodies
+# ----------------------------------------------------------------------------------------------------------------
+@_held
 def avgNumInteractions(cutoff=0., skipFree=False, considerClumps=False):
     r"""Return average numer of interactions per particle, also known as *coordination number* $Z$. This number is
     defined as $Z=2C/N$, where $C$ is number of contacts and $N$ is number of particles. With *skipFree*, particles not
@@ -253,30 +619,31 @@ def avgNumInteractions(cutoff=0., skipFree=False, considerClumps=False):
 
     :param cutoff: cut some relative part of the sample's bounding box away.
     :param skipFree: see above.
-    :param considerClumps: also consider clumps if True (clumps are counted as one particle).
+    :param considerClumps: also consider clumps if cutoff=0 and skipFree=False.
     """
+    bodies = list(_O.bodies)
+    intrs = list(_O.interactions)
     if cutoff == 0 and not skipFree and not considerClumps:
-        n = len([b for b in _O.bodies])
-        return 2 * _O.interactions.countReal() * 1. / n if n else 0.
+        n = len([b for b in bodies if b is not None])
+        return 2. * len(intrs) / n if n else 0.
     lo, hi = aabbExtrema(cutoff)
+    byId = {b.id: b for b in bodies if b is not None}
 
-    def inside(p):
-        return all(lo[i] <= p[i] <= hi[i] for i in range(3))
+    def key(i):
+        b = byId[i]
+        return b.clumpId if considerClumps and b.isClumpMember else i
     nums = {}
-    for b in _O.bodies:
+    for b in byId.values():
         if not b.dynamic or (not considerClumps and b.isClump) or (considerClumps and b.isClumpMember):
             continue
-        if not inside(b.state.pos):
-            continue
-        nums[b.id] = 0
-    key = (lambda i: _O.bodies[i].clumpId if considerClumps and _O.bodies[i].isClumpMember else i)
+        if all(lo[k] <= b.state.pos[k] <= hi[k] for k in range(3)):
+            nums[b.id] = 0
     C = 0
-    for i in _O.interactions:
+    for i in intrs:
         a, b = key(i.id1), key(i.id2)
-        if a in nums:
-            nums[a] += 1
-        if b in nums:
-            nums[b] += 1
+        for k in (a, b):
+            if k in nums:
+                nums[k] += 1
         if a in nums or b in nums:
             C += 1
     N = len(nums)
@@ -287,10 +654,605 @@ def avgNumInteractions(cutoff=0., skipFree=False, considerClumps=False):
     return (2. * C - N1) / (N - N0 - N1) if N - N0 - N1 else 0.
 
 
+@_held
+def numIntrsOfEachBody():
+    """returns list of number of interactions of each body (indexed by body id; real interactions only)"""
+    counts = [0] * len(_O.bodies)
+    for i in list(_O.interactions):
+        counts[i.id1] += 1
+        counts[i.id2] += 1
+    return counts
+
+
+@_held
+def intrsOfEachBody():
+    """returns list of lists of interactions of each body (indexed by body id; real interactions only)"""
+    lists = [[] for _ in range(len(_O.bodies))]
+    for i in list(_O.interactions):
+        lists[i.id1].append(i)
+        lists[i.id2].append(i)
+    return lists
+
+
+@_held
+def getBodyIdsContacts(bodyID=0):
+    """Get a list of body-ids, which contacts the given body."""
+    b = _body(bodyID, 'getBodyIdsContacts')
+    return [i.id2 if i.id1 == b.id else i.id1 for i in list(_O.interactions) if b.id in (i.id1, i.id2)]
+
+
+@_held
+def maxOverlapRatio():
+    r"""Return maximum overlap ration in interactions (with :yref:`ScGeom`) of two :yref:`spheres<Sphere>`. The ratio
+    is computed as $\frac{u_N}{2(r_1 r_2)/(r_1+r_2)}$, where $u_N$ is the current overlap distance and $r_1$, $r_2$ are
+    radii of the two spheres in contact (0 when there is no such contact)."""
+    bodies = list(_O.bodies)
+    ret = 0.
+    for i in list(_O.interactions):
+        s1, s2 = bodies[i.id1].shape, bodies[i.id2].shape
+        if not (isinstance(i.geom, ScGeom) and isinstance(s1, Sphere) and isinstance(s2, Sphere)):
+            continue
+        r1, r2 = s1.radius, s2.radius
+        ret = max(ret, i.geom.penetrationDepth * (r1 + r2) / (2 * r1 * r2))
+    return ret
+
+
+@_held
+def negPosExtremeIds(axis, distFactor):
+    """Return list of ids for spheres (only) that are on extremal ends of the specimen along given axis; distFactor
+    multiplies their radius so that sphere that do not touch the boundary coordinate can also be returned.
+
+    :return: ([ids at the negative end], [ids at the positive end]): a sphere is at the negative end when
+        pos−distFactor·r ≤ the lowest sphere surface along *axis*, at the positive end when pos+distFactor·r ≥ the
+        highest one.
+    """
+    axis = _axis(axis, 'negPosExtremeIds')
+    distFactor = _finite(distFactor, 'distFactor', 'negPosExtremeIds')
+    spheres = _spheres(list(_O.bodies))
+    lo, hi = _sphereExtrema(spheres)
+    neg = [b.id for b in spheres if b.state.pos[axis] - distFactor * b.shape.radius <= lo[axis]]
+    pos = [b.id for b in spheres if b.state.pos[axis] + distFactor * b.shape.radius >= hi[axis]]
+    return neg, pos
+
+
+@_held
+def coordsAndDisplacements(axis, Aabb=()):
+    """Return tuple of 2 same-length lists for coordinates and displacements (coordinate minus reference coordinate)
+    along given axis (1st arg); if the Aabb=((x_min,y_min,z_min),(x_max,y_max,z_max)) box is given, only bodies within
+    this box will be considered."""
+    axis = _axis(axis, 'coordsAndDisplacements')
+    box = _aabbArg(Aabb, 'coordsAndDisplacements')
+    coords, disps = [], []
+    for b in list(_O.bodies):
+        if b is None or (box and not _inBox(b.state.pos, box)):
+            continue
+        coords.append(b.state.pos[axis])
+        disps.append(b.state.pos[axis] - b.state.refPos[axis])
+    return coords, disps
+
+
+def _aabbArg(aabb, fn):
+    """() or a checked (min, max) pair."""
+    if aabb is None or len(aabb) == 0:
+        return None
+    if len(aabb) != 2:
+        raise ValueError('%s: the box must be given as (min corner, max corner), or () for no box.' % fn)
+    return _vec3(aabb[0], 'the min corner', fn), _vec3(aabb[1], 'the max corner', fn)
+
+
+def _inBox(p, box):
+    return all(box[0][k] <= p[k] <= box[1][k] for k in range(3))
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# forces
+# ----------------------------------------------------------------------------------------------------------------
+@_held
+def sumForces(ids, direction):
+    """Return summary force on bodies with given *ids*, projected on the *direction* vector (the dot product with
+    *direction* as given)."""
+    d = _vec3(direction, 'direction', 'sumForces')
+    forces = _O.forces
+    return sum((forces.f(i).dot(d) for i in _ids(ids, 'sumForces')), 0.)
+
+
+@_held
+def sumTorques(ids, axis, axisPt):
+    """Sum forces and torques on bodies given in *ids* with respect to axis specified by a point *axisPt* and its
+    direction *axis*: Σ (tᵢ + (xᵢ−axisPt)×fᵢ)·axis, *axis* as given."""
+    fn = 'sumTorques'
+    ax, pt = _vec3(axis, 'axis', fn), _vec3(axisPt, 'axisPt', fn)
+    forces, ret = _O.forces, 0.
+    for i in _ids(ids, fn):
+        arm = _O.bodies[i].state.pos - pt
+        ret += (forces.t(i) + arm.cross(forces.f(i))).dot(ax)
+    return ret
+
+
+@_held
+def sumFacetNormalForces(ids, axis=-1):
+    """Sum force magnitudes on given bodies (must have :yref:`shape<Body.shape>` of the :yref:`Facet` type),
+    considering only part of forces perpendicular to each :yref:`facet's<Facet>` face; if *axis* has positive value,
+    then the specified axis (0=x, 1=y, 2=z) will be used instead of facet's normals: Σ |fᵢ·nᵢ| (nᵢ the facet's normal
+    in global coordinates), or Σ |fᵢ[axis]|."""
+    fn = 'sumFacetNormalForces'
+    axis = _index(axis, 'axis', fn)
+    if axis > 2:
+        raise ValueError('%s: axis must be -1 (the facets\' normals), 0, 1 or 2 (got %d).' % (fn, axis))
+    forces, ret = _O.forces, 0.
+    for i in _ids(ids, fn):
+        b = _O.bodies[i]
+        if not isinstance(b.shape, Facet):
+            raise TypeError('%s: body #%d is not a Facet (its shape is %s).' % (fn, i, type(b.shape).__name__))
+        f = forces.f(i)
+        ret += abs(f[axis] if axis >= 0 else f.dot(b.state.ori * b.shape.normal))
+    return ret
+
+
+@_held
+def forcesOnPlane(planePt, normal):
+    """Find all interactions deriving from :yref:`NormShearPhys` that cross given plane and sum forces (both normal and
+    shear) on them.
+
+    :param Vector3 planePt: a point on the plane
+    :param Vector3 normal: plane normal (will be normalized).
+    :return: the sum of the forces that the bodies on the negative side of the plane (a body whose centre is on the
+        plane counts as on the negative side) exert on those on the positive side, through the interactions crossing it.
+    """
+    pt, n = _vec3(planePt, 'planePt', 'forcesOnPlane'), _vec3(normal, 'normal', 'forcesOnPlane')
+    if n.norm() == 0:
+        raise ValueError('forcesOnPlane: the normal is a zero vector.')
+    n = n.normalized()
+    bodies = list(_O.bodies)
+    ret = Vector3(0, 0, 0)
+    for i in list(_O.interactions):
+        ph = _phys(i)
+        if ph is None:
+            continue
+        s1, s2 = (bodies[i.id1].state.pos - pt).dot(n), (bodies[i.id2].state.pos - pt).dot(n)
+        if (s1 > 0) == (s2 > 0):
+            continue
+        # NormShearPhys forces are those on body #2
+        f = ph.normalForce + ph.shearForce
+        ret += f if s2 > 0 else -f
+    return ret
+
+
+def forcesOnCoordPlane(coord, axis):
+    """Same as :func:`forcesOnPlane` for the plane perpendicular to *axis* (0, 1, 2) at the coordinate *coord*, with
+    the normal pointing to +axis."""
+    axis = _axis(axis, 'forcesOnCoordPlane')
+    pt, n = Vector3(0, 0, 0), Vector3(0, 0, 0)
+    pt[axis], n[axis] = _finite(coord, 'coord', 'forcesOnCoordPlane'), 1
+    return forcesOnPlane(pt, n)
+
+
+@_held
+def totalForceInVolume():
+    """Return summed forces on all interactions and average isotropic stiffness, as tuple (Vector3,float): the force is
+    Σ over the :yref:`NormShearPhys` interactions of the absolute values of the components of their force
+    (normal+shear), the stiffness the mean of (kn+2ks)/3 (0 with no interactions)."""
+    force, stiff, n = [0.] * 3, 0., 0
+    for i in list(_O.interactions):
+        ph = _phys(i)
+        if ph is None:
+            continue
+        f = ph.normalForce + ph.shearForce
+        for k in range(3):
+            force[k] += abs(f[k])
+        stiff += (ph.kn + 2 * ph.ks) / 3.
+        n += 1
+    return Vector3(*force), (stiff / n if n else 0.)
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# stress, fabric, porosity
+# ----------------------------------------------------------------------------------------------------------------
+def _volumeArg(volume, fn):
+    volume = _finite(volume, 'volume', fn)
+    return volume if volume > 0 else _aabbVolume(fn)
+
+
+@_held
+def getStress(volume=0):
+    r"""Compute and return Love-Weber stress tensor:
+
+    $\sigma_{ij}=\frac{1}{V}\sum_b f_i^b l_j^b$, where the sum is over all interactions, with $f$ the contact force and
+    $l$ the branch vector (joining centers of the bodies). Stress is negativ for repulsive contact forces, i.e.
+    compression. $V$ can be passed to the function. If it is not, it will be equal to the volume of the cell in
+    periodic cases, or to the one deduced from utils.aabbDim() in non-periodic cases.
+
+    $f$ is the force on the interaction's second body (:yref:`NormShearPhys.normalForce` + shearForce), $l$ goes from
+    the second body's centre to the first one's; interactions without a NormShearPhys are skipped.
+    """
+    V = _volumeArg(volume, 'getStress')
+    bodies = list(_O.bodies)
+    S = _zeros33()
+    for i in list(_O.interactions):
+        ph = _phys(i)
+        if ph is not None:
+            _outerAdd(S, ph.normalForce + ph.shearForce, bodies[i.id1].state.pos - bodies[i.id2].state.pos)
+    return _matrix(S) / V
+
+
+def _splitThreshold(values, thresholdForce):
+    """The documented default of the strong/weak split: the mean of the values."""
+    if thresholdForce is None or math.isnan(thresholdForce):
+        return sum(values) / len(values) if values else 0.
+    return thresholdForce
+
+
+@_held
+def normalShearStressTensors(compressionPositive=False, splitNormalTensor=False, thresholdForce=float('nan')):
+    r"""Compute overall stress tensor decomposed in 2 parts, one contributed by normal forces, the other by shear
+    forces. The formulation can be found in [Thornton2000]_, eq. (3):
+
+    .. math:: \sigma_{ij}=\frac{2}{V}\sum R N \vec{n}_i \vec{n}_j+\frac{2}{V}\sum R T \vec{n}_i\vec{t}_j
+
+    where $V$ is the volume (the cell's in periodic simulations; here, aperiodic, the one deduced from
+    utils.aabbDim()), $R$ is "contact radius" (half the current distance between particle centroids), $\vec{n}$ is the
+    normal vector, $\vec{t}$ is a vector perpendicular to $\vec{n}$, $N$ and $T$ are norms of normal and shear forces
+    (compression negative, unless *compressionPositive*); the two parts add up to the (transposed) :func:`getStress`.
+
+    :param bool splitNormalTensor: if true the function returns normal stress tensor split into two parts according
+        to the two subnetworks of strong an weak forces: (strong normal, weak normal, shear).
+    :param Real thresholdForce: threshold value according to which the normal stress tensor can be split (e.g. a zero
+        value would make distinction between tensile and compressive forces); by default the mean of N. A contact is
+        strong when its N is more compressive than the threshold.
+    """
+    fn = 'normalShearStressTensors'
+    V = _aabbVolume(fn)
+    sign = 1. if compressionPositive else -1.
+    bodies = list(_O.bodies)
+    contacts = []
+    for i in list(_O.interactions):
+        ph = _phys(i)
+        if ph is None or not hasattr(i.geom, 'normal'):
+            continue
+        n = i.geom.normal
+        R = .5 * (bodies[i.id2].state.pos - bodies[i.id1].state.pos).norm()
+        contacts.append((n, R, sign * ph.normalForce.dot(n), sign * ph.shearForce))
+    sigT, strong, weak = _zeros33(), _zeros33(), _zeros33()
+    threshold = _splitThreshold([c[2] for c in contacts], thresholdForce) if splitNormalTensor else 0.
+    for n, R, N, Fs in contacts:
+        isStrong = (N > threshold) if compressionPositive else (N < threshold)
+        _outerAdd(strong if (isStrong or not splitNormalTensor) else weak, n, n, 2 * R * N / V)
+        _outerAdd(sigT, n, Fs, 2 * R / V)
+    if splitNormalTensor:
+        return _matrix(strong), _matrix(weak), _matrix(sigT)
+    return _matrix(strong), _matrix(sigT)
+
+
+@_held
+def fabricTensor(cutoff=0.0, splitTensor=False, thresholdForce=float('nan')):
+    r"""Computes the fabric tensor $F_{ij}=\frac{1}{n_c}\sum_c n_i n_j$ [Satake1982]_, for all interactions $c$.
+
+    :param Real cutoff: intended to disregard boundary effects: to define in [0;1] to focus on the interactions
+        located in the centered inner (1-cutoff)^3*$V$ part of the spherical packing $V$ (an interaction is located at
+        its contact point; $V$ the box of utils.aabbExtrema()).
+    :param bool splitTensor: split the fabric tensor into two parts related to the strong (greatest compressive normal
+        forces) and weak contact forces respectively.
+    :param Real thresholdForce: if the fabric tensor is split into two parts, a threshold value can be specified
+        otherwise the mean contact force is considered by default. Use negative signed values for compressive states.
+    :return: (F,) or, with *splitTensor*, (F strong, F weak), each normalised by its own number of contacts (a zero
+        matrix for none).
+    """
+    fn = 'fabricTensor'
+    cutoff = _finite(cutoff, 'cutoff', fn)
+    if not 0 <= cutoff <= 1:
+        raise ValueError('%s: cutoff must be in [0;1] (got %r).' % (fn, cutoff))
+    box = None
+    if cutoff > 0:
+        lo, hi = aabbExtrema()
+        c, half = .5 * (lo + hi), (.5 * (1 - cutoff)) * (hi - lo)
+        box = (c - half, c + half)
+    contacts = []
+    for i in list(_O.interactions):
+        g = i.geom
+        if not hasattr(g, 'normal') or (box and not _inBox(g.contactPoint, box)):
+            continue
+        ph = _phys(i)
+        fN = -ph.normalForce.dot(g.normal) if ph is not None else 0.
+        contacts.append((g.normal, fN))
+    groups = [contacts]
+    if splitTensor:
+        t = _splitThreshold([c[1] for c in contacts], thresholdForce)
+        groups = [[c for c in contacts if c[1] < t], [c for c in contacts if c[1] >= t]]
+    ret = []
+    for g in groups:
+        F = _zeros33()
+        for n, _ in g:
+            _outerAdd(F, n, n, 1. / len(g))
+        ret.append(_matrix(F))
+    return tuple(ret)
+
+
+@_held
+def bodyStressTensors():
+    r"""Compute and return a table with per-particle stress tensors. Each tensor represents the average stress in one
+    particle, obtained from the contour integral of applied load:
+    $\sigma_{ij}=\frac{1}{V}\sum_b x_i^b f_j^b$ over the contacts $b$ of the particle, $x^b$ the contact point
+    (:yref:`ScGeom.contactPoint`) relative to the particle's centre and $f^b$ the contact force on the particle.
+    The list is indexed by body id; bodies with no volume (not a :yref:`Sphere` or a :yref:`Box`) get a zero matrix.
+    """
+    bodies = list(_O.bodies)
+    S = [_zeros33() for _ in bodies]
+    for i in list(_O.interactions):
+        ph = _phys(i)
+        if ph is None or not hasattr(i.geom, 'contactPoint'):
+            continue
+        f2 = ph.normalForce + ph.shearForce
+        c = i.geom.contactPoint
+        _outerAdd(S[i.id1], c - bodies[i.id1].state.pos, f2, -1.)
+        _outerAdd(S[i.id2], c - bodies[i.id2].state.pos, f2, 1.)
+    ret = []
+    for b, s in zip(bodies, S):
+        v = _bodyVolume(b) if b is not None else 0.
+        ret.append(_matrix(s) / v if v > 0 else Matrix3.Zero)
+    return ret
+
+
+@_held
+def porosity(volume=-1):
+    r"""Compute packing porosity $\frac{V-V_s}{V}$ where $V$ is overall volume and $V_s$ is volume of spheres.
+
+    :param float volume: overall volume $V$. For periodic simulations, current volume of the :yref:`Cell` is used. For
+        aperiodic simulations, the value deduced from utils.aabbDim() is used. For compatibility reasons, positive values
+        passed by the user are also accepted in this case.
+    """
+    V = _volumeArg(volume, 'porosity')
+    return (V - getSpheresVolume()) / V
+
+
+@_held
+def voxelPorosity(resolution=200, start=Vector3(0, 0, 0), end=Vector3(0, 0, 0)):
+    r"""Compute packing porosity $\frac{V-V_v}{V}$ where $V$ is a specified volume (from start to end) and $V_v$ is
+    volume of voxels that fall inside any sphere. The calculation method is to divide whole volume into a dense grid
+    of voxels (at given resolution: *resolution* voxels along each axis), and count the voxels (their centres) that
+    fall inside any of the spheres. This method allows one to calculate porosity in any given sub-volume of a whole
+    sample. It is properly excluding part of a sphere that does not fall inside a specified volume. When start and end
+    are equal (the default), the box of utils.aabbExtrema() is used.
+
+    :param int resolution: voxel grid resolution (one byte per voxel: resolution=800 uses 500MB of RAM).
+    :param Vector3 start: start corner of the volume.
+    :param Vector3 end: end corner of the volume.
+    """
+    import numpy
+    fn = 'voxelPorosity'
+    res = _index(resolution, 'resolution', fn)
+    if res < 1:
+        raise ValueError('%s: resolution must be positive (got %d).' % (fn, res))
+    lo, hi = _vec3(start, 'start', fn), _vec3(end, 'end', fn)
+    if lo == hi:
+        lo, hi = aabbExtrema()
+    lo, hi = lo.cwiseMin(hi), lo.cwiseMax(hi)
+    size = hi - lo
+    if not (all(math.isfinite(size[k]) for k in range(3)) and min(size) > 0):
+        raise ValueError('%s: the volume from start to end is empty.' % fn)
+    h = [size[k] / res for k in range(3)]
+    axes = [lo[k] + (numpy.arange(res) + .5) * h[k] for k in range(3)]
+    full = numpy.zeros((res, res, res), dtype=bool)
+    for b in _spheres(list(_O.bodies)):
+        p, r = b.state.pos, b.shape.radius
+        rng = []
+        for k in range(3):
+            a = max(0, int(math.floor((p[k] - r - lo[k]) / h[k])))
+            z = min(res, int(math.ceil((p[k] + r - lo[k]) / h[k])) + 1)
+            rng.append((a, z))
+        if any(a >= z for a, z in rng):
+            continue
+        dx, dy, dz = [(axes[k][rng[k][0]:rng[k][1]] - p[k]) ** 2 for k in range(3)]
+        inside = dx[:, None, None] + dy[None, :, None] + dz[None, None, :] <= r * r
+        full[rng[0][0]:rng[0][1], rng[1][0]:rng[1][1], rng[2][0]:rng[2][1]] |= inside
+    return 1. - float(full.sum()) / res ** 3
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# momentum, time steps
+# ----------------------------------------------------------------------------------------------------------------
+@_held
+def angularMomentum(origin=Vector3(0, 0, 0)):
+    """Total angular momentum of the dynamic bodies with respect to *origin*:
+    Σ (xᵢ−origin)×mᵢvᵢ + Iᵢωᵢ, the inertia tensor Iᵢ in global coordinates (rotated by the body's orientation)."""
+    o = _vec3(origin, 'origin', 'angularMomentum')
+    ret = Vector3(0, 0, 0)
+    for b in list(_O.bodies):
+        if b is None or not b.dynamic:
+            continue
+        s = b.state
+        local = s.ori.conjugate() * s.angVel
+        ret += (s.pos - o).cross(s.mass * s.vel) + s.ori * local.cwiseProduct(s.inertia)
+    return ret
+
+
+@_held
+def RayleighWaveTimeStep():
+    r"""Determination of time step according to Rayleigh wave speed of force propagation: the smallest, over the
+    spheres with an :yref:`ElastMat`, of the time the Rayleigh wave takes to cross the radius,
+    $r\sqrt{\rho/G}/(0.1631\nu+0.876605)$ with $G=E/(2(1+\nu))$ (inf with no such sphere, as :func:`PWaveTimeStep`)."""
+    dt = float('inf')
+    for b in _spheres(list(_O.bodies)):
+        m = b.mat
+        if not isinstance(m, ElastMat):
+            continue
+        G = m.young / (2 * (1 + m.poisson))
+        dt = min(dt, b.shape.radius * math.sqrt(m.density / G) / (.1631 * m.poisson + .876605))
+    return dt
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# changing bodies
+# ----------------------------------------------------------------------------------------------------------------
+def _axesArg(axis, fn):
+    if not isinstance(axis, str) or not axis or any(c not in 'xyz' for c in axis):
+        raise ValueError("%s: axis must be a string of the letters x, y, z (e.g. 'xyz', 'xy'), not %r." % (fn, axis))
+    return ['xyz'.index(c) for c in axis]
+
+
+def _setVectorComponents(bodyId, value, axis, attr, fn):
+    with _O.hold():
+        b = _body(bodyId, fn)
+        v = _vec3(value, attr, fn)
+        cur = getattr(b.state, attr)
+        for k in _axesArg(axis, fn):
+            cur[k] = v[k]
+        setattr(b.state, attr, cur)
+
+
+def setBodyPosition(id, pos, axis='xyz'):
+    """Set a body position from its id and a new vector3r.
+
+    :param int id: the body id.
+    :param Vector3 pos: the desired updated position.
+    :param str axis: the axis along which the position has to be updated (ex: if axis=="xy" and
+        pos==Vector3r(r0,r1,r2), r2 will be ignored and the position along z will not be updated).
+    """
+    _setVectorComponents(id, pos, axis, 'pos', 'setBodyPosition')
+
+
+def setBodyVelocity(id, vel, axis='xyz'):
+    """Set a body velocity from its id and a new vector3r.
+
+    :param int id: the body id.
+    :param Vector3 vel: the desired updated velocity.
+    :param str axis: the axis along which the velocity has to be updated (ex: if axis=="xy" and
+        vel==Vector3r(r0,r1,r2), r2 will be ignored and the velocity along z will not be updated).
+    """
+    _setVectorComponents(id, vel, axis, 'vel', 'setBodyVelocity')
+
+
+def setBodyAngularVelocity(id, angVel):
+    """Set a body angular velocity from its id and a new Vector3r.
+
+    :param int id: the body id.
+    :param Vector3 angVel: the desired updated angular velocity.
+    """
+    _setVectorComponents(id, angVel, 'xyz', 'angVel', 'setBodyAngularVelocity')
+
+
+def setBodyOrientation(id, ori):
+    """Set a body orientation from its id and a new Quaternionr.
+
+    :param int id: the body id.
+    :param Quaternion ori: the desired updated orientation.
+    """
+    if not isinstance(ori, Quaternion):
+        raise TypeError('setBodyOrientation: ori must be a Quaternion, not %s.' % type(ori).__name__)
+    with _O.hold():
+        _body(id, 'setBodyOrientation').state.ori = ori
+
+
+def setBodyColor(id, color):
+    """Set a body color from its id and a new Vector3r.
+
+    :param int id: the body id.
+    :param Vector3 color: the desired updated color.
+    """
+    c = _vec3(color, 'color', 'setBodyColor')
+    with _O.hold():
+        b = _body(id, 'setBodyColor')
+        if b.shape is None:
+            raise ValueError('setBodyColor: body #%d has no shape to color.' % b.id)
+        b.shape.color = c
+
+
+@_held
+def shiftBodies(ids, shift):
+    """Shifts bodies listed in ids without updating their velocities (returns 1.0)."""
+    s = _vec3(shift, 'shift', 'shiftBodies')
+    for i in _ids(ids, 'shiftBodies'):
+        st = _O.bodies[i].state
+        st.pos = st.pos + s
+    return 1.
+
+
+@_held
+def setRefSe3():
+    """Set reference :yref:`positions<State::refPos>` and :yref:`orientations<State::refOri>` of all :yref:`bodies<Body>`
+    equal to their current :yref:`positions<State::pos>` and :yref:`orientations<State::ori>`."""
+    for b in list(_O.bodies):
+        if b is not None:
+            b.state.refPos, b.state.refOri = b.state.pos, b.state.ori
+
+
+@_held
+def setContactFriction(angleRad):
+    """Modify the friction angle (in radians) inside the material classes and existing contacts. The friction for
+    non-dynamic bodies is not modified: the materials of the dynamic bodies get *angleRad*, and every existing
+    :yref:`FrictPhys` contact tan(min(φ₁,φ₂)) of its bodies' materials' friction angles (as
+    :yref:`Ip2_FrictMat_FrictMat_FrictPhys` does)."""
+    angle = _finite(angleRad, 'angleRad', 'setContactFriction')
+    bodies = list(_O.bodies)
+    for b in bodies:
+        if b is not None and b.dynamic and isinstance(b.mat, FrictMat):
+            b.mat.frictionAngle = angle
+    for i in list(_O.interactions):
+        m1, m2 = bodies[i.id1].mat, bodies[i.id2].mat
+        if isinstance(i.phys, FrictPhys) and isinstance(m1, FrictMat) and isinstance(m2, FrictMat):
+            i.phys.tangensOfFrictionAngle = math.tan(min(m1.frictionAngle, m2.frictionAngle))
+
+
+def _multiplierArg(multiplier, fn):
+    m = _finite(multiplier, 'multiplier', fn)
+    if m <= 0:
+        raise ValueError('%s: multiplier must be positive (got %r).' % (fn, m))
+    return m
+
+
+def _grow(b, m, updateMass):
+    b.shape.radius = b.shape.radius * m
+    if updateMass:
+        b.state.mass = b.state.mass * m ** 3
+        b.state.inertia = b.state.inertia * m ** 5
+
+
+def growParticle(bodyID, multiplier, updateMass=True):
+    """Change the size of a single sphere (to be implemented: single clump). If updateMass=True, then the mass is
+    updated (mass·multiplier³, inertia·multiplier⁵)."""
+    m = _multiplierArg(multiplier, 'growParticle')
+    with _O.hold():
+        b = _body(bodyID, 'growParticle')
+        if not isinstance(b.shape, Sphere):
+            raise TypeError('growParticle: body #%d is not a Sphere (its shape is %s).' % (b.id, type(b.shape).__name__))
+        _grow(b, m, updateMass)
+
+
+@_held
+def growParticles(multiplier, updateMass=True, dynamicOnly=True):
+    """Change the size of spheres and clumps of spheres by the multiplier. If updateMass=True, then the mass and
+    inertia are updated. dynamicOnly=True will select dynamic bodies."""
+    m = _multiplierArg(multiplier, 'growParticles')
+    for b in _spheres(list(_O.bodies)):
+        if b.dynamic or not dynamicOnly:
+            _grow(b, m, updateMass)
+
+
+def setNewVerticesOfFacet(b, v1, v2, v3):
+    """Sets new vertices (in global coordinates) to given facet: its position becomes the centre of the inscribed
+    circle, as in :func:`facet`."""
+    fn = 'setNewVerticesOfFacet'
+    if not isinstance(b, Body) or not isinstance(b.shape, Facet):
+        raise TypeError('%s: b must be a Body with a Facet shape.' % fn)
+    vs = [_vec3(v, 'a vertex', fn) for v in (v1, v2, v3)]
+    if (vs[1] - vs[0]).cross(vs[2] - vs[0]).norm() == 0:
+        raise ValueError('%s: the vertices are collinear (zero area).' % fn)
+    c = inscribedCircleCenter(*vs)
+    with _O.hold():
+        q = b.state.ori.conjugate()
+        b.state.pos = c
+        b.shape.setVertices(*[q * (v - c) for v in vs])
+
+
 def facetBox(*args, **kw):
     """Same as :func:`yade.geom.facetBox` (the name the tutorial prose uses)."""
     from yade import geom
     return geom.facetBox(*args, **kw)
+
+
+def facetCylinder(*args, **kw):
+    """Same as :func:`yade.geom.facetCylinder`."""
+    from yade import geom
+    return geom.facetCylinder(*args, **kw)
 
 
 def runningInBatch():
@@ -464,3 +1426,347 @@ def readParamsFromTable(tableFileLine=None, noTableOk=True, unknownOk=False, **k
     finally:
         del frame
     return len(assigned)
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# distributions, histograms, plots
+# ----------------------------------------------------------------------------------------------------------------
+@_held
+def psd(bins=5, mass=True, mask=-1):
+    """Calculates particle size distribution (of the spheres' diameters).
+
+    :param int bins: number of bins
+    :param bool mass: if true, the mass-PSD will be calculated (else the number of particles is counted)
+    :param int mask: :yref:`Body.mask` for the body
+    :return: binsSizes, binsProc, binsSumCum (numpy arrays of bins+1 values): binsSizes the bins' boundaries, from the
+        smallest to the largest diameter; binsSumCum[k] how much material (in units) is in the bins below binsSizes[k],
+        cumulative (0 at the smallest diameter, all the material at the largest); binsProc the same as a share of all
+        the material (1 = 100 %). False when all the spheres have the same size (no distribution to bin).
+    """
+    import numpy
+    fn = 'psd'
+    bins = _index(bins, 'bins', fn)
+    if bins < 1:
+        raise ValueError('%s: bins must be positive (got %d).' % (fn, bins))
+    mask = _index(mask, 'mask', fn)
+    spheres = _spheres(list(_O.bodies), mask)
+    if not spheres:
+        raise ValueError('%s: there are no spheres (matching mask=%d).' % (fn, mask))
+    diam = [2 * b.shape.radius for b in spheres]
+    dMin, dMax = min(diam), max(diam)
+    if dMin == dMax:
+        return False
+    amount = numpy.zeros(bins)
+    width = (dMax - dMin) / bins
+    for b, d in zip(spheres, diam):
+        amount[min(bins - 1, int((d - dMin) / width))] += b.state.mass if mass else 1
+    binsSizes = numpy.linspace(dMin, dMax, bins + 1)
+    binsSumCum = numpy.concatenate(([0.], numpy.cumsum(amount)))
+    return binsSizes, binsSumCum / binsSumCum[-1], binsSumCum
+
+
+def bodyNumInteractionsHistogram(aabb):
+    """Histogram of the number of (real) interactions of the dynamic bodies whose centre is inside *aabb*
+    ((min corner, max corner), or () for all).
+
+    :return: ([0,1,…,maximum number of interactions], [number of bodies having that many]).
+    """
+    box = _aabbArg(aabb, 'bodyNumInteractionsHistogram')
+    with _O.hold():
+        bodies, counts = list(_O.bodies), numIntrsOfEachBody()
+    nums = [counts[b.id] for b in bodies if b is not None and b.dynamic and (box is None or _inBox(b.state.pos, box))]
+    hist = [0] * (max(nums) + 1 if nums else 0)
+    for n in nums:
+        hist[n] += 1
+    return list(range(len(hist))), hist
+
+
+@_held
+def interactionAnglesHistogram(axis, mask=0, bins=20, aabb=(), sphSph=0, minProjLen=1e-6):
+    """Histogram of the directions of the interactions' normals (from the first body to the second) projected on the
+    plane perpendicular to *axis*: the angle from the next axis ((axis+1)%3) towards the one after, in (−π,π].
+
+    :param int mask: if non-zero, only interactions whose both bodies' :yref:`Body.mask` share a bit with it
+    :param int bins: number of equal bins over (−π,π]
+    :param aabb: (min corner, max corner): only interactions whose both bodies' centres are inside; () for all
+    :param bool sphSph: only sphere-sphere interactions
+    :param float minProjLen: skip normals whose projection on the plane is shorter than this
+    :return: ([centres of the bins], [number of interactions in each])
+    """
+    fn = 'interactionAnglesHistogram'
+    axis, mask, bins = _axis(axis, fn), _index(mask, 'mask', fn), _index(bins, 'bins', fn)
+    if bins < 1:
+        raise ValueError('%s: bins must be positive (got %d).' % (fn, bins))
+    box = _aabbArg(aabb, fn)
+    a1, a2 = (axis + 1) % 3, (axis + 2) % 3
+    bodies = list(_O.bodies)
+    width = 2 * math.pi / bins
+    counts = [0] * bins
+    for i in list(_O.interactions):
+        b1, b2 = bodies[i.id1], bodies[i.id2]
+        if mask and not (b1.mask & mask and b2.mask & mask):
+            continue
+        if sphSph and not (isinstance(b1.shape, Sphere) and isinstance(b2.shape, Sphere)):
+            continue
+        if box and not (_inBox(b1.state.pos, box) and _inBox(b2.state.pos, box)):
+            continue
+        n = getattr(i.geom, 'normal', None)
+        if n is None or math.hypot(n[a1], n[a2]) < minProjLen:
+            continue
+        k = int(math.ceil((math.atan2(n[a2], n[a1]) + math.pi) / width)) - 1
+        counts[min(bins - 1, max(0, k))] += 1
+    return [-math.pi + (k + .5) * width for k in range(bins)], counts
+
+
+def _pyplot():
+    import matplotlib
+    from matplotlib import pyplot
+    return matplotlib, pyplot
+
+
+def _showIfInteractive(fig):
+    matplotlib, pyplot = _pyplot()
+    if matplotlib.get_backend().lower() not in ('agg', 'pdf', 'ps', 'svg', 'cairo', 'template'):
+        pyplot.show(block=False)
+
+
+def plotNumInteractionsHistogram(cutoff=0.0):
+    """Plot histogram with number of interactions per body, optionally cutting away *cutoff* relative axis-aligned
+    box from specimen margin. Returns the figure."""
+    nums, counts = bodyNumInteractionsHistogram(aabbExtrema(cutoff))
+    matplotlib, pyplot = _pyplot()
+    fig = pyplot.figure()
+    ax = fig.add_subplot(111)
+    ax.bar(nums, counts)
+    ax.set_xlabel('Number of interactions')
+    ax.set_ylabel('Body count')
+    _showIfInteractive(fig)
+    return fig
+
+
+def plotDirections(aabb=(), mask=0, bins=20, numHist=True, noShow=False, sphSph=False):
+    """Plot 3 histograms for distribution of interaction directions, in yz,xz and xy planes and (optional but default)
+    histogram of number of interactions per body. If sphSph only sphere-sphere interactions are considered for the 3
+    directions histograms.
+
+    :return: If *noShow* is False, displays the figure and returns nothing. If *noShow*, the figure object is returned
+        without being displayed (works the same way as :yref:`yade.plot.plot`).
+    """
+    matplotlib, pyplot = _pyplot()
+    fig = pyplot.figure()
+    n = 4 if numHist else 3
+    for axis, title in enumerate(('yz', 'xz', 'xy')):
+        angles, counts = interactionAnglesHistogram(axis, mask=mask, bins=bins, aabb=aabb, sphSph=sphSph)
+        ax = fig.add_subplot(1, n, axis + 1, projection='polar')
+        ax.bar(angles, counts, width=2 * math.pi / bins)
+        ax.set_title(title)
+    if numHist:
+        nums, counts = bodyNumInteractionsHistogram(aabb if aabb else aabbExtrema())
+        ax = fig.add_subplot(1, n, 4)
+        ax.bar(nums, counts)
+        ax.set_title('Number of interactions')
+    if noShow:
+        return fig
+    _showIfInteractive(fig)
+    return None
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# uniaxial tests
+# ----------------------------------------------------------------------------------------------------------------
+def _hullArea(pts):
+    """Area of the convex hull of 2d points (monotone chain)."""
+    pts = sorted(set(pts))
+    if len(pts) < 3:
+        return 0.
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    def half(seq):
+        h = []
+        for p in seq:
+            while len(h) >= 2 and cross(h[-2], h[-1], p) <= 0:
+                h.pop()
+            h.append(p)
+        return h[:-1]
+    hull = half(pts) + half(reversed(pts))
+    return .5 * abs(sum(hull[k - 1][0] * hull[k][1] - hull[k][0] * hull[k - 1][1] for k in range(len(hull))))
+
+
+@_held
+def approxSectionArea(coord, axis):
+    """Compute area of convex hull when when taking (swept) spheres crossing the plane at coord, perpendicular to axis:
+    the convex hull of the centres, projected on the plane, of the spheres that the plane crosses."""
+    axis = _axis(axis, 'approxSectionArea')
+    coord = _finite(coord, 'coord', 'approxSectionArea')
+    a1, a2 = (axis + 1) % 3, (axis + 2) % 3
+    return _hullArea([(b.state.pos[a1], b.state.pos[a2]) for b in _spheres(list(_O.bodies))
+                      if abs(b.state.pos[axis] - coord) <= b.shape.radius])
+
+
+def _loadSpheresText(filename, **kw):
+    """Append the spheres of an ASCII file (x y z r per line, # comments) to the simulation; returns their ids."""
+    ids = []
+    with open(filename) as f:
+        for n, line in enumerate(f, 1):
+            line = line.split('#', 1)[0].split()
+            if not line:
+                continue
+            try:
+                x, y, z, r = [float(v) for v in line[:4]]
+            except ValueError:
+                raise ValueError('%s:%d: expected "x y z radius", got %r.' % (filename, n, ' '.join(line))) from None
+            ids.append(_O.bodies.append(sphere((x, y, z), r, **kw)))
+    return ids
+
+
+def uniaxialTestFeatures(filename=None, areaSections=10, axis=-1, distFactor=2.2, **kw):
+    """Get some data about the current packing useful for uniaxial test:
+
+    #. Find the dimensions that is the longest (uniaxial loading axis)
+
+    #. Find the minimum cross-section area of the specimen by examining several (areaSections) sections perpendicular
+       to axis, computing area of the convex hull for each one. This will work also for non-prismatic specimen.
+
+    #. Find the bodies that are on the negative/positive boundary, to which the straining condition should be applied.
+
+    :param filename: if given, spheres will be loaded from this file (ASCII format: x y z r per line; *kw* go to
+        :func:`sphere`); if not, current simulation will be used.
+    :param float areaSection: number of section that will be used to estimate cross-section (evenly spaced inside
+        the specimen: at the middles of areaSections equal slices)
+    :param ∈{0,1,2} axis: if given, force strained axis, rather than computing it from predominant length
+    :return: dictionary with keys ``negIds``, ``posIds``, ``axis``, ``area``.
+    """
+    fn = 'uniaxialTestFeatures'
+    if filename is not None:
+        _loadSpheresText(filename, **kw)
+    n = _index(areaSections, 'areaSections', fn)
+    if n < 1:
+        raise ValueError('%s: areaSections must be positive (got %d).' % (fn, n))
+    with _O.hold():
+        lo, hi = aabbExtrema()
+        if not math.isfinite(lo[0]):
+            raise ValueError('%s: there are no spheres.' % fn)
+        dim = hi - lo
+        axis = _index(axis, 'axis', fn)
+        if axis < 0:
+            axis = max(range(3), key=lambda k: dim[k])
+        axis = _axis(axis, fn)
+        area = min(approxSectionArea(lo[axis] + (k + .5) * dim[axis] / n, axis) for k in range(n))
+        negIds, posIds = negPosExtremeIds(axis, distFactor)
+    return {'negIds': negIds, 'posIds': posIds, 'axis': axis, 'area': area}
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# performance tracking
+# ----------------------------------------------------------------------------------------------------------------
+class _PerformanceTracker(threading.Thread):
+    """The thread of :func:`trackPerfomance`: every *updateTime* seconds, a sample (real time [s], O.iter, steps per
+    second since the previous sample, number of interactions, :func:`vmData` [kB]) goes to ``samples``, and the figure
+    ``figure`` (steps per second and memory against real time) is redrawn. ``stop()`` ends it."""
+
+    def __init__(self, updateTime):
+        threading.Thread.__init__(self, name='trackPerfomance', daemon=True)
+        self.updateTime, self.samples, self.figure = updateTime, [], None
+        self._stop = threading.Event()
+
+    def stop(self):
+        self._stop.set()
+
+    def sample(self):
+        import time
+        t, it = time.time(), _O.iter
+        prev = self.samples[-1] if self.samples else None
+        speed = (it - prev[1]) / (t - prev[0]) if prev and t > prev[0] else 0.
+        self.samples.append((t, it, speed, len(_O.interactions), vmData()))
+
+    def redraw(self):
+        try:
+            matplotlib, pyplot = _pyplot()
+        except ImportError:
+            return
+        if self.figure is None:
+            self.figure = pyplot.figure()
+            self.figure.add_subplot(211)
+            self.figure.add_subplot(212)
+        t0 = self.samples[0][0]
+        axes = self.figure.axes
+        for ax, col, label in ((axes[0], 2, 'steps per second'), (axes[1], 4, 'VmData [kB]')):
+            ax.clear()
+            ax.plot([s[0] - t0 for s in self.samples], [s[col] for s in self.samples])
+            ax.set_ylabel(label)
+        axes[1].set_xlabel('real time [s]')
+        self.figure.canvas.draw_idle()
+
+    def run(self):
+        while not self._stop.is_set():
+            self.sample()
+            self.redraw()
+            self._stop.wait(self.updateTime)
+
+
+def trackPerfomance(updateTime=5):
+    """Track perfomance of a simulation. (Experimental) Will create new thread to produce some plots. Useful for track
+    perfomance of long run simulations (in bath mode for example). Returns the thread (its ``samples``, its
+    ``figure``, ``stop()``)."""
+    updateTime = _finite(updateTime, 'updateTime', 'trackPerfomance')
+    if updateTime <= 0:
+        raise ValueError('trackPerfomance: updateTime must be positive (got %r).' % updateTime)
+    t = _PerformanceTracker(updateTime)
+    t.start()
+    return t
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# functions whose feature does not exist in this version yet
+# ----------------------------------------------------------------------------------------------------------------
+def _missing(name, feature):
+    def missing(*args, **kw):
+        raise NotImplementedError('utils.%s needs %s, which is not available in this version yet.' % (name, feature))
+    missing.__name__ = missing.__qualname__ = name
+    missing.__doc__ = 'Not available in this version yet: needs %s.' % feature
+    return missing
+
+
+_PERIODIC = 'the periodic cell'
+_CLUMPS = 'clumps'
+_POLYHEDRA = 'polyhedra (Polyhedra)'
+_TETRA = 'tetrahedral bodies (Tetra)'
+_LEVELSET = 'level-set bodies (LevelSet)'
+_2D = '2D simulations (discs)'
+_PROFILES = 'depth profiles (the fluid coupling)'
+_VIDEO = 'video encoding (snapshots and an encoder)'
+flipCell = _missing('flipCell', _PERIODIC)
+stressTensorOfPeriodicCell = _missing('stressTensorOfPeriodicCell', _PERIODIC)
+getStressAndTangent = _missing('getStressAndTangent', _PERIODIC)
+getDynamicStress = _missing('getDynamicStress', _PERIODIC)
+getTotalDynamicStress = _missing('getTotalDynamicStress', _PERIODIC)
+clumpTemplate = _missing('clumpTemplate', _CLUMPS)
+distIniClump = _missing('distIniClump', _CLUMPS)
+insideClump = _missing('insideClump', _CLUMPS)
+polyhedron = _missing('polyhedron', _POLYHEDRA)
+tetraPoly = _missing('tetraPoly', _POLYHEDRA)
+tetra = _missing('tetra', _TETRA)
+TetrahedronWithLocalAxesPrincipal = _missing('TetrahedronWithLocalAxesPrincipal', _TETRA)
+levelSetBody = _missing('levelSetBody', _LEVELSET)
+lsSimpleShape = _missing('lsSimpleShape', _LEVELSET)
+nGP = _missing('nGP', _LEVELSET)
+phiIniCppPy = _missing('phiIniCppPy', _LEVELSET)
+phiIniPy = _missing('phiIniPy', _LEVELSET)
+distApproxRose = _missing('distApproxRose', _LEVELSET)
+distApproxSE = _missing('distApproxSE', _LEVELSET)
+distIniSE = _missing('distIniSE', _LEVELSET)
+initMPI = _missing('initMPI', 'MPI (the fluid coupling)')
+getCapillaryStress = _missing('getCapillaryStress', 'capillary physics (CapillaryPhys)')
+getViscoelasticFromSpheresInteraction = _missing('getViscoelasticFromSpheresInteraction', 'viscoelastic physics (ViscElPhys)')
+voidratio2D = _missing('voidratio2D', _2D)
+getSpheresVolume2D = _missing('getSpheresVolume2D', _2D)
+voxelPorosityTriaxial = _missing('voxelPorosityTriaxial', 'TriaxialCompressionEngine')
+getDepthProfiles = _missing('getDepthProfiles', _PROFILES)
+getDepthProfiles_center = _missing('getDepthProfiles_center', _PROFILES)
+getStressProfile = _missing('getStressProfile', _PROFILES)
+getStressProfile_contact = _missing('getStressProfile_contact', _PROFILES)
+spiralProject = _missing('spiralProject', 'helix engines (HelixEngine)')
+makeVideo = _missing('makeVideo', _VIDEO)
+encodeVideoFromFrames = _missing('encodeVideoFromFrames', _VIDEO)
