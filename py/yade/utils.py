@@ -1513,7 +1513,10 @@ def interactionAnglesHistogram(axis, mask=0, bins=20, aabb=(), sphSph=0, minProj
         n = getattr(i.geom, 'normal', None)
         if n is None or math.hypot(n[a1], n[a2]) < minProjLen:
             continue
-        k = int(math.ceil((math.atan2(n[a2], n[a1]) + math.pi) / width)) - 1
+        angle = math.atan2(n[a2], n[a1])
+        if angle <= -math.pi:  # atan2(-0., x<0): the direction of π
+            angle = math.pi
+        k = int(math.ceil((angle + math.pi) / width)) - 1
         counts[min(bins - 1, max(0, k))] += 1
     return [-math.pi + (k + .5) * width for k in range(bins)], counts
 
@@ -1663,16 +1666,17 @@ def uniaxialTestFeatures(filename=None, areaSections=10, axis=-1, distFactor=2.2
 # ----------------------------------------------------------------------------------------------------------------
 class _PerformanceTracker(threading.Thread):
     """The thread of :func:`trackPerfomance`: every *updateTime* seconds, a sample (real time [s], O.iter, steps per
-    second since the previous sample, number of interactions, :func:`vmData` [kB]) goes to ``samples``, and the figure
-    ``figure`` (steps per second and memory against real time) is redrawn. ``stop()`` ends it."""
+    second since the previous sample, number of interactions, :func:`vmData` [kB]) goes to ``samples``, and the
+    matplotlib figure ``figure`` (steps per second and memory against real time; not shown, e.g. ``savefig`` it) is
+    drawn again. ``stop()`` ends it."""
 
     def __init__(self, updateTime):
         threading.Thread.__init__(self, name='trackPerfomance', daemon=True)
         self.updateTime, self.samples, self.figure = updateTime, [], None
-        self._stop = threading.Event()
+        self._halt = threading.Event()
 
     def stop(self):
-        self._stop.set()
+        self._halt.set()
 
     def sample(self):
         import time
@@ -1683,11 +1687,14 @@ class _PerformanceTracker(threading.Thread):
 
     def redraw(self):
         try:
-            matplotlib, pyplot = _pyplot()
+            from matplotlib.backends.backend_agg import FigureCanvasAgg
+            from matplotlib.figure import Figure
         except ImportError:
             return
         if self.figure is None:
-            self.figure = pyplot.figure()
+            # not pyplot: this thread is not the one of a GUI
+            self.figure = Figure()
+            FigureCanvasAgg(self.figure)
             self.figure.add_subplot(211)
             self.figure.add_subplot(212)
         t0 = self.samples[0][0]
@@ -1697,13 +1704,13 @@ class _PerformanceTracker(threading.Thread):
             ax.plot([s[0] - t0 for s in self.samples], [s[col] for s in self.samples])
             ax.set_ylabel(label)
         axes[1].set_xlabel('real time [s]')
-        self.figure.canvas.draw_idle()
+        self.figure.canvas.draw()
 
     def run(self):
-        while not self._stop.is_set():
+        while not self._halt.is_set():
             self.sample()
             self.redraw()
-            self._stop.wait(self.updateTime)
+            self._halt.wait(self.updateTime)
 
 
 def trackPerfomance(updateTime=5):
