@@ -12,15 +12,16 @@ matplotlib.use('Agg')
 
 from yade import O, utils
 from yade.minieigenHP import Matrix3, Quaternion, Vector2, Vector3
-from yade.wrapper import (Bo1_Sphere_Aabb, Bo1_Wall_Aabb, ForceResetter, FrictMat, Ig2_Sphere_Sphere_ScGeom, Ig2_Wall_Sphere_ScGeom,
+from yade.wrapper import (Bo1_Box_Aabb, Bo1_Sphere_Aabb, Bo1_Wall_Aabb, ForceResetter, FrictMat, Ig2_Box_Sphere_ScGeom,
+                          Ig2_Sphere_Sphere_ScGeom, Ig2_Wall_Sphere_ScGeom,
                           InsertionSortCollider, InteractionLoop, Ip2_FrictMat_FrictMat_FrictPhys, Law2_ScGeom_FrictPhys_CundallStrack,
                           NewtonIntegrator)
 
 
 def contactEngines():
     """Engines whose functors createInteraction uses (no step is run unless a test says so)."""
-    return [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]),
-            InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
+    return [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb(), Bo1_Box_Aabb()]),
+            InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom(), Ig2_Box_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
                             [Law2_ScGeom_FrictPhys_CundallStrack()]),
             NewtonIntegrator()]
 
@@ -79,6 +80,11 @@ class TestPureGeometry(Case):
         self.assertFalse(utils.pointInsidePolygon((1.5, 1.5), L))
         self.assertFalse(utils.pointInsidePolygon((3, .5), L))
         self.assertFalse(utils.pointInsidePolygon((-.1, .5), L))
+        T = [(0, 0), (4, 0), (0, 4)]
+        self.assertTrue(utils.pointInsidePolygon((1, 2.5), T))
+        self.assertTrue(utils.pointInsidePolygon((3.4, .5), T))
+        self.assertFalse(utils.pointInsidePolygon((2, 2.5), T))
+        self.assertFalse(utils.pointInsidePolygon((3.6, .5), T))
         with self.assertRaises(ValueError):
             utils.pointInsidePolygon((0, 0), [(0, 0), (1, 1)])
         with self.assertRaises(TypeError):
@@ -137,7 +143,7 @@ class TestPureGeometry(Case):
 class TwoContacts(Case):
     """Spheres A (0,0,0) r=1, B (0,0,1.8) r=1, C (1.3,0,0) r=.5; interactions A–B (normal +z, overlap .2, contact point
     (0,0,.9)) and A–C (normal +x, overlap .2, contact point (.9,0,0)) with forces on the second body set by hand:
-    A–B normal (0,0,3) shear (1,0,0), kn=3 ks=3; A–C normal (2,0,0) shear (0,.5,0), kn=6 ks=0."""
+    A–B normal (0,0,3) shear (1,0,0), kn=3 ks=3; A–C normal (2,0,0) shear (0,−.5,0), kn=6 ks=0."""
     # the bounding box of the spheres: x −1…1.8, y −1…1, z −1…2.8
     V = 2.8 * 2 * 3.8
 
@@ -145,7 +151,7 @@ class TwoContacts(Case):
         O.reset()
         O.bodies.append([utils.sphere((0, 0, 0), 1), utils.sphere((0, 0, 1.8), 1), utils.sphere((1.3, 0, 0), .5)])
         O.engines = contactEngines()
-        for (a, b), fn, fs, kn, ks in (((0, 1), (0, 0, 3), (1, 0, 0), 3, 3), ((0, 2), (2, 0, 0), (0, .5, 0), 6, 0)):
+        for (a, b), fn, fs, kn, ks in (((0, 1), (0, 0, 3), (1, 0, 0), 3, 3), ((0, 2), (2, 0, 0), (0, -.5, 0), 6, 0)):
             i = utils.createInteraction(a, b)
             i.phys.normalForce, i.phys.shearForce, i.phys.kn, i.phys.ks = fn, fs, kn, ks
 
@@ -177,8 +183,8 @@ class TwoContacts(Case):
         self.assertAlmostEqual(utils.perpendicularArea(1, lambda b: b.id != 1), 2.8 * 2, delta=1e-12)
 
     def testGetStressIsLoveWeber(self):
-        # σ = 1/V Σ f⊗(x₁−x₂): A–B f=(1,0,3), l=(0,0,−1.8); A–C f=(2,.5,0), l=(−1.3,0,0)
-        sV = [[-2.6, 0, -1.8], [-.65, 0, 0], [0, 0, -5.4]]
+        # σ = 1/V Σ f⊗(x₁−x₂): A–B f=(1,0,3), l=(0,0,−1.8); A–C f=(2,−.5,0), l=(−1.3,0,0)
+        sV = [[-2.6, 0, -1.8], [.65, 0, 0], [0, 0, -5.4]]
         self.assertMat(utils.getStress(10), matrix(sV, .1))
         self.assertMat(utils.getStress(), matrix(sV, 1 / self.V))
         self.assertLess(utils.getStress().trace(), 0)  # compression is negative
@@ -187,7 +193,7 @@ class TwoContacts(Case):
         # 2/V Σ R N n⊗n, 2/V Σ R n⊗Fs with R half the distance, compression negative
         N, T = utils.normalShearStressTensors()
         self.assertMat(N, matrix([[-2.6, 0, 0], [0, 0, 0], [0, 0, -5.4]], 1 / self.V))
-        self.assertMat(T, matrix([[0, -.65, 0], [0, 0, 0], [-1.8, 0, 0]], 1 / self.V))
+        self.assertMat(T, matrix([[0, .65, 0], [0, 0, 0], [-1.8, 0, 0]], 1 / self.V))
         self.assertMat(sum(utils.normalShearStressTensors(), Matrix3.Zero), utils.getStress().transpose())
         Np, Tp = utils.normalShearStressTensors(compressionPositive=True)
         self.assertMat(Np, -N)
@@ -223,17 +229,17 @@ class TwoContacts(Case):
         VA, VC = 4 / 3. * math.pi, 4 / 3. * math.pi * .125
         s = utils.bodyStressTensors()
         self.assertEqual(len(s), 3)
-        self.assertMat(s[0], matrix([[-1.8, -.45, 0], [0, 0, 0], [-.9, 0, -2.7]], 1 / VA))
+        self.assertMat(s[0], matrix([[-1.8, .45, 0], [0, 0, 0], [-.9, 0, -2.7]], 1 / VA))
         self.assertMat(s[1], matrix([[0, 0, 0], [0, 0, 0], [-.9, 0, -2.7]], 1 / VA))
-        self.assertMat(s[2], matrix([[-.8, -.2, 0], [0, 0, 0], [0, 0, 0]], 1 / VC))
+        self.assertMat(s[2], matrix([[-.8, .2, 0], [0, 0, 0], [0, 0, 0]], 1 / VC))
 
     def testForcesOnPlane(self):
         # the force the negative side exerts on the positive side through the interactions crossing the plane
         self.assertVec(utils.forcesOnPlane((0, 0, .9), (0, 0, 1)), (1, 0, 3))
         self.assertVec(utils.forcesOnPlane((0, 0, .9), (0, 0, -5)), (-1, 0, -3))
-        self.assertVec(utils.forcesOnPlane((1, 7, 7), (1, 0, 0)), (2, .5, 0))
+        self.assertVec(utils.forcesOnPlane((1, 7, 7), (1, 0, 0)), (2, -.5, 0))
         self.assertVec(utils.forcesOnPlane((0, 0, 5), (0, 0, 1)), (0, 0, 0))
-        self.assertVec(utils.forcesOnCoordPlane(1, 0), (2, .5, 0))
+        self.assertVec(utils.forcesOnCoordPlane(1, 0), (2, -.5, 0))
         self.assertVec(utils.forcesOnCoordPlane(1, 2), (1, 0, 3))
         with self.assertRaises(ValueError):
             utils.forcesOnPlane((0, 0, 0), (0, 0, 0))
@@ -293,6 +299,19 @@ class TwoContacts(Case):
         self.assertAlmostEqual(O.interactions[0, 2].phys.tangensOfFrictionAngle, math.tan(.2), delta=1e-15)
 
 
+class TestBoxStress(Case):
+    def testBodyStressOfABox(self):
+        O.reset()
+        O.bodies.append([utils.box((0, 0, 0), (1, 2, .5)), utils.sphere((0, 0, 1.4), 1)])
+        O.engines = contactEngines()
+        i = utils.createInteraction(0, 1)
+        i.phys.normalForce, i.phys.shearForce = (0, 0, 4), (0, 0, 0)
+        c = i.geom.contactPoint
+        # the box's volume is 8·1·2·.5; its force −(0,0,4) at c
+        self.assertMat(utils.bodyStressTensors()[0], matrix([[0, 0, -4 * c[0]], [0, 0, -4 * c[1]], [0, 0, -4 * c[2]]], 1 / 8.))
+        self.assertGreater(c[2], 0)
+
+
 class TestForcesOnBodies(Case):
     def setUp(self):
         O.reset()
@@ -312,6 +331,9 @@ class TestForcesOnBodies(Case):
             utils.sumForces([0, 99], (0, 0, 1))
         with self.assertRaises(TypeError):
             utils.sumForces(5, (0, 0, 1))
+        O.bodies.erase(1)
+        with self.assertRaises(IndexError):
+            utils.sumForces([0, 1], (0, 0, 1))
         with self.assertRaises(TypeError):
             utils.sumForces([0], 'z')
 
@@ -459,12 +481,13 @@ class TestMomentumAndTimeSteps(Case):
         self.assertNotAlmostEqual(bx.state.inertia[0], bx.state.inertia[1])
         self.assertVec(utils.angularMomentum(), (bx.state.inertia[1], 0, 0), 1e-9)
         bx.dynamic = False
-        self.assertVec(utils.angularMomentum(), (0, 0, 0))
+        bx.state.angVel = (1, 0, 0)
+        self.assertVec(utils.angularMomentum(), (0, 0, 0))  # dynamic bodies only
 
     def testRayleighWaveTimeStep(self):
         self.assertEqual(utils.RayleighWaveTimeStep(), float('inf'))
         mat = FrictMat(young=1e7, poisson=.3, density=1000)
-        O.bodies.append([utils.sphere((0, 0, 0), .2, material=mat), utils.sphere((1, 0, 0), .1, material=mat)])
+        O.bodies.append([utils.sphere((1, 0, 0), .1, material=mat), utils.sphere((0, 0, 0), .2, material=mat)])
         # r sqrt(ρ/G)/(.1631ν+.876605), G = E/2.6: .1·sqrt(2.6e-4)/.925535
         self.assertAlmostEqual(utils.RayleighWaveTimeStep(), .1 * math.sqrt(2.6e-4) / .925535, delta=1e-15)
         self.assertAlmostEqual(utils.RayleighWaveTimeStep(), 0.00174218, delta=1e-8)
@@ -487,6 +510,21 @@ class TestPorosityAndDistributions(Case):
             utils.voxelPorosity(0)
         with self.assertRaises(TypeError):
             utils.voxelPorosity(2.5)
+
+    def testVoxelPorosityAgainstCountingEveryVoxel(self):
+        spheres = [((.13, -.21, .37), .55), ((-.6, .52, -.4), .47)]  # off the grid, the second partly outside the box
+        for c, r in spheres:
+            O.bodies.append(utils.sphere(c, r))
+        lo, hi, res = Vector3(-1, -1, -1), Vector3(1, 1, 1.5), 10
+        h = (hi - lo) / res
+        inside = 0
+        for i in range(res):
+            for j in range(res):
+                for k in range(res):
+                    p = Vector3(lo[0] + (i + .5) * h[0], lo[1] + (j + .5) * h[1], lo[2] + (k + .5) * h[2])
+                    inside += any((p - Vector3(c)).norm() <= r for c, r in spheres)
+        self.assertGreater(inside, 50)
+        self.assertEqual(utils.voxelPorosity(res, lo, hi), 1 - inside / res ** 3)
 
     def testPsd(self):
         for r in (.5, .5, 1, 1.5):
@@ -516,12 +554,15 @@ class TestPorosityAndDistributions(Case):
         O.engines = contactEngines()
         for k in range(1, 5):
             utils.createInteraction(0, k)
+        O.bodies[4].dynamic = False
         # angles about z from x: bins (−π,−π/2], (−π/2,0], (0,π/2], (π/2,π]
         centres, counts = utils.interactionAnglesHistogram(2, bins=4)
         self.assertVec(centres, (-3 * math.pi / 4, -math.pi / 4, math.pi / 4, 3 * math.pi / 4))
         self.assertEqual(counts, [0, 1, 1, 2])
         # about x the normals project to (n_y, n_z) = (sin a, 0): angle 0 for sin a > 0, π for sin a < 0
-        # about x the normals project to (sin a, 0): of length .5, .866, .707, .866
+        # about x the normals project to (sin a, 0): angle 0 (three) and π (one), ends of the bins (−π/2,0], (π/2,π]
+        self.assertEqual(utils.interactionAnglesHistogram(0, bins=4)[1], [0, 3, 0, 1])
+        # projections of length .5, .866, .707, .866
         self.assertEqual(sum(utils.interactionAnglesHistogram(0, minProjLen=.9)[1]), 0)
         self.assertEqual(sum(utils.interactionAnglesHistogram(0, minProjLen=.8)[1]), 2)
         O.bodies[2].mask = 4
@@ -529,7 +570,7 @@ class TestPorosityAndDistributions(Case):
         self.assertEqual(utils.interactionAnglesHistogram(2, mask=1, bins=4)[1], [0, 1, 1, 1])
         # only the neighbour at 30° has its centre in the box with the centre
         self.assertEqual(utils.interactionAnglesHistogram(2, aabb=((-.5, 0, -1), (2, 2, 1)), bins=4)[1], [0, 0, 1, 0])
-        self.assertEqual(utils.bodyNumInteractionsHistogram(()), ([0, 1, 2, 3, 4], [0, 4, 0, 0, 1]))
+        self.assertEqual(utils.bodyNumInteractionsHistogram(()), ([0, 1, 2, 3, 4], [0, 3, 0, 0, 1]))  # dynamic bodies
         self.assertEqual(utils.bodyNumInteractionsHistogram(((-.5, -.5, -.5), (.5, .5, .5))), ([0, 1, 2, 3, 4], [0, 0, 0, 0, 1]))
         self.assertAlmostEqual(utils.avgNumInteractions(), 8 / 5., delta=1e-15)
         fig = utils.plotDirections(noShow=True)
@@ -538,7 +579,7 @@ class TestPorosityAndDistributions(Case):
         self.assertEqual(sum(p.get_height() for p in fig.axes[2].patches), 4)
         self.assertEqual(len(utils.plotDirections(noShow=True, numHist=False).axes), 3)
         fig = utils.plotNumInteractionsHistogram()
-        self.assertEqual([p.get_height() for p in fig.axes[0].patches], [0, 4, 0, 0, 1])
+        self.assertEqual([p.get_height() for p in fig.axes[0].patches], [0, 3, 0, 0, 1])
 
 
 class TestUniaxial(Case):
@@ -608,7 +649,9 @@ class TestEnginesAndProcess(Case):
         t = utils.trackPerfomance(.01)
         try:
             ev = threading.Event()
-            while len(t.samples) < 2 and t.is_alive():
+            for _ in range(3000):
+                if len(t.samples) >= 2 or not t.is_alive():
+                    break
                 ev.wait(.01)
         finally:
             t.stop()
