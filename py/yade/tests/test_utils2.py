@@ -12,7 +12,7 @@ matplotlib.use('Agg')
 
 from yade import O, utils
 from yade.minieigenHP import Matrix3, Quaternion, Vector2, Vector3
-from yade.wrapper import (Bo1_Box_Aabb, Bo1_Sphere_Aabb, Bo1_Wall_Aabb, ForceResetter, FrictMat, Ig2_Box_Sphere_ScGeom,
+from yade.wrapper import (Bo1_Box_Aabb, Box, Bo1_Sphere_Aabb, Bo1_Wall_Aabb, ForceResetter, FrictMat, Ig2_Box_Sphere_ScGeom,
                           Ig2_Sphere_Sphere_ScGeom, Ig2_Wall_Sphere_ScGeom,
                           InsertionSortCollider, InteractionLoop, Ip2_FrictMat_FrictMat_FrictPhys, Law2_ScGeom_FrictPhys_CundallStrack,
                           NewtonIntegrator)
@@ -181,6 +181,23 @@ class TwoContacts(Case):
         self.assertAlmostEqual(utils.perpendicularArea(2), 2.8 * 2, delta=1e-12)
         self.assertAlmostEqual(utils.perpendicularArea(0), 2 * 3.8, delta=1e-12)
         self.assertAlmostEqual(utils.perpendicularArea(1, lambda b: b.id != 1), 2.8 * 2, delta=1e-12)
+
+    def testAabbWalls(self):
+        # thickness 1/10 of the x dimension (.28), outside the box, enlarged 1.5× in their plane
+        walls = utils.aabbWalls()
+        self.assertEqual(len(walls), 6)
+        self.assertTrue(all(isinstance(w.shape, Box) for w in walls))
+        self.assertVec(walls[0].state.pos, (-1.14, 0, .9))
+        self.assertVec(walls[0].shape.extents, (.14, 1.5, 2.85))
+        self.assertVec(walls[1].state.pos, (1.94, 0, .9))
+        self.assertVec(walls[3].state.pos, (.4, 1.14, .9))
+        self.assertVec(walls[3].shape.extents, (2.1, .14, 2.85))
+        self.assertVec(walls[4].state.pos, (.4, 0, -1.14))
+        self.assertVec(walls[5].shape.extents, (2.1, 1.5, .14))
+        walls = utils.aabbWalls(((0, 0, 0), (1, 2, 3)), thickness=.2, oversizeFactor=1, fixed=True)
+        self.assertVec(walls[2].state.pos, (.5, -.1, 1.5))
+        self.assertVec(walls[2].shape.extents, (.5, .1, 1.5))
+        self.assertFalse(walls[2].dynamic)
 
     def testGetStressIsLoveWeber(self):
         # σ = 1/V Σ f⊗(x₁−x₂): A–B f=(1,0,3), l=(0,0,−1.8); A–C f=(2,−.5,0), l=(−1.3,0,0)
@@ -455,6 +472,7 @@ class TestSettingBodies(Case):
         for v, local in zip(vs, f.shape.vertices):
             self.assertVec(f.state.pos + f.state.ori * local, v, 1e-14)
         self.assertAlmostEqual(f.shape.area, 6, delta=1e-12)
+        self.assertVec(utils.inscribedCircleCenter(*vs), (1, 1, 2))
         with self.assertRaises(TypeError):
             utils.setNewVerticesOfFacet(O.bodies[0], *vs)
 
@@ -578,6 +596,7 @@ class TestPorosityAndDistributions(Case):
         self.assertEqual([p.get_height() for p in fig.axes[2].patches], utils.interactionAnglesHistogram(2)[1])
         self.assertEqual(sum(p.get_height() for p in fig.axes[2].patches), 4)
         self.assertEqual(len(utils.plotDirections(noShow=True, numHist=False).axes), 3)
+        self.assertIsNone(utils.plotDirections())
         fig = utils.plotNumInteractionsHistogram()
         self.assertEqual([p.get_height() for p in fig.axes[0].patches], [0, 3, 0, 0, 1])
 
