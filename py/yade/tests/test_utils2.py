@@ -422,6 +422,17 @@ class TestSettingBodies(Case):
         with self.assertRaises(IndexError):
             utils.shiftBodies([7], (1, 0, 0))
 
+    def testCoordsAndDisplacements(self):
+        O.bodies[0].state.pos = (1.5, 2, 2)  # refPos (1,2,3)
+        coords, disps = utils.coordsAndDisplacements(2)
+        self.assertEqual(len(coords), 4)
+        self.assertVec(coords[:2], (2, 5))
+        self.assertVec(disps[:2], (-1, 0))
+        coords, disps = utils.coordsAndDisplacements(0, ((.5, 0, 0), (2, 3, 3)))
+        self.assertEqual((coords, disps), ([1.5], [.5]))
+        with self.assertRaises(ValueError):
+            utils.coordsAndDisplacements(0, ((0, 0, 0),))
+
     def testGrowParticles(self):
         m, I = O.bodies[0].state.mass, O.bodies[0].state.inertia[0]
         utils.growParticle(0, 2)
