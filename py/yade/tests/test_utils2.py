@@ -15,7 +15,7 @@ from yade.minieigenHP import Matrix3, Quaternion, Vector2, Vector3
 from yade.wrapper import (Bo1_Box_Aabb, Box, Bo1_Sphere_Aabb, Bo1_Wall_Aabb, ForceResetter, FrictMat, Ig2_Box_Sphere_ScGeom,
                           Ig2_Sphere_Sphere_ScGeom, Ig2_Wall_Sphere_ScGeom,
                           InsertionSortCollider, InteractionLoop, Ip2_FrictMat_FrictMat_FrictPhys, Law2_ScGeom_FrictPhys_CundallStrack,
-                          NewtonIntegrator)
+                          NewtonIntegrator, PyRunner)
 
 
 def contactEngines():
@@ -742,6 +742,24 @@ class TestViewWhileRunning(Case):
             O.pause()
             O.wait()
         self.assertLess(utils.getStress()[2, 2], 0)
+
+    def testMeasuresFromAPyRunner(self):
+        # inside the loop (its own thread) the functions' O.hold() must not wait for the loop itself
+        O.reset()
+        O.bodies.append([utils.sphere((0, 0, 0), 1, fixed=True), utils.sphere((0, 0, 1.9), 1)])
+        O.engines = contactEngines() + [PyRunner(command='utils._testRecord.append((utils.getStress(1.), utils.porosity(),'
+                                                         ' utils.numIntrsOfEachBody()))', iterPeriod=1, initRun=True)]
+        utils._testRecord = []
+        try:
+            O.dt = 1e-6
+            O.run(3, True)
+            rec = utils._testRecord
+        finally:
+            del utils._testRecord
+        self.assertEqual(len(rec), 3)
+        # kn = 1e7 for the default material (E·2r₁r₂/(r₁+r₂)), overlap .1: f₂ = 1e6 along +z, l = −1.9 z
+        self.assertAlmostEqual(rec[0][0][2, 2], -1.9e6, delta=1e-3 * 1.9e6)
+        self.assertEqual(rec[-1][2], [1, 1])
 
 
 if __name__ == '__main__':
