@@ -12,6 +12,7 @@ from yade.wrapper import (Aabb, Body, Box, Collider, ElastMat, Facet, FrictMat, 
                           Sphere, Wall)
 
 from yade import O as _O
+from yade import _utils as _cxx
 
 from yade.tables import TableParamReader
 
@@ -1777,3 +1778,28 @@ getStressProfile_contact = _missing('getStressProfile_contact', _PROFILES)
 spiralProject = _missing('spiralProject', 'helix engines (HelixEngine)')
 makeVideo = _missing('makeVideo', _VIDEO)
 encodeVideoFromFrames = _missing('encodeVideoFromFrames', _VIDEO)
+
+
+# the reference documents these under yade._utils (the C++ module): there too, for `from yade._utils import ...`
+_CXX_MODULE_NAMES = ('PWaveTimeStep', 'RayleighWaveTimeStep', 'TetrahedronCentralInertiaTensor',
+                     'TetrahedronInertiaTensor', 'TetrahedronSignedVolume', 'TetrahedronVolume',
+                     'TetrahedronWithLocalAxesPrincipal', 'aabbExtrema', 'angularMomentum', 'approxSectionArea',
+                     'bodyNumInteractionsHistogram', 'bodyStressTensors', 'calm', 'cart2spher',
+                     'coordsAndDisplacements', 'createInteraction', 'distApproxRose', 'distApproxSE', 'distIniClump',
+                     'distIniSE', 'fabricTensor', 'flipCell', 'forcesOnCoordPlane', 'forcesOnPlane',
+                     'getBodyIdsContacts', 'getCapillaryStress', 'getDepthProfiles', 'getDepthProfiles_center',
+                     'getDynamicStress', 'getSpheresMass', 'getSpheresVolume', 'getSpheresVolume2D', 'getStress',
+                     'getStressAndTangent', 'getStressProfile', 'getStressProfile_contact', 'getTotalDynamicStress',
+                     'getViscoelasticFromSpheresInteraction', 'growParticle', 'growParticles', 'highlightNone',
+                     'initMPI', 'inscribedCircleCenter', 'insideClump', 'interactionAnglesHistogram', 'intrsOfEachBody',
+                     'kineticEnergy', 'lsSimpleShape', 'maxOverlapRatio', 'momentum', 'nGP', 'negPosExtremeIds',
+                     'normalShearStressTensors', 'numIntrsOfEachBody', 'phiIniCppPy', 'pointInsidePolygon', 'porosity',
+                     'ptInAABB', 'scalarOnColorScale', 'setBodyAngularVelocity', 'setBodyColor', 'setBodyOrientation',
+                     'setBodyPosition', 'setBodyVelocity', 'setContactFriction', 'setNewVerticesOfFacet', 'setRefSe3',
+                     'shiftBodies', 'spher2cart', 'spiralProject', 'stressTensorOfPeriodicCell', 'sumFacetNormalForces',
+                     'sumForces', 'sumTorques', 'totalForceInVolume', 'unbalancedForce', 'voidratio2D', 'voxelPorosity',
+                     'wireAll', 'wireNoSpheres', 'wireNone')
+for _name in _CXX_MODULE_NAMES:
+    if not hasattr(_cxx, _name):
+        setattr(_cxx, _name, globals()[_name])
+del _name

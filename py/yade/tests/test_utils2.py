@@ -701,6 +701,13 @@ class TestNamesAndMissingFeatures(unittest.TestCase):
         for name in utils.__all__:
             self.assertTrue(callable(getattr(utils, name, None)), name)
 
+    def testTheCxxModuleNamesToo(self):
+        from yade._utils import flipCell, getStress, porosity, unbalancedForce
+        self.assertIs(getStress, utils.getStress)
+        self.assertIs(porosity, utils.porosity)
+        self.assertIs(flipCell, utils.flipCell)
+        self.assertIs(unbalancedForce, utils.unbalancedForce)
+
     def testMissingFeaturesRaiseNamingTheFeature(self):
         cases = {'flipCell': 'periodic cell', 'stressTensorOfPeriodicCell': 'periodic cell', 'getStressAndTangent': 'periodic cell',
                  'clumpTemplate': 'clumps', 'distIniClump': 'clumps', 'insideClump': 'clumps', 'polyhedron': 'polyhedra',
