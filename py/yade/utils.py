@@ -1076,6 +1076,9 @@ def RayleighWaveTimeStep():
         m = b.mat
         if not isinstance(m, ElastMat):
             continue
+        if not (m.young > 0 and m.poisson > -1 and m.density > 0):
+            raise ValueError('RayleighWaveTimeStep: material %r of body #%d has young=%g, poisson=%g, density=%g (a wave speed '
+                             'needs young>0, poisson>-1, density>0).' % (m.label, b.id, m.young, m.poisson, m.density))
         G = m.young / (2 * (1 + m.poisson))
         dt = min(dt, b.shape.radius * math.sqrt(m.density / G) / (.1631 * m.poisson + .876605))
     return dt

@@ -520,6 +520,10 @@ class TestMomentumAndTimeSteps(Case):
         # r sqrt(ρ/G)/(.1631ν+.876605), G = E/2.6: .1·sqrt(2.6e-4)/.925535
         self.assertAlmostEqual(utils.RayleighWaveTimeStep(), .1 * math.sqrt(2.6e-4) / .925535, delta=1e-15)
         self.assertAlmostEqual(utils.RayleighWaveTimeStep(), 0.00174218, delta=1e-8)
+        O.materials.append(FrictMat(young=0, density=1000, label='jelly'))
+        O.bodies.append(utils.sphere((5, 0, 0), 1, material='jelly'))
+        with self.assertRaisesRegex(ValueError, "'jelly'.*young=0"):
+            utils.RayleighWaveTimeStep()
 
 
 class TestPorosityAndDistributions(Case):
@@ -754,8 +758,10 @@ class TestViewWhileRunning(Case):
         # inside the loop (its own thread) the functions' O.hold() must not wait for the loop itself
         O.reset()
         O.bodies.append([utils.sphere((0, 0, 0), 1, fixed=True), utils.sphere((0, 0, 1.9), 1)])
-        O.engines = contactEngines() + [PyRunner(command='utils._testRecord.append((utils.getStress(1.), utils.porosity(),'
-                                                         ' utils.numIntrsOfEachBody()))', iterPeriod=1, initRun=True)]
+        # (yade --test runs without the script's namespace: the command imports what it uses)
+        u = 'yade.utils.'
+        O.engines = contactEngines() + [PyRunner(command='import yade.utils; %s_testRecord.append((%sgetStress(1.), %sporosity(), '
+                                                         '%snumIntrsOfEachBody()))' % (u, u, u, u), iterPeriod=1, initRun=True)]
         utils._testRecord = []
         try:
             O.dt = 1e-6
