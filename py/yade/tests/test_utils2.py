@@ -454,6 +454,19 @@ class TestSettingBodies(Case):
         with self.assertRaises(IndexError):
             utils.growParticle(9, 2)
 
+    def testGrownSpheresTouch(self):
+        # two fixed spheres 3 apart: grown by 2.5 they overlap by 2 and the next steps find the contact
+        O.reset()
+        O.bodies.append([utils.sphere((0, 0, 0), 1, fixed=True), utils.sphere((3, 0, 0), 1, fixed=True)])
+        O.engines = contactEngines()
+        O.dt = 1e-5
+        O.run(3, True)
+        self.assertEqual(len(list(O.interactions)), 0)
+        utils.growParticles(2.5, dynamicOnly=False)
+        O.run(3, True)
+        self.assertEqual(utils.numIntrsOfEachBody(), [1, 1])
+        self.assertAlmostEqual(O.interactions[0, 1].geom.penetrationDepth, 2, delta=1e-12)
+
     def testWireHighlightAndColors(self):
         utils.wireAll()
         self.assertEqual([b.shape.wire for b in O.bodies], [True] * 4)
