@@ -9,7 +9,7 @@ YADE_ABSTRACT(Shape)
 YADE_PLUGIN(Bound)
 YADE_PLUGIN(Material)
 YADE_PLUGIN(Body)
-void Body::postLoad(const std::string&) { Interaction::edits++; }
+void Body::postLoad(const std::string&) { Interaction::edits++, Shape::edits++; }
 
 // State: blockedDOFs is seen from Python and in files as a string of 'xyzXYZ'
 YADE_PLUGIN_CUSTOM(State)

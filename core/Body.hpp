@@ -1,6 +1,8 @@
 // A body and its four parts: Shape (geometry), State (motion), Material, Bound (for collision detection).
 #pragma once
 
+#include <atomic>
+
 #include "core/Serializable.hpp"
 
 namespace yade {
@@ -13,6 +15,9 @@ public:
 	        ((bool, highlight, false, 0, "Whether this Shape will be highlighted when rendered.")));
 	// dispatch index of the concrete class
 	int getClassIndex() const { return classInfo().classIndex; }
+	// bumped whenever a shape changes size or is replaced (from Python: any attribute of a Shape, Facet.setVertices,
+	// Body.shape): the bounds are stale then, and the collider runs at its next step
+	static inline std::atomic<unsigned long> edits { 0 };
 };
 
 class Bound : public Serializable {

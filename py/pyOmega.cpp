@@ -651,7 +651,7 @@ namespace {
                 s.ori = bp::extract<Quaternionr>(se3[1]);
                 SphereKinematics::bump();
 	}
-	void       facetSetVertices(Facet& f, const Vector3r& a, const Vector3r& b, const Vector3r& c) { f.setVertices(a, b, c), SphereKinematics::bump(); }
+	void       facetSetVertices(Facet& f, const Vector3r& a, const Vector3r& b, const Vector3r& c) { f.setVertices(a, b, c), SphereKinematics::bump(), Shape::edits++; }
 	bool       interactionIsReal(const Interaction& i) { return i.isReal(); }
 	std::shared_ptr<State> materialNewAssocState(const Material& m) { return m.newAssocState(); }
 	int        dispIndex(const Serializable& s) { return s.classInfo().classIndex; }

@@ -1,4 +1,5 @@
 #include "py/pySerializable.hpp"
+#include "core/Body.hpp"
 #include "core/Kinematics.hpp"
 
 #include <cstdio>
@@ -219,6 +220,7 @@ namespace {
 			AttrValue nv = attrFromPython(v, *a, s.getClassName() + "." + a->name);
 			// (whatever the object: it may be a body's state or shape, which the scene's SphereKinematics copy)
 			SphereKinematics::bump();
+			if (dynamic_cast<Shape*>(&s)) Shape::edits++;  // (a radius, a facet's vertices: the bounds are stale)
 			if (!a->has(Attr::triggerPostLoad)) {
 				a->set(s, std::move(nv));
 				return 0;

@@ -19,7 +19,8 @@ bool Collider::mayCollide(const Membership& b1, const Membership& b2) const {
 }
 
 bool InsertionSortCollider::isActivated() {
-	if (doSort || lastBodyCount != long(scene->bodies->size()) || scene->interactions->collidersMustRun) return true;
+	if (doSort || lastBodyCount != long(scene->bodies->size()) || scene->interactions->collidersMustRun || shapeEditsAtRun != Shape::edits.load())
+		return true;
 	const auto&             bodies = scene->bodies->body;
 	const long              nb     = long(bodies.size());
 	const SphereKinematics& K      = scene->kinematics;
@@ -101,6 +102,7 @@ void InsertionSortCollider::action() {
 	const bool forceSort = doSort;
 	doSort               = false;
 	sc.interactions->collidersMustRun = false;
+	shapeEditsAtRun                   = Shape::edits.load();  // (before reading the shapes)
 	if (lastBodyCount < 0) numReinit++;
 	// the Verlet distance: negative means relative to the smallest sphere radius
 	if (verletDist < 0) {

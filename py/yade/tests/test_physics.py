@@ -908,6 +908,26 @@ class TestFastPath(unittest.TestCase):
         O.run(5, True)
         self.assertEqual(O.bodies[3].state.vel, v)  # no force: the velocity stays
 
+    def testColliderSeesShapesChange(self):
+        # a shape grown or replaced without moving (a radius, a facet's vertices, a new shape): the bound is stale,
+        # the collider runs at the next step and the contact forms there (a helper found facets missed before)
+        O.reset()
+        O.bodies.append([utils.sphere((0, 0, 0), .1), utils.sphere((1, 0, 0), .1),
+                         utils.facet([(3, -.1, 0), (3.1, -.1, 0), (3, .1, 0)]), utils.sphere((3.8, 0, .05), .1)])
+        O.engines = standardEngines(gravity=(0, 0, 0))
+        O.dt = 1e-6
+        O.run(3, True)
+        self.assertEqual(O.interactions.countReal(), 0)
+        O.bodies[0].shape.radius = .95
+        O.step()
+        self.assertTrue(O.interactions.has(0, 1) and O.interactions[0, 1].isReal, 'grown sphere: no contact')
+        O.bodies[2].shape.setVertices(Vector3(-2, -1, 0), Vector3(2, -1, 0), Vector3(0, 2, 0))  # (relative to the centre)
+        O.step()
+        self.assertTrue(O.interactions.has(2, 3) and O.interactions[2, 3].isReal, 'grown facet: no contact')
+        O.bodies[1].shape = Sphere(radius=.2)  # (smaller: 0+.95 and 1-.2 still overlap)
+        O.step()
+        self.assertTrue(O.interactions[0, 1].isReal)
+
     def testColliderSeesSe3AndBounded(self):
         # the other setters that change a body outside its attributes: State.se3, Body.bounded
         unbounded = utils.sphere((0, 0, 1.95), 1)
