@@ -880,4 +880,25 @@ void exposeMinieigen()
 	BoxW<AlignedBox2r>::expose("AlignedBox2");
 }
 
+namespace {
+	template <class T> T echo(const T& v) { return v; }
+	Real                 vector3Norm(Vector3r v) { return v.norm(); }  // (by value)
+}
+
+// The conversions of Python sequences to C++ arguments, for the tests (module yade._minieigenTest)
+void exposeMinieigenTestHelpers()
+{
+	py::def("echoVector2", &echo<Vector2r>);
+	py::def("echoVector2i", &echo<Vector2i>);
+	py::def("echoVector3", &echo<Vector3r>);
+	py::def("echoVector3i", &echo<Vector3i>);
+	py::def("echoVector4", &echo<Vector4r>);
+	py::def("echoVector6", &echo<Vector6r>);
+	py::def("echoVector6i", &echo<Vector6i>);
+	py::def("echoMatrix3", &echo<Matrix3r>);
+	py::def("echoMatrix6", &echo<Matrix6r>);
+	py::def("echoQuaternion", &echo<Quaternionr>);
+	py::def("vector3Norm", &vector3Norm);
+}
+
 }  // namespace yade

@@ -8,4 +8,5 @@ namespace yade {
 // registers from-python converters (sequences → vectors/matrices) globally, so that every wrapped C++
 // function taking e.g. `const Vector3r&` accepts (0,0,1), [0,0,1] or a numpy array.
 void exposeMinieigen();
+void exposeMinieigenTestHelpers();  // (yade._minieigenTest: echo* functions for the conversion tests)
 }  // namespace yade

@@ -939,6 +939,11 @@ BOOST_PYTHON_MODULE(_yade) {
 		yade::exposeMinieigen();
 	}
 	{
+		bp::object t(bp::handle<>(bp::borrowed(PyImport_AddModule("yade._minieigenTest"))));
+		bp::scope  s(t);
+		yade::exposeMinieigenTestHelpers();
+	}
+	{
 		bp::object wr(bp::handle<>(bp::borrowed(PyImport_AddModule("yade.wrapper"))));
 		bp::scope  s(wr);
 		yade::py::exposeOmega();

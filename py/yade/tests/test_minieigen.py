@@ -1,8 +1,8 @@
 # Unit tests of the minieigen binding (py/minieigen.cpp).
 # The module under test is imported by the name in the environment variable MINIEIGEN_MODULE
 # (default: yade.minieigenHP; a scratch extension built from py/minieigen.cpp alone may add echo* helpers).
-# Tests using the echo*/vector3Norm helpers are skipped when the module does not have them; in yade itself the
-# conversion of sequences to C++ arguments is covered by test_objectmodel and test_containers (attributes, addF).
+# The echo*/vector3Norm helpers (conversions of Python sequences to C++ arguments) come from yade._minieigenTest in
+# yade, or from the scratch module itself.
 import copy
 import importlib
 import math
@@ -20,6 +20,18 @@ Vector2, Vector2i, Vector3, Vector3i, Vector6, Vector6i = me.Vector2, me.Vector2
 Vector4 = getattr(me, 'Vector4', None)
 Matrix3, Matrix6, Quaternion, AlignedBox2, AlignedBox3 = me.Matrix3, me.Matrix6, me.Quaternion, me.AlignedBox2, me.AlignedBox3
 
+# the echo* helpers: in the module under test (a scratch build) or, in yade, in yade._minieigenTest
+if not hasattr(me, 'echoVector3'):
+	try:
+		import sys
+		import yade  # noqa: F401  (creates yade._minieigenTest)
+		echoMod = sys.modules.get('yade._minieigenTest')
+		if echoMod is not None:
+			for _n in dir(echoMod):
+				if _n.startswith('echo') or _n == 'vector3Norm':
+					setattr(me, _n, getattr(echoMod, _n))
+	except ImportError:
+		pass
 hasEcho = hasattr(me, 'echoVector3')
 
 
