@@ -27,8 +27,10 @@ def runAll():
         traceback.print_exc()
         return 2
     failed = len(result.failures) + len(result.errors) + len(result.unexpectedSuccesses)
-    passed = result.testsRun - failed - len(result.skipped)
-    print('%d passed, %d failed, %d skipped' % (passed, failed, len(result.skipped)))
+    # (an expected failure, a test of a feature not built yet, counts as skipped: it passed nothing)
+    skipped = len(result.skipped) + len(result.expectedFailures)
+    passed = result.testsRun - failed - skipped
+    print('%d passed, %d failed, %d skipped' % (passed, failed, skipped))
     if failed:
         print('*** SOME TESTS FAILED ***')
         return 1

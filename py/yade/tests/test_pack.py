@@ -336,16 +336,21 @@ class TestToSimulation(unittest.TestCase):
         self.assertEqual(len(sp3), 1)
         self.assertEqual(sp3[0][1], .1)
 
+    def testPeriodicCloudWithoutCell(self):
+        # what exists today of the documentation's periodic example: the cloud itself (its periodic placement)
+        sp = pack.SpherePack()
+        self.assertEqual(sp.makeCloud((0, 0, 0), (5, 5, 5), rMean=.5, rRelFuzz=.5, periodic=True, num=20), 20)
+        self.assertEqual(sp.cellSize, Vector3(5, 5, 5))
+        O.reset()
+        with self.assertRaisesRegex(RuntimeError, 'Periodic boundary conditions are not implemented yet'):
+            O.periodic = True
+
+    @unittest.expectedFailure  # the periodic cell comes with its own issue: then this passes, and the suite says so
     def testPeriodicDocExample(self):
         sp = pack.SpherePack()
         self.assertEqual(sp.makeCloud((0, 0, 0), (5, 5, 5), rMean=.5, rRelFuzz=.5, periodic=True, num=20), 20)
         O.reset()
         self.assertFalse(O.periodic)
-        try:
-            O.periodic = True
-            O.periodic = False
-        except RuntimeError as e:
-            self.skipTest('periodic cells are not available yet (O.periodic=True raises: %s)' % e)
         ids = sp.toSimulation(rot=Quaternion((0, 0, 1), math.pi / 4), color=(0, 0, 1))
         self.assertEqual(ids, list(range(20)))
         self.assertTrue(O.periodic)
