@@ -251,6 +251,45 @@ class TestEnergies(unittest.TestCase):
     def setUp(self):
         O.reset()
 
+    def testSlidingBlockDissipatesMuNTimesTheSlip(self):
+        # issue 23: a sphere that cannot turn (a block) slides on a wall under gravity, thrown at v0 along x: the
+        # frictional dissipation is mu N times the slip (N = m g; the slip is the distance it slides, since it does not
+        # turn), and it stops after v0^2/(2 mu g). Tolerance 1e-3: the elastic shear displacement (F_s/k_s) is part of
+        # the distance but not of the slip
+        mu, g, v0 = .4, 9.81, .5
+        O.materials.append(FrictMat(young=1e8, poisson=.3, density=2000, frictionAngle=math.atan(mu)))
+        O.bodies.append(utils.wall(0, axis=2))
+        b = utils.sphere((0, 0, .05), .05)
+        b.state.blockedDOFs = 'XYZ'
+        O.bodies.append(b)
+        O.engines = standardEngines(damping=0, gravity=(0, 0, -g))
+        O.dt = .2 * utils.PWaveTimeStep()
+        O.run(3000, True)  # (settled: the contact's normal force equals the weight)
+        b.state.vel = (v0, 0, 0)
+        x0 = b.state.pos[0]
+        O.trackEnergy = True
+        O.energy.clear()
+        tStop = v0 / (mu * g)
+        O.run(int(1.3 * tStop / O.dt), True)
+        N = b.state.mass * g
+        d = b.state.pos[0] - x0
+        self.assertLess(abs(b.state.vel[0]), 1e-2 * v0)  # (stopped; it rocks on its elastic shear spring, undamped)
+        self.assertAlmostEqual(d, v0 ** 2 / (2 * mu * g), delta=1e-3 * d)
+        self.assertAlmostEqual(O.energy['plastDissip'], mu * N * d, delta=1e-3 * mu * N * d)
+        self.assertAlmostEqual(O.energy['plastDissip'], .5 * b.state.mass * v0 ** 2, delta=2e-3 * .5 * b.state.mass * v0 ** 2)
+
+    def testElasticPotentialOfAStaticOverlap(self):
+        # issue 23: two spheres held with an overlap delta: the elastic potential is kn delta^2 / 2 (no shear)
+        O.bodies.append([utils.sphere((0, 0, 0), .5, fixed=True), utils.sphere((.99, 0, 0), .5, fixed=True)])
+        O.engines = standardEngines(damping=0, gravity=(0, 0, 0))
+        O.dt = 1e-5
+        O.trackEnergy = True
+        O.run(3, True)
+        kn = O.interactions[0, 1].phys.kn
+        delta = 1 - .99
+        self.assertAlmostEqual(O.interactions[0, 1].geom.penetrationDepth, delta, delta=1e-14)
+        self.assertAlmostEqual(O.energy['elastPotential'], .5 * kn * delta ** 2, delta=1e-12 * kn * delta ** 2)
+
     def testCommonCaseOnThreeThreadsGivesTheGeneralNumbers(self):
         # more than 2000 bodies: NewtonIntegrator's threads take chunks of its common case (four bodies at a time with
         # AVX2); with a group mask the general code moves them all: the same trajectories, to the bit
