@@ -4,7 +4,7 @@ import time
 import unittest
 
 from yade import O, pack, utils
-from yade.minieigenHP import Vector3
+from yade.minieigenHP import Quaternion, Vector3
 from yade.wrapper import *  # noqa: F401,F403
 
 
@@ -219,6 +219,64 @@ class TestContact(unittest.TestCase):
         v, w = self._rollingFinalSpeed(utils.facet([(-10, -10, 0), (10, -10, 0), (0, 10, 0)]), 4. / 3)
         self.assertAlmostEqual(v[0], 5. / 7 * 2, delta=2 * .01)
         self.assertAlmostEqual(w[1] * .1, v[0], delta=2 * .01)
+
+
+class TestShearRotation(unittest.TestCase):
+    """ScGeom's shear rotation and the torque convention (issue 23; doc/decisions.md)."""
+
+    def setUp(self):
+        O.reset()
+
+    def _pair(self):
+        O.bodies.append([utils.sphere((-.5, 0, 0), .51), utils.sphere((.5, 0, 0), .51)])
+        for b in O.bodies:
+            b.state.blockedDOFs = 'xyzXYZ'  # (their motion is prescribed)
+        O.engines = standardEngines(gravity=(0, 0, 0))
+        O.dt = 1e-5
+        # build a shear force: #2 slides along +y for a while, then stops
+        O.bodies[1].state.vel = (0, .1, 0)
+        O.run(50, True)
+        O.bodies[1].state.vel = (0, 0, 0)
+        O.run(2, True)
+        return O.interactions[0, 1]
+
+    def testShearForceTurnsWithARigidlyRotatingPair(self):
+        # the pair turned rigidly about z (positions, velocities and spins of a rigid rotation) by .3 rad: no
+        # deformation, so the shear force keeps its size and turns with the pair (and the normal force stays)
+        I = self._pair()
+        fs0, fn0 = Vector3(I.phys.shearForce), Vector3(I.phys.normalForce)
+        self.assertGreater(fs0.norm(), 0)
+        c = (O.bodies[0].state.pos + O.bodies[1].state.pos) / 2
+        w, total = 3., .3
+        n = int(round(total / w / O.dt))
+        import __main__
+        __main__.rigidSpin = lambda: [setattr(b.state, 'vel', Vector3(0, 0, w).cross(b.state.pos - c)) for b in O.bodies]
+        for b in O.bodies:
+            b.state.angVel = (0, 0, w)
+        __main__.rigidSpin()
+        O.engines = O.engines[:-1] + [PyRunner(iterPeriod=1, command='rigidSpin()'), O.engines[-1]]
+        O.run(n, True)
+        angle = math.atan2((O.bodies[1].state.pos - O.bodies[0].state.pos)[1], (O.bodies[1].state.pos - O.bodies[0].state.pos)[0])
+        self.assertAlmostEqual(angle, total, delta=1e-3)
+        q = Quaternion(Vector3(0, 0, 1), angle)
+        fs, fn = I.phys.shearForce, I.phys.normalForce
+        self.assertAlmostEqual(fs.norm() / fs0.norm(), 1, delta=2e-3)
+        self.assertLess((fs - q * fs0).norm() / fs0.norm(), 5e-3)
+        self.assertAlmostEqual(fn.norm() / fn0.norm(), 1, delta=2e-3)
+        self.assertLess((fn - q * fn0).norm() / fn0.norm(), 5e-3)
+
+    def testTorqueConvention(self):
+        # doc/decisions.md: #1 gets -(F_N+F_T), #2 gets +(F_N+F_T); the torque on each is (C - x_i) x F_i
+        I = self._pair()
+        O.engines = O.engines[:-1]  # (no NewtonIntegrator: the forces of one step stay to be read)
+        O.step()
+        F = I.phys.normalForce + I.phys.shearForce
+        C = I.geom.contactPoint
+        for i, sign in ((0, -1), (1, 1)):
+            x = O.bodies[i].state.pos
+            self.assertLess((O.forces.f(i) - sign * F).norm(), 1e-12 * F.norm())
+            self.assertLess((O.forces.t(i) - (C - x).cross(sign * F)).norm(), 1e-12 * F.norm())
+        self.assertGreater(O.forces.t(0).norm(), 0)
 
 
 class TestBoxAndWallSupport(unittest.TestCase):
