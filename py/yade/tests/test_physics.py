@@ -279,6 +279,59 @@ class TestShearRotation(unittest.TestCase):
         self.assertGreater(O.forces.t(0).norm(), 0)
 
 
+class TestFacetContacts(unittest.TestCase):
+    """Ig2_Facet_Sphere_ScGeom at a face, an edge and a vertex of the facet (0,0,0) (1,0,0) (0,1,0), and shrinkFactor;
+    Ig2_Box_Sphere_ScGeom's refR1 (issue 23). Overlaps of .01 for spheres of radius .1."""
+
+    def setUp(self):
+        O.reset()
+
+    def contact(self, center, shrinkFactor=0, support=None):
+        O.reset()
+        O.bodies.append(support or utils.facet([(0, 0, 0), (1, 0, 0), (0, 1, 0)]))
+        O.bodies.append(utils.sphere(center, .1, fixed=True))
+        O.engines = standardEngines(gravity=(0, 0, 0))
+        O.engines[2].geomDispatcher.functors[1].shrinkFactor = shrinkFactor
+        O.dt = 1e-6
+        O.step()
+        return O.interactions[0, 1] if O.interactions.has(0, 1) and O.interactions[0, 1].isReal else None
+
+    def assertGeom(self, I, n, pen, center):
+        self.assertIsNotNone(I)
+        g = I.geom
+        self.assertLess((g.normal - Vector3(n)).norm(), 1e-12)
+        self.assertAlmostEqual(g.penetrationDepth, pen, delta=1e-12)
+        # the contact point in the middle of the overlap: from the sphere's centre back along the normal by r - pen/2
+        self.assertLess((g.contactPoint - (Vector3(center) - (.1 - pen / 2) * Vector3(n))).norm(), 1e-12)
+
+    def testFaceEdgeVertex(self):
+        self.assertGeom(self.contact((.25, .25, .09)), (0, 0, 1), .01, (.25, .25, .09))          # face
+        self.assertGeom(self.contact((.25, .25, -.09)), (0, 0, -1), .01, (.25, .25, -.09))       # the other side
+        self.assertGeom(self.contact((.5, -.09, 0)), (0, -1, 0), .01, (.5, -.09, 0))             # edge y=0
+        e = Vector3(1, 1, 0) / math.sqrt(2)
+        self.assertGeom(self.contact(Vector3(.5, .5, 0) + .09 * e), tuple(e), .01, Vector3(.5, .5, 0) + .09 * e)  # hypotenuse
+        self.assertGeom(self.contact((-.054, -.072, 0)), (-.6, -.8, 0), .01, (-.054, -.072, 0))  # vertex (0,0,0)
+        self.assertIsNone(self.contact((.5, -.11, 0)))    # beyond the edge by more than the radius
+        self.assertIsNone(self.contact((-.07, -.08, 0)))  # a vertex .106 away
+
+    def testShrinkFactor(self):
+        # shrinkFactor 1: the triangle shrunk towards its inscribed circle's centre until that circle's radius is
+        # smaller by r (here (2-sqrt 2)/2 - .1): the edge contact is gone, the face contact keeps its geometry
+        icr = (2 - math.sqrt(2)) / 2
+        self.assertIsNone(self.contact((.5, -.09, 0), shrinkFactor=1))
+        k = (icr - .1) / icr
+        edge = icr - k * icr  # where the shrunk edge y=0 is now
+        self.assertAlmostEqual(edge, .1, delta=1e-12)
+        self.assertGeom(self.contact((.5, edge - .09, 0), shrinkFactor=1), (0, -1, 0), .01, (.5, edge - .09, 0))
+        self.assertGeom(self.contact((.3, .3, .09), shrinkFactor=1), (0, 0, 1), .01, (.3, .3, .09))
+
+    def testBoxRefR1(self):
+        # doc/decisions.md: Ig2_Box_Sphere_ScGeom gives refR1 = refR2 = the sphere's radius
+        I = self.contact((0, 0, .59), support=utils.box((0, 0, 0), (.5, .5, .5), fixed=True))
+        self.assertGeom(I, (0, 0, 1), .01, (0, 0, .59))
+        self.assertEqual((I.geom.refR1, I.geom.refR2), (.1, .1))
+
+
 class TestBoxAndWallSupport(unittest.TestCase):
     def setUp(self):
         O.reset()
