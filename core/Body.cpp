@@ -9,6 +9,11 @@ YADE_ABSTRACT(Shape)
 YADE_PLUGIN(Bound)
 YADE_PLUGIN(Material)
 YADE_PLUGIN(Body)
+void State::postLoad(const std::string& attr) {
+	if (attr == "angVel") angMom = ori * inertia.cwiseProduct(ori.conjugate() * angVel);
+	else if (attr == "angMom" && inertia.minCoeff() > 0) angVel = ori * (ori.conjugate() * angMom).cwiseQuotient(inertia);
+}
+
 void Body::postLoad(const std::string&) { Interaction::edits++, Shape::edits++; }
 
 // State: blockedDOFs is seen from Python and in files as a string of 'xyzXYZ'

@@ -47,13 +47,16 @@ public:
 	        ((Real, mass, 0, 0, "Mass of this body"))
 	        ((Vector3r, pos, (Vector3r::Zero()), 0, "Current position."))
 	        ((Vector3r, vel, (Vector3r::Zero()), 0, "Current linear velocity."))
-	        ((Vector3r, angVel, (Vector3r::Zero()), 0, "Current angular velocity"))
+	        ((Vector3r, angVel, (Vector3r::Zero()), Attr::triggerPostLoad, "Current angular velocity"))
 	        ((Vector3r, inertia, (Vector3r::Zero()), 0, "Inertia of associated body, in local coordinate system."))
 	        ((Quaternionr, ori, (Quaternionr::Identity()), 0, "Current orientation."))
-	        ((Vector3r, angMom, (Vector3r::Zero()), 0, "Current angular momentum"))
+	        ((Vector3r, angMom, (Vector3r::Zero()), Attr::triggerPostLoad, "Current angular momentum"))
 	        ((Vector3r, refPos, (Vector3r::Zero()), 0, "Reference position"))
 	        ((Quaternionr, refOri, (Quaternionr::Identity()), 0, "Reference orientation"))
 	        ((Real, densityScaling, -1, 0, "|yupdate| see :yref:`GlobalStiffnessTimeStepper::targetDt`.")));
+	// angVel or angMom set from Python: the other follows (L = R I R^T w), so that an aspherical body, whose
+	// NewtonIntegrator carries angMom, spins as set (doc/decisions.md)
+	void postLoad(const std::string& attr) override;
 };
 
 class Material : public Serializable {

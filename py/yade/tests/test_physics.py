@@ -279,6 +279,50 @@ class TestShearRotation(unittest.TestCase):
         self.assertGreater(O.forces.t(0).norm(), 0)
 
 
+class TestAspherical(unittest.TestCase):
+    """A free asymmetric box against Euler's torque-free equations (issue 23)."""
+
+    def setUp(self):
+        O.reset()
+
+    @staticmethod
+    def euler(I, w, T, n):
+        """Body-frame angular velocity after T of I w' = (I w) x w, by RK4 in n steps (the reference)."""
+        def f(w):
+            return [(I[1] - I[2]) * w[1] * w[2] / I[0], (I[2] - I[0]) * w[2] * w[0] / I[1], (I[0] - I[1]) * w[0] * w[1] / I[2]]
+        h = T / n
+        for k in range(n):
+            k1 = f(w)
+            k2 = f([w[i] + h / 2 * k1[i] for i in range(3)])
+            k3 = f([w[i] + h / 2 * k2[i] for i in range(3)])
+            k4 = f([w[i] + h * k3[i] for i in range(3)])
+            w = [w[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]) for i in range(3)]
+        return w
+
+    def testTorqueFreeBoxFollowsEuler(self):
+        b = utils.box((0, 0, 0), (1, .6, .3))
+        O.bodies.append(b)
+        O.engines = [ForceResetter(), NewtonIntegrator(damping=0, gravity=(0, 0, 0))]
+        O.dt = 1e-4
+        q0 = Quaternion(Vector3(1, 2, 3).normalized(), .7)
+        b.state.ori = q0
+        w0 = Vector3(.3, 2., .5)  # (mostly about the intermediate axis: the motion is far from a steady spin)
+        b.state.angVel = q0 * w0  # (angVel is in global coordinates; angMom follows it)
+        L0 = Vector3(b.state.angMom)
+        I = b.state.inertia
+        self.assertLess((L0 - q0 * Vector3(I[0] * w0[0], I[1] * w0[1], I[2] * w0[2])).norm(), 1e-9 * L0.norm())
+        e0 = .5 * sum(I[i] * w0[i] ** 2 for i in range(3))
+        T = 1.
+        O.run(int(round(T / O.dt)), True)
+        wBody = b.state.ori.conjugate() * b.state.angVel
+        ref = self.euler(I, list(w0), T, 2000)
+        self.assertLess((wBody - Vector3(*ref)).norm() / w0.norm(), 1e-3, 'body-frame spin %s, Euler %s' % (wBody, ref))
+        self.assertLess((b.state.angMom - L0).norm(), 1e-12 * L0.norm())  # no torque: L is constant, to rounding
+        e = .5 * sum(I[i] * wBody[i] ** 2 for i in range(3))
+        self.assertAlmostEqual(e / e0, 1, delta=1e-4)
+        self.assertGreater(abs(wBody[0] - w0[0]), .1)  # (it did tumble)
+
+
 class TestFacetContacts(unittest.TestCase):
     """Ig2_Facet_Sphere_ScGeom at a face, an edge and a vertex of the facet (0,0,0) (1,0,0) (0,1,0), and shrinkFactor;
     Ig2_Box_Sphere_ScGeom's refR1 (issue 23). Overlaps of .01 for spheres of radius .1."""
