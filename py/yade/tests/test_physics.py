@@ -286,41 +286,60 @@ class TestAspherical(unittest.TestCase):
         O.reset()
 
     @staticmethod
-    def euler(I, w, T, n):
-        """Body-frame angular velocity after T of I w' = (I w) x w, by RK4 in n steps (the reference)."""
-        def f(w):
-            return [(I[1] - I[2]) * w[1] * w[2] / I[0], (I[2] - I[0]) * w[2] * w[0] / I[1], (I[0] - I[1]) * w[0] * w[1] / I[2]]
-        h = T / n
+    def euler(I, w, q, T, n):
+        """Body-frame angular velocity and orientation (w, x, y, z) after T of Euler's equations I w' = (I w) x w and
+        q' = q (0, w) / 2, by RK4 in n steps (the reference)."""
+        def f(y):
+            w, q = y[:3], y[3:]
+            dw = [(I[1] - I[2]) * w[1] * w[2] / I[0], (I[2] - I[0]) * w[2] * w[0] / I[1], (I[0] - I[1]) * w[0] * w[1] / I[2]]
+            qw, qx, qy, qz = q
+            dq = [.5 * (-qx * w[0] - qy * w[1] - qz * w[2]), .5 * (qw * w[0] + qy * w[2] - qz * w[1]), .5 * (qw * w[1] + qz * w[0] - qx * w[2]),
+                  .5 * (qw * w[2] + qx * w[1] - qy * w[0])]
+            return dw + dq
+        y, h = list(w) + list(q), T / n
         for k in range(n):
-            k1 = f(w)
-            k2 = f([w[i] + h / 2 * k1[i] for i in range(3)])
-            k3 = f([w[i] + h / 2 * k2[i] for i in range(3)])
-            k4 = f([w[i] + h * k3[i] for i in range(3)])
-            w = [w[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]) for i in range(3)]
-        return w
+            k1 = f(y)
+            k2 = f([y[i] + h / 2 * k1[i] for i in range(7)])
+            k3 = f([y[i] + h / 2 * k2[i] for i in range(7)])
+            k4 = f([y[i] + h * k3[i] for i in range(7)])
+            y = [y[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]) for i in range(7)]
+        return y[:3], y[3:]
 
-    def testTorqueFreeBoxFollowsEuler(self):
+    def tumble(self, dt, T=1.):
+        """A box of extents (1, .6, .3) spinning mostly about its intermediate axis for T: the errors of its body-frame
+        spin and orientation against the reference, L's drift, the rotational energy's drift, the spin's change."""
+        O.reset()
         b = utils.box((0, 0, 0), (1, .6, .3))
         O.bodies.append(b)
         O.engines = [ForceResetter(), NewtonIntegrator(damping=0, gravity=(0, 0, 0))]
-        O.dt = 1e-4
+        O.dt = dt
         q0 = Quaternion(Vector3(1, 2, 3).normalized(), .7)
         b.state.ori = q0
-        w0 = Vector3(.3, 2., .5)  # (mostly about the intermediate axis: the motion is far from a steady spin)
+        w0 = Vector3(.3, 2., .5)
         b.state.angVel = q0 * w0  # (angVel is in global coordinates; angMom follows it)
-        L0 = Vector3(b.state.angMom)
-        I = b.state.inertia
+        L0, I = Vector3(b.state.angMom), b.state.inertia
         self.assertLess((L0 - q0 * Vector3(I[0] * w0[0], I[1] * w0[1], I[2] * w0[2])).norm(), 1e-9 * L0.norm())
-        e0 = .5 * sum(I[i] * w0[i] ** 2 for i in range(3))
-        T = 1.
-        O.run(int(round(T / O.dt)), True)
+        O.run(int(round(T / dt)), True)
         wBody = b.state.ori.conjugate() * b.state.angVel
-        ref = self.euler(I, list(w0), T, 2000)
-        self.assertLess((wBody - Vector3(*ref)).norm() / w0.norm(), 1e-3, 'body-frame spin %s, Euler %s' % (wBody, ref))
-        self.assertLess((b.state.angMom - L0).norm(), 1e-12 * L0.norm())  # no torque: L is constant, to rounding
-        e = .5 * sum(I[i] * wBody[i] ** 2 for i in range(3))
-        self.assertAlmostEqual(e / e0, 1, delta=1e-4)
-        self.assertGreater(abs(wBody[0] - w0[0]), .1)  # (it did tumble)
+        ref, qRef = self.euler(I, list(w0), [q0.w, q0.x, q0.y, q0.z], T, 2000)
+        q = b.state.ori
+        dot = abs(q.w * qRef[0] + q.x * qRef[1] + q.y * qRef[2] + q.z * qRef[3]) / math.sqrt(sum(c * c for c in qRef))
+        e = lambda w: .5 * sum(I[i] * w[i] ** 2 for i in range(3))
+        return ((wBody - Vector3(*ref)).norm() / w0.norm(), 2 * math.acos(min(1., dot)), (b.state.angMom - L0).norm() / L0.norm(),
+                abs(e(wBody) / e(w0) - 1), abs(wBody[0] - w0[0]))
+
+    def testTorqueFreeBoxFollowsEuler(self):
+        # the errors against Euler's equations (RK4 reference) converge with the time step; measured here 6.7e-5 (spin)
+        # and 4.3e-5 rad (orientation) at dt=1e-4, halving with dt: the rotation converges at first order (the
+        # integrator's angMom is staggered by half a step from the angVel it is given; doc/performance.md)
+        w1, q1, dL, dE, turned = self.tumble(1e-4)
+        self.assertLess(w1, 2e-4)
+        self.assertLess(q1, 1e-4)
+        self.assertLess(dL, 1e-12)  # no torque: L constant to rounding
+        self.assertLess(dE, 1e-4)
+        self.assertGreater(turned, .1)  # (it did tumble)
+        w2, q2, dL, dE, turned = self.tumble(5e-5)
+        self.assertTrue(1.6 < w1 / w2 < 4.5 and 1.6 < q1 / q2 < 4.5, 'no convergence: %g %g, then %g %g' % (w1, q1, w2, q2))
 
 
 class TestFacetContacts(unittest.TestCase):
