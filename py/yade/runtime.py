@@ -78,33 +78,13 @@ def _setThreads(opts):
     wrapper._setNumThreads(n)
 
 
-def startupNamespace():
-    """The globals a script and the prompt see: O, every class, utils functions, math."""
-    import math
-    import yade
-    from yade import utils
+def startupNamespace(opts=None, parser=None, args=None, prog='yade'):
+    """The globals a script and the prompt see (the original's list, yade._namespace): O, every class, the old class
+    names, the functions of utils and pack, math, modules, constants, opts/args."""
+    from yade import _namespace
     # the script, the prompt and PyRunner commands share __main__'s namespace
     ns = sys.modules['__main__'].__dict__
-    for k in dir(math):
-        if not k.startswith('_'):
-            ns[k] = getattr(math, k)
-    ns['yade'] = yade
-    ns['O'] = yade.O
-    ns['utils'] = utils
-    for k in dir(yade.wrapper):
-        if not k.startswith('_'):
-            ns[k] = getattr(yade.wrapper, k)
-    for k in dir(yade.minieigenHP):
-        if not k.startswith('_'):
-            ns[k] = getattr(yade.minieigenHP, k)
-    for k in utils.__all__:
-        ns[k] = getattr(utils, k)
-    for mod in ('pack', 'geom', 'plot', 'timing'):
-        try:
-            ns[mod] = __import__('yade.' + mod, fromlist=['*'])
-        except ImportError:
-            pass
-    return ns
+    return _namespace.fill(ns, opts=opts, parser=parser, args=args, prog=prog)
 
 
 def runScript(path, ns):
@@ -157,7 +137,8 @@ def _runTests():
 
 
 def main(argv):
-    opts = _parser().parse_args(argv[1:])
+    parser = _parser()
+    opts = parser.parse_args(argv[1:])
     from yade import config
     if opts.version:
         print('Yade version: %s' % config.version)
@@ -177,8 +158,8 @@ def main(argv):
         _startBatchReporter()
     if opts.test:
         return _runTests()
-    ns = startupNamespace()
     sys.argv = ([opts.script] + opts.args) if opts.script else ['']
+    ns = startupNamespace(opts=opts, parser=parser, args=sys.argv, prog=os.path.basename(argv[0]) if argv else 'yade')
     status = 0
     if opts.script:
         if not os.path.exists(opts.script):
