@@ -32,6 +32,8 @@ namespace Attr {
 		hidden          = 4,  // not exposed to Python at all
 		triggerPostLoad = 8,  // setting it from Python calls postLoad()
 		noDict          = 16, // left out of dict() (derived values)
+		isStatic        = 32, // one value for the class (YADE_CLASS_BASE_DOC_STATICATTRS): set on the class or on any instance,
+		                      // seen by all; still saved with each instance, and set from it when loaded
 	};
 }
 
@@ -74,6 +76,7 @@ struct ClassInfo {
 
 	// used by the declaration macro
 	template <class C, class T> void addAttr(T C::*member, const char* name, unsigned flags, const char* doc, const char* defaultText);
+	template <class T> void           addStaticAttr(T* var, const char* name, unsigned flags, const char* doc, const char* defaultText);
 	template <class C, class T> void addPtrAttr(std::shared_ptr<T> C::*member, const char* name, unsigned flags, const char* doc);
 	template <class C, class T> void addPtrVecAttr(std::vector<std::shared_ptr<T>> C::*member, const char* name, unsigned flags, const char* doc);
 };
@@ -135,6 +138,20 @@ template <class C, class T> void ClassInfo::addAttr(T C::*member, const char* n,
 	a.cppType     = attrTypeName(a.type);
 	a.get         = [member](const Serializable& s) { return AttrConv<T>::to(static_cast<const C&>(s).*member); };
 	a.set         = [member](Serializable& s, AttrValue&& v) { AttrConv<T>::from(static_cast<C&>(s).*member, std::move(v)); };
+	attrs.push_back(std::move(a));
+}
+
+// a static attribute: the getter and setter ignore the object they are given
+template <class T> void ClassInfo::addStaticAttr(T* var, const char* n, unsigned f, const char* d, const char* def) {
+	AttrInfo a;
+	a.name        = n;
+	a.doc         = d;
+	a.defaultText = def;
+	a.flags       = f | Attr::isStatic;
+	a.type        = AttrConv<T>::tag;
+	a.cppType     = attrTypeName(a.type);
+	a.get         = [var](const Serializable&) { return AttrConv<T>::to(*var); };
+	a.set         = [var](Serializable&, AttrValue&& v) { AttrConv<T>::from(*var, std::move(v)); };
 	attrs.push_back(std::move(a));
 }
 
@@ -225,6 +242,19 @@ public:                                                                         
 	static const char* yadeDoc() { return docString; }                                                                                  \
 	static void        yadeDescribeAttrs(::yade::ClassInfo& ci) { BOOST_PP_SEQ_FOR_EACH(YADE_ATTR_REGISTER_, Klass, attrSeq) }         \
 	BOOST_PP_SEQ_FOR_EACH(YADE_ATTR_MEMBER_, ~, attrSeq)
+
+// A class whose attributes are all static (one value for the class, as the original's renderer settings): put in the
+// public part of the class body; the members are `static inline`. Types as for YADE_CLASS_BASE_DOC_ATTRS, no pointers.
+#define YADE_STATIC_ATTR_MEMBER_(r, data, a) \
+	static inline BOOST_PP_TUPLE_ELEM(5, 0, a) BOOST_PP_TUPLE_ELEM(5, 1, a) {BOOST_PP_REMOVE_PARENS(BOOST_PP_TUPLE_ELEM(5, 2, a))};
+#define YADE_STATIC_ATTR_REGISTER_(r, Klass, a)                                                                                            \
+	ci.addStaticAttr(&Klass::BOOST_PP_TUPLE_ELEM(5, 1, a), BOOST_PP_STRINGIZE(BOOST_PP_TUPLE_ELEM(5, 1, a)), BOOST_PP_TUPLE_ELEM(5, 3, a), \
+	                 BOOST_PP_TUPLE_ELEM(5, 4, a), YADE_STRINGIZE_(BOOST_PP_REMOVE_PARENS(BOOST_PP_TUPLE_ELEM(5, 2, a))));
+#define YADE_CLASS_BASE_DOC_STATICATTRS(Klass, Base, docString, attrSeq)                                                                   \
+	YADE_CLASS_COMMON_(Klass, Base)                                                                                                    \
+	static const char* yadeDoc() { return docString; }                                                                                  \
+	static void        yadeDescribeAttrs(::yade::ClassInfo& ci) { BOOST_PP_SEQ_FOR_EACH(YADE_STATIC_ATTR_REGISTER_, Klass, attrSeq) }  \
+	BOOST_PP_SEQ_FOR_EACH(YADE_STATIC_ATTR_MEMBER_, ~, attrSeq)
 
 #define YADE_CLASS_BASE_DOC(Klass, Base, docString)                                                                                        \
 	YADE_CLASS_COMMON_(Klass, Base)                                                                                                    \

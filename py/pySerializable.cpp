@@ -231,8 +231,71 @@ namespace {
 		std::string d = a.doc;
 		d += "\n\n:ydefault:`" + a.defaultText + "`\n:yattrtype:`" + a.cppType + "`";
 		if (a.has(Attr::readonly)) d += "\n:yattrflags: readonly";
+		if (a.has(Attr::isStatic)) d += "\n:yattrflags: static";
 		return d;
 	}
+
+	// Static attributes (Attr::isStatic): one value for the class. On an instance they are read and set through their
+	// descriptor (static_attr_get/set, which ignore the object); on the class, the metaclass (SerializableMetaType)
+	// reads the value instead of returning the descriptor, and sets it instead of replacing the descriptor.
+	Serializable& staticDummy() {
+		static Serializable d;  // (the static attributes' getters and setters ignore the object they are given)
+		return d;
+	}
+	PyObject* static_attr_get(PyObject*, void* closure) {
+		auto* a = static_cast<const AttrInfo*>(closure);
+		try {
+			SceneAccess access;
+			return bp::incref(attrToPython(a->get(staticDummy())).ptr());
+		} catch (...) {
+			setPythonErrorFromCpp();
+			return nullptr;
+		}
+	}
+	int static_attr_set(PyObject*, PyObject* v, void* closure) {
+		auto* a = static_cast<const AttrInfo*>(closure);
+		try {
+			SceneAccess access;
+			if (!v) throw TypeError("Cannot delete attribute " + a->name + ".");
+			if (a->has(Attr::readonly)) throw AttributeError(a->name + " is read-only.");
+			a->set(staticDummy(), attrFromPython(v, *a, a->name));
+			return 0;
+		} catch (...) {
+			setPythonErrorFromCpp();
+			return -1;
+		}
+	}
+	const AttrInfo* staticAttrOfDescr(PyObject* d) {
+		if (!d || Py_TYPE(d) != &PyGetSetDescr_Type) return nullptr;
+		PyGetSetDef* def = reinterpret_cast<PyGetSetDescrObject*>(d)->d_getset;
+		return def->get == static_attr_get ? static_cast<const AttrInfo*>(def->closure) : nullptr;
+	}
+	// the static attribute `name` of the class (looked up in its bases too), or nullptr
+	const AttrInfo* staticAttrOfType(PyTypeObject* t, PyObject* name) {
+		PyObject* mro = t->tp_mro;
+		if (!mro || !PyTuple_Check(mro)) return nullptr;
+		for (Py_ssize_t i = 0; i < PyTuple_GET_SIZE(mro); i++) {
+			PyObject* dict = reinterpret_cast<PyTypeObject*>(PyTuple_GET_ITEM(mro, i))->tp_dict;
+			if (!dict) continue;
+			PyObject* d = PyDict_GetItemWithError(dict, name);  // borrowed
+			if (d) return staticAttrOfDescr(d);
+			if (PyErr_Occurred()) PyErr_Clear();
+		}
+		return nullptr;
+	}
+	PyObject* meta_getattro(PyObject* type, PyObject* name) {
+		PyObject* r = PyType_Type.tp_getattro(type, name);
+		const AttrInfo* a = staticAttrOfDescr(r);
+		if (!a) return r;
+		Py_DECREF(r);
+		return static_attr_get(nullptr, const_cast<AttrInfo*>(a));
+	}
+	int meta_setattro(PyObject* type, PyObject* name, PyObject* v) {
+		if (PyUnicode_Check(name))
+			if (const AttrInfo* a = staticAttrOfType(reinterpret_cast<PyTypeObject*>(type), name)) return static_attr_set(nullptr, v, const_cast<AttrInfo*>(a));
+		return PyType_Type.tp_setattro(type, name, v);
+	}
+	PyTypeObject SerializableMetaType = { PyVarObject_HEAD_INIT(nullptr, 0) };
 
 	template <class T> bp::list listOf(const std::vector<T>& v) {
 		bp::list l;
@@ -437,6 +500,16 @@ void addProperty(const std::string& cls, const char* name, bp::object getter, bp
 void addMethod(const std::string& cls, const char* name, bp::object fn) { bp::setattr(pyClass(cls), name, fn); }
 
 void exposeSerializables(bp::object mod) {
+	// the metaclass of every yade class (static attributes set and read on the class)
+	SerializableMetaType.tp_name     = "yade.wrapper.SerializableMeta";
+	SerializableMetaType.tp_base     = &PyType_Type;
+	SerializableMetaType.tp_flags    = Py_TPFLAGS_DEFAULT | Py_TPFLAGS_BASETYPE;
+	SerializableMetaType.tp_doc      = "Metaclass of the yade classes: static attributes are read and set on the class itself.";
+	SerializableMetaType.tp_getattro = meta_getattro;
+	SerializableMetaType.tp_setattro = meta_setattro;
+	if (PyType_Ready(&SerializableMetaType) < 0) bp::throw_error_already_set();
+	Py_INCREF(&SerializableMetaType);
+	Py_SET_TYPE(&SerializableType, &SerializableMetaType);
 	SerializableType.tp_name        = "yade.wrapper.Serializable";
 	SerializableType.tp_basicsize   = sizeof(PySer);
 	SerializableType.tp_flags       = Py_TPFLAGS_DEFAULT | Py_TPFLAGS_BASETYPE;
@@ -456,7 +529,7 @@ void exposeSerializables(bp::object mod) {
 	bp::setattr(mod, "Serializable", bp::object(bp::handle<>(bp::borrowed((PyObject*)&SerializableType))));
 
 	ClassRegistry::finalize();
-	bp::object typeType(bp::handle<>(bp::borrowed((PyObject*)&PyType_Type)));
+	bp::object typeType(bp::handle<>(bp::borrowed((PyObject*)&SerializableMetaType)));
 	std::string modName = bp::extract<std::string>(mod.attr("__name__"));
 	for (const ClassInfo* ci : ClassRegistry::all()) {
 		if (ci == &Serializable::staticClassInfo()) continue;
@@ -472,7 +545,8 @@ void exposeSerializables(bp::object mod) {
 		classOfType()[t]  = ci;
 		for (const AttrInfo& a : ci->attrs) {
 			if (a.has(Attr::hidden)) continue;
-			auto* def = new PyGetSetDef { a.name.c_str(), attr_get, attr_set, nullptr, const_cast<AttrInfo*>(&a) };
+			bool  st  = a.has(Attr::isStatic);
+			auto* def = new PyGetSetDef { a.name.c_str(), st ? static_attr_get : attr_get, st ? static_attr_set : attr_set, nullptr, const_cast<AttrInfo*>(&a) };
 			auto  doc = new std::string(attrDoc(a));
 			def->doc  = doc->c_str();
 			bp::object descr(bp::handle<>(PyDescr_NewGetSet(t, def)));
