@@ -3,6 +3,7 @@
 #include "core/Omega.hpp"
 #include "pkg/common/Collider.hpp"
 #include "pkg/common/Engines.hpp"
+#include "pkg/common/OpenGLRenderer.hpp"
 #include "pkg/common/Shapes.hpp"
 #include "pkg/dem/FrictPhys.hpp"
 #include "pkg/dem/NewtonIntegrator.hpp"
@@ -28,8 +29,9 @@ namespace {
 			// every pair of concrete classes below the functor's argument types
 			std::vector<std::vector<const ClassInfo*>> cands(types.size());
 			for (size_t k = 0; k < types.size(); k++)
-				for (const ClassInfo* c : ClassRegistry::all())
-					if (c->isA(ClassRegistry::get(types[k]))) cands[k].push_back(c);
+				if (const ClassInfo* base = ClassRegistry::find(types[k]))  // (a renderer's functor may name a shape not in this version)
+					for (const ClassInfo* c : ClassRegistry::all())
+						if (c->isA(*base)) cands[k].push_back(c);
 			if (types.size() == 1) {
 				for (auto* c : cands[0]) {
 					const DispatchEntry& e = d.resolve1(*c);
@@ -69,6 +71,23 @@ namespace {
 		if (!a || !b) throw TypeError("dispFunctor needs an IGeom and an IPhys.");
 		return entryFunctor(d.get(*a, *b));
 	}
+	// the renderer's dispatchers (one argument each)
+	template <class D> bp::dict glDispMatrix(D& d, bool names) { return dispMatrix(d, names); }
+	template <class D, class A> SerPtr glDispFunctor(D& d, const std::shared_ptr<A>& a) {
+		if (!a) throw TypeError("dispFunctor needs a " + A::staticClassInfo().name + ".");
+		return entryFunctor(d.resolve1(a->classInfo()));
+	}
+	void rendererHideBody(OpenGLRenderer& r, int id) { r.hideBody(id); }
+	void rendererShowBody(OpenGLRenderer& r, int id) { r.showBody(id); }
+	void rendererRender(OpenGLRenderer&) { throw std::runtime_error("OpenGLRenderer.render: the 3D view is not available in this version (nothing draws)."); }
+	void rendererSetRefSe3(OpenGLRenderer&) {
+		for (const auto& b : *scene().bodies)
+			if (b && b->state) {
+				b->state->refPos = b->state->pos;
+				b->state->refOri = b->state->ori;
+			}
+	}
+
 	bp::list functorBases(const Functor& f) {
 		bp::list l;
 		std::vector<std::string> t;
@@ -76,6 +95,7 @@ namespace {
 		else if (auto* x = dynamic_cast<const IGeomFunctor*>(&f)) t = x->argTypes();
 		else if (auto* x = dynamic_cast<const IPhysFunctor*>(&f)) t = x->argTypes();
 		else if (auto* x = dynamic_cast<const LawFunctor*>(&f)) t = x->argTypes();
+		else if (auto* x = dynamic_cast<const GlFunctorTypes*>(&f)) t = x->argTypes();
 		for (auto& s : t)
 			l.append(s);
 		return l;
@@ -223,6 +243,21 @@ void exposePkg() {
 	addMethod("IGeomDispatcher", "dispFunctor", make_function(YADE_ACCESS(&geomDispFunctor)));
 	addMethod("IPhysDispatcher", "dispFunctor", make_function(YADE_ACCESS(&physDispFunctor)));
 	addMethod("LawDispatcher", "dispFunctor", make_function(YADE_ACCESS(&lawDispFunctor)));
+#define YADE_GL_DISPATCHER_PY_(D, A)                                                                                                           \
+	SerConverters<D>::reg();                                                                                                           \
+	addMethod(#D, "dispMatrix", make_function(YADE_ACCESS(&glDispMatrix<D>), bp::default_call_policies(), (arg("self"), arg("names") = true))); \
+	addMethod(#D, "dispFunctor", make_function(YADE_ACCESS((&glDispFunctor<D, A>))));
+	YADE_GL_DISPATCHER_PY_(GlShapeDispatcher, Shape)
+	YADE_GL_DISPATCHER_PY_(GlStateDispatcher, State)
+	YADE_GL_DISPATCHER_PY_(GlBoundDispatcher, Bound)
+	YADE_GL_DISPATCHER_PY_(GlIGeomDispatcher, IGeom)
+	YADE_GL_DISPATCHER_PY_(GlIPhysDispatcher, IPhys)
+#undef YADE_GL_DISPATCHER_PY_
+	SerConverters<OpenGLRenderer>::reg();
+	addMethod("OpenGLRenderer", "hideBody", make_function(YADE_ACCESS(&rendererHideBody), bp::default_call_policies(), (arg("self"), arg("id"))));
+	addMethod("OpenGLRenderer", "showBody", make_function(YADE_ACCESS(&rendererShowBody), bp::default_call_policies(), (arg("self"), arg("id"))));
+	addMethod("OpenGLRenderer", "render", make_function(YADE_ACCESS(&rendererRender)));
+	addMethod("OpenGLRenderer", "setRefSe3", make_function(YADE_ACCESS(&rendererSetRefSe3)));
 	addProperty("Functor", "bases", make_function(YADE_ACCESS(&functorBases)), bp::object(), "Ordered list of types (as strings) this functor accepts.");
 	addMethod("ScGeom", "incidentVel", make_function(YADE_ACCESS(&incidentVel), bp::default_call_policies(), (arg("self"), arg("i"), arg("avoidGranularRatcheting") = true)));
 	addMethod("ScGeom", "relAngVel", make_function(YADE_ACCESS(&relAngVel), bp::default_call_policies(), (arg("self"), arg("i"))));

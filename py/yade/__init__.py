@@ -26,6 +26,7 @@ else:
     sys.modules.setdefault('minieigen', minieigenHP)
 
     from . import _extras  # noqa: E402,F401  (Python-level additions to the wrapped classes)
+    from . import _rendering  # noqa: E402,F401  (OpenGLRenderer.clipPlaneSe3)
 
     O = wrapper.Omega()
     """The Omega singleton: the current simulation."""

@@ -71,7 +71,7 @@ def decisionsRow(text, topicStart):
     for line in text.splitlines():
         if line.startswith('| ' + topicStart):
             cells = line.split(' | ')
-            return set(re.findall(r'`(\w+)`', ' | '.join(cells[2:])))
+            return set(n for n in re.findall(r'`(\w+)`', ' | '.join(cells[2:])) if not n.endswith('Error'))
     return None
 
 
