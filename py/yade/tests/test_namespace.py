@@ -176,6 +176,28 @@ class TestScriptNamespace(unittest.TestCase):
         with self.assertRaisesRegex(NotImplementedError, 'GTS'):
             ns['gts'].read  # a module: reading from it names the missing feature too
 
+    def testAModuleFunctionReplacesTheStandIn(self):
+        """What another module gets later (yade._utils, yade.libVersions) is taken from it, not stubbed."""
+        import types
+        from yade import _namespace, _utils
+        marker = lambda: 'real'  # noqa: E731
+        had = sys.modules.get('yade.libVersions')
+        try:
+            _utils.getStress = marker
+            if had is None:
+                lv = types.ModuleType('yade.libVersions')
+                lv.printAllVersions = marker
+                sys.modules['yade.libVersions'] = lv
+            ns = _namespace.fill({})
+            self.assertIs(ns['getStress'], marker)
+            if had is None:
+                self.assertIs(ns['printAllVersions'], marker)
+            self.assertTrue(_namespace.isNotYet(ns['initMPI']))
+        finally:
+            del _utils.getStress
+            if had is None:
+                del sys.modules['yade.libVersions']
+
     def testTypesAreTheSpecifications(self):
         ns = scriptNamespace()
         for title, n, names in SECTIONS:
@@ -264,11 +286,12 @@ class TestScriptNamespace(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             p = os.path.join(d, 'inc.py')
             with open(p, 'w') as f:
-                f.write('x = base * 2\r\ndef twice(a):\n    return 2 * a\n')
+                f.write('x = base * 2\r\ndef twice(a):\n    return 2 * a\ndef getBase():\n    return base\n')
             rc, out, err = runYade(['-n', '-x', '@script', p], '''
                 base = 21
                 execfile(sys.argv[1])
                 assert x == 42 and twice(3) == 6
+                assert getBase() == 21, "the file runs in the caller's globals"
                 g = {'base': 1}
                 execfile(sys.argv[1], g)
                 assert g['x'] == 2 and x == 42
