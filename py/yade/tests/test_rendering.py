@@ -36,6 +36,8 @@ FUNCTORS = {
     'Gl1_Aabb': ('GlBoundFunctor', 'Aabb'), 'Gl1_L3Geom': ('GlIGeomFunctor', 'L3Geom'), 'Gl1_L6Geom': ('Gl1_L3Geom', 'L6Geom'),
     'Gl1_CpmPhys': ('GlIPhysFunctor', 'CpmPhys'), 'Gl1_NormPhys': ('GlIPhysFunctor', 'NormPhys'),
 }
+# the values at start-up (before the tests below set any): the defaults, whatever tearDown writes later
+INITIAL = {cls: {k: getattr(getattr(wrapper, cls), k) for k in attrs} for cls, attrs in STATIC.items()}
 RENDERER = {
     'bgColor': Vector3(.2, .2, .2), 'blinkHighlight': 1, 'bound': False, 'cellColor': Vector3(1, 1, 0),
     'clipPlaneActive': [False, False, False], 'dispScale': Vector3(1, 1, 1), 'dof': False, 'extraDrawers': [], 'ghosts': True,
@@ -75,6 +77,7 @@ class TestClasses(_RestoreStatics):
     def testStaticDefaults(self):
         for cls, attrs in STATIC.items():
             for k, v in attrs.items():
+                self.assertTrue(same(INITIAL[cls][k], v), '%s.%s at start-up: %r, documented %r' % (cls, k, INITIAL[cls][k], v))
                 self.assertTrue(same(getattr(getattr(wrapper, cls), k), v), '%s.%s on the class' % (cls, k))
                 self.assertTrue(same(getattr(getattr(wrapper, cls)(), k), v), '%s().%s' % (cls, k))
 
