@@ -11,7 +11,6 @@ _NOT_YET = {
     'performance': 'the productivity test (--performance)',
     'stdperformance': 'the standard benchmark (--stdperformance)',
     'quickperformance': 'the quick benchmark (--quickperformance)',
-    'update': 'updating deprecated class names in scripts (--update)',
 }
 
 
@@ -143,6 +142,9 @@ def main(argv):
     if opts.version:
         print('Yade version: %s' % config.version)
         return 0
+    if opts.update is not None:
+        from yade import system
+        return system.updateScripts(opts.update)
     for k, what in _NOT_YET.items():
         if getattr(opts, k):
             print('yade: %s is not available in this version yet.' % what, file=sys.stderr)

@@ -105,8 +105,8 @@ class DeprecatedClassName(object):
 
     def __call__(self, *args, **kw):
         cls = self.currentClass()
-        warnings.warn('%s was renamed to %s; update the script (it still works, with this warning).' % (self.oldName, self.newName),
-                      DeprecationWarning, stacklevel=2)
+        warnings.warn("Class `%s' was renamed to (or replaced by) `%s', update your code! (you can run 'yade --update script.py' to do "
+                      "that automatically)" % (self.oldName, self.newName), DeprecationWarning, stacklevel=2)
         return cls(*args, **kw)
 
     def __instancecheck__(self, obj):
@@ -117,6 +117,44 @@ class DeprecatedClassName(object):
 
     def __repr__(self):
         return '<deprecated class name %s, now %s>' % (self.oldName, self.newName)
+
+
+def updateScripts(paths):
+    """``yade --update FILE...``: replace every old class name (whole words) by its current name in the files; a file
+    that changes is first copied to FILE~. Returns the exit status: 0, or 1 if a file could not be read or written."""
+    import re
+    import shutil
+    pattern = re.compile(r'\b(' + '|'.join(sorted(_deprecated, key=len, reverse=True)) + r')\b')
+    status = 0
+    for path in paths:
+        try:
+            with open(path, encoding='utf-8', newline='') as f:
+                text = f.read()
+        except (OSError, UnicodeDecodeError) as e:
+            print('yade --update: cannot read %s: %s' % (path, e))
+            status = 1
+            continue
+        counts = {}
+
+        def replace(m):
+            counts[m.group(1)] = counts.get(m.group(1), 0) + 1
+            return currentName(m.group(1))
+
+        new = pattern.sub(replace, text)
+        if new == text:
+            print('%s: no deprecated class names' % path)
+            continue
+        try:
+            shutil.copy2(path, path + '~')
+            with open(path, 'w', encoding='utf-8', newline='') as f:
+                f.write(new)
+        except OSError as e:
+            print('yade --update: cannot update %s: %s' % (path, e))
+            status = 1
+            continue
+        print('Updated %s (%d replacements: %s; the old file is %s~)' % (
+            path, sum(counts.values()), ', '.join('%s -> %s' % (o, currentName(o)) for o in sorted(counts)), path))
+    return status
 
 
 for _old in _deprecated:

@@ -76,7 +76,7 @@ class TestCommandLine(unittest.TestCase):
         self.assertIn('Yade: normal exit.', out)
 
     def testUnavailableOptionsSaySoAndFail(self):
-        for opt in (['--check'], ['--performance'], ['--stdperformance'], ['--quickperformance'], ['--update', 'x.py']):
+        for opt in (['--check'], ['--performance'], ['--stdperformance'], ['--quickperformance']):
             rc, out, err = runYade(opt)
             self.assertNotEqual(rc, 0, opt)
             self.assertIn('not available', err, opt)

@@ -395,7 +395,32 @@ class TestOldClassNames(unittest.TestCase):
         rc, out, err = runYade(['-n', '-x', '@script'], 'm = GranularMat()\nprint("T", type(m).__name__)\n')
         self.assertEqual(rc, 0, err)
         self.assertIn('T FrictMat', out)
-        self.assertIn('DeprecationWarning: GranularMat was renamed to FrictMat', err)
+        self.assertIn("DeprecationWarning: Class `GranularMat' was renamed to (or replaced by) `FrictMat', update your code!", err)
+
+    def testUpdateScripts(self):
+        """yade --update: old names replaced (whole words) by their current names, the old file kept with ~."""
+        with tempfile.TemporaryDirectory() as d:
+            a, b, c = (os.path.join(d, n) for n in ('a.py', 'b.py', 'c.py'))
+            src = 'O.engines=[InteractionDispatchers([],[SimpleElasticRelationships()],[])]\nm=GranularMat()  # GranularMaterial, myGranularMat\n'
+            with open(a, 'w') as f:
+                f.write(src)
+            with open(b, 'w') as f:
+                f.write('print(1)\n')
+            r = subprocess.run([yadeExecutable(), '--update', a, b, c], cwd=d, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, universal_newlines=True, timeout=60)
+            with open(a) as f:
+                self.assertEqual(f.read(), 'O.engines=[InteractionLoop([],[Ip2_FrictMat_FrictMat_FrictPhys()],[])]\n'
+                                           'm=FrictMat()  # GranularMaterial, myGranularMat\n')
+            with open(a + '~') as f:
+                self.assertEqual(f.read(), src)
+            self.assertFalse(os.path.exists(b + '~'))
+            self.assertIn('Updated %s (3 replacements' % a, r.stdout)
+            self.assertIn('cannot read %s' % c, r.stdout)
+            self.assertEqual(r.returncode, 1)  # (c.py is missing)
+            r = subprocess.run([yadeExecutable(), '--update', b], cwd=d, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, universal_newlines=True, timeout=60)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertNotIn('Running', r.stderr)
 
 
 if __name__ == '__main__':
