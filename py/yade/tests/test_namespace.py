@@ -314,6 +314,33 @@ class TestScriptNamespace(unittest.TestCase):
         self.assertEqual(rc, 0, err)
         self.assertIn('P function collider FrictMat NotYet %r' % math.pi, out)
 
+    def testBatchJob(self):
+        batch = os.path.join(os.path.dirname(yadeExecutable()), 'yade-batch')
+        if not os.path.exists(batch):
+            self.skipTest('no yade-batch next to %s' % yadeExecutable())
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(d, 'ns.table'), 'w') as f:
+                f.write('x\n1\n')
+            with open(os.path.join(d, 'ns.py'), 'w') as f:
+                f.write(textwrap.dedent('''
+                    readParamsFromTable(x=0)
+                    from yade.params import table
+                    assert table.x == 1
+                    assert [e.label for e in defaultEngines][1:] == ['collider', 'interactionLoop', 'timeStepper', 'newton']
+                    assert type(GranularMat()).__name__ == 'FrictMat' and callable(execfile) and opts.exitAfter
+                    assert pi == math.pi and numpy and itertools and version
+                    print('NS' + ' OK')
+                '''))
+            env = dict(os.environ)
+            for k in ('PYTHONPATH', 'PARAM_TABLE', 'YADE_BATCH', 'YADE_BATCH_REPORT', 'OMP_NUM_THREADS'):
+                env.pop(k, None)
+            r = subprocess.run([batch, '--disable-http', 'ns.table', 'ns.py'], cwd=d, env=env, stdin=subprocess.DEVNULL,
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True, timeout=120)
+            logs = [n for n in os.listdir(d) if n.endswith('.log')]
+            text = ''.join(open(os.path.join(d, n)).read() for n in logs)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr + text)
+        self.assertIn('NS OK', text)
+
     def testScriptRunAsFileArgument(self):
         rc, out, err = runYade(['-n', '@script'], 'print("S", type(defaultEngines).__name__, InteractionDispatchers.newName)\n', stdin='')
         self.assertEqual(rc, 0, err)
