@@ -126,6 +126,11 @@ def centerValues():
     return {'suggestedRadius': 0.0, 'gridOrigin': Vector3(0, 0, 0), 'suggestedCenter': Vector3(0, 0, 0), 'gridDecimalPlaces': 0}
 
 
+# the original's functions live in yade.qt._GLViewer (the documentation names them so)
+_GLViewer = sys.modules[__name__]
+sys.modules[__name__ + '._GLViewer'] = _GLViewer
+
+
 def SnapshotEngine(*args, **kw):
     """Periodic snapshots of the 3D view: not available in this version (raises)."""
     raise NotImplementedError('yade.qt.SnapshotEngine: snapshots of the 3D view are not available in this version yet.')

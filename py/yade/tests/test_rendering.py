@@ -255,6 +255,8 @@ else:
     raise AssertionError('SnapshotEngine')
 qt.close()
 assert qt.views() == []
+from yade.qt._GLViewer import Renderer as R2, View as V2
+assert R2() == r and V2 is qt.View
 print('QT OK')
 '''
         with tempfile.TemporaryDirectory() as d:
