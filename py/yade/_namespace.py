@@ -22,38 +22,40 @@ _TETRA = 'tetrahedra'
 _CAPILLARY = 'the capillary law'
 _VISCEL = 'the visco-elastic models'
 _HP = 'the high-precision and complex minieigen types'
-_PACK = 'this function of yade.pack'
+_PACK = 'this function of yade.pack (or of its C++ parts)'
 _UTILS = 'this function of yade.utils'
 
 NOT_YET = {
     # clumps
-    'clumpTemplate': _CLUMPS, 'distIniClump': _CLUMPS, 'insideClump': _CLUMPS, 'phiIniCppPy': _CLUMPS, 'phiIniPy': _CLUMPS,
+    'clumpTemplate': _CLUMPS,
     # periodic cell
     'flipCell': _PERI, 'stressTensorOfPeriodicCell': _PERI, 'randomPeriPack': _PERI,
     # polyhedra, tetrahedra, grids, level sets
-    'polyhedron': _POLY, 'inConvexPolyhedron': _POLY,
+    'polyhedron': _POLY,
     'tetra': _TETRA, 'tetraPoly': _TETRA, 'TetrahedronCentralInertiaTensor': _TETRA, 'TetrahedronInertiaTensor': _TETRA,
     'TetrahedronSignedVolume': _TETRA, 'TetrahedronVolume': _TETRA, 'TetrahedronWithLocalAxesPrincipal': _TETRA,
     'hexaNet': _GRIDS,
-    'levelSetBody': _LS, 'lsSimpleShape': _LS, 'nGP': _LS,
+    'levelSetBody': _LS, 'lsSimpleShape': _LS, 'nGP': _LS, 'phiIniPy': _LS, 'phiIniCppPy': _LS, 'distIniSE': _LS,
+    'distApproxSE': _LS, 'distApproxRose': _LS, 'distIniClump': _LS, 'insideClump': _LS,
     # MPI
     'initMPI': _MPI,
     # the 3D view
     'encodeVideoFromFrames': _RENDER, 'makeVideo': _RENDER,
     # GTS
     'gts': _GTS, 'gtsSurface2Facets': _GTS, 'gtsSurfaceBestFitOBB': _GTS, 'inGtsSurface': _GTS, 'inGtsSurface_py': _GTS,
-    'sweptPolylines2gtsSurface': _GTS, 'revolutionSurfaceMeridians': _GTS, 'cloudBestFitOBB': _GTS,
+    'sweptPolylines2gtsSurface': _GTS,
     # models not yet there
     'getCapillaryStress': _CAPILLARY, 'getViscoelasticFromSpheresInteraction': _VISCEL,
     # minieigen
     'HP1': _HP, 'HP2': _HP, 'Matrix3c': _HP, 'Matrix6c': _HP, 'MatrixX': _HP, 'MatrixXc': _HP, 'Vector2c': _HP,
     'Vector3c': _HP, 'Vector6c': _HP, 'VectorX': _HP, 'VectorXc': _HP,
     # yade.pack functions of features that are here but not yet written
-    'randomDensePack': _PACK, 'inHalfSpace': _PACK, 'SpherePackIterator': _PACK,
+    'randomDensePack': _PACK, 'inHalfSpace': _PACK, 'SpherePackIterator': _PACK, 'inConvexPolyhedron': _PACK,
+    'revolutionSurfaceMeridians': _PACK, 'cloudBestFitOBB': _PACK,
     # yade.utils / yade._utils functions of features that are here, being written (issue 15)
     'RayleighWaveTimeStep': _UTILS, 'aabbExtrema2d': _UTILS, 'angularMomentum': _UTILS, 'approxSectionArea': _UTILS,
     'bodyNumInteractionsHistogram': _UTILS, 'bodyStressTensors': _UTILS, 'cart2spher': _UTILS,
-    'coordsAndDisplacements': _UTILS, 'distApproxRose': _UTILS, 'distApproxSE': _UTILS, 'distIniSE': _UTILS,
+    'coordsAndDisplacements': _UTILS,
     'fabricTensor': _UTILS, 'forcesOnCoordPlane': _UTILS, 'forcesOnPlane': _UTILS, 'getBodyIdsContacts': _UTILS,
     'getDepthProfiles': _UTILS, 'getDepthProfiles_center': _UTILS, 'getDynamicStress': _UTILS,
     'getSpheresVolume2D': _UTILS, 'getStress': _UTILS, 'getStressAndTangent': _UTILS, 'getStressProfile': _UTILS,
