@@ -51,7 +51,7 @@ NOT_YET = {
     'Vector3c': _HP, 'Vector6c': _HP, 'VectorX': _HP, 'VectorXc': _HP,
     # yade.pack functions of features that are here but not yet written
     'randomDensePack': _PACK, 'inHalfSpace': _PACK, 'SpherePackIterator': _PACK, 'inConvexPolyhedron': _PACK,
-    'revolutionSurfaceMeridians': _PACK, 'cloudBestFitOBB': _PACK,
+    'revolutionSurfaceMeridians': _PACK,
     # yade.utils / yade._utils functions of features that are here, being written (issue 15)
     'RayleighWaveTimeStep': _UTILS, 'aabbExtrema2d': _UTILS, 'angularMomentum': _UTILS, 'approxSectionArea': _UTILS,
     'bodyNumInteractionsHistogram': _UTILS, 'bodyStressTensors': _UTILS, 'cart2spher': _UTILS,

@@ -347,6 +347,39 @@ class TestScriptNamespace(unittest.TestCase):
         self.assertIn('S list InteractionLoop', out)
 
 
+class TestCloudBestFitOBB(unittest.TestCase):
+    def testRotatedBox(self):
+        import random
+        from yade._packObb import cloudBestFitOBB
+        from yade.minieigenHP import Quaternion, Vector3
+        rnd = random.Random(7)
+        q0 = Quaternion(Vector3(1, 2, 3).normalized(), .7)
+        c0, h0 = Vector3(1, -2, 3), Vector3(3, 1, .5)
+        local = [Vector3(sx * h0[0], sy * h0[1], sz * h0[2]) for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]
+        local += [Vector3(rnd.uniform(-1, 1) * h0[0], rnd.uniform(-1, 1) * h0[1], rnd.uniform(-1, 1) * h0[2]) for i in range(50)]
+        pts = tuple(c0 + q0 * l for l in local)
+        center, half, q = cloudBestFitOBB(pts)
+        self.assertLess((center - c0).norm(), 1e-3)
+        self.assertEqual(len(sorted(half)), 3)
+        for a, b in zip(sorted(half), sorted(h0)):
+            self.assertAlmostEqual(a, b, delta=1e-3 * b)
+        for p in pts:  # every point inside
+            l = q.conjugate() * (p - center)
+            for i in range(3):
+                self.assertLessEqual(abs(l[i]), half[i] + 1e-9)
+
+    def testBadInput(self):
+        from yade._packObb import cloudBestFitOBB
+        with self.assertRaises(ValueError):
+            cloudBestFitOBB(())
+        with self.assertRaises(TypeError):
+            cloudBestFitOBB(('a', 'b'))
+        with self.assertRaises(TypeError):
+            cloudBestFitOBB(5)
+        c, h, q = cloudBestFitOBB(((1, 2, 3),))
+        self.assertEqual((tuple(c), tuple(h)), ((1, 2, 3), (0, 0, 0)))
+
+
 class TestOldClassNames(unittest.TestCase):
     def testTableIsTheSpecifications(self):
         from yade import system
