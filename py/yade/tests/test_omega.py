@@ -5,7 +5,7 @@ import time
 import unittest
 
 from yade import O
-from yade.wrapper import Engine, GlobalEngine, PartialEngine
+from yade.wrapper import Engine, GlobalEngine, PartialEngine, PyRunner
 
 
 class TestOmega(unittest.TestCase):
@@ -13,6 +13,7 @@ class TestOmega(unittest.TestCase):
         O.reset()
 
     def testTimeAndIter(self):
+        O.engines = []
         self.assertEqual(O.iter, 0)
         self.assertEqual(O.time, 0)
         self.assertEqual(O.dt, 1e-8)
@@ -38,9 +39,16 @@ class TestOmega(unittest.TestCase):
         O.run()
         O.wait()
         self.assertEqual(O.iter, 500)
+        O.run()  # (the limit the user set is reached already: one step, then it stops)
+        O.wait()
+        self.assertEqual(O.iter, 501)
+        O.stopAtIter = 0
         O.run()
-        self.assertTrue(O.running or O.iter > 500)
-        time.sleep(.05)
+        self.assertTrue(O.running)
+        t0 = time.time()
+        while O.iter < 600 and time.time() - t0 < 60:
+            time.sleep(.002)
+        self.assertTrue(O.running)
         O.pause()
         self.assertFalse(O.running)
         it = O.iter
@@ -48,7 +56,74 @@ class TestOmega(unittest.TestCase):
         self.assertEqual(O.iter, it)
         self.assertGreater(O.realtime, 0)
 
+    def testLoopPromises(self):
+        # doc/decisions.md: O.dt positive and finite; O.dynDt=True names the missing TimeStepper; O.step() while
+        # running raises; an exception in the loop stops it and is re-raised (once) by O.wait()
+        for bad in (0, -1e-3, float('nan'), float('inf')):
+            with self.assertRaisesRegex(ValueError, 'positive finite'):
+                O.dt = bad
+        O.engines = []
+        with self.assertRaisesRegex(RuntimeError, 'TimeStepper'):
+            O.dynDt = True
+        O.engines = [PyRunner(iterPeriod=1, initRun=True, command='if O.iter == 3: raise KeyError("wrong key at 3")')]
+        O.run()
+        with self.assertRaisesRegex(RuntimeError, 'wrong key at 3'):
+            O.wait()
+        self.assertEqual(O.iter, 3)
+        self.assertFalse(O.running)
+        O.wait()  # (collected: not raised twice)
+        O.engines = [PyRunner(iterPeriod=1, command='import time; time.sleep(.001)')]
+        O.run()
+        with self.assertRaisesRegex(RuntimeError, 'pause'):
+            O.step()
+        O.pause()
+
+    def testRunAfterRunN(self):
+        # O.run() after an O.run(N) that finished runs on until paused; O.run(M) runs M more steps; a stopAtIter the
+        # user set is honoured (documentation lines 291-306)
+        O.engines = [GlobalEngine()]
+        O.run(100, True)
+        self.assertEqual(O.iter, 100)
+        O.run()
+        t0 = time.time()
+        while O.iter < 300 and time.time() - t0 < 60:
+            time.sleep(.002)
+        self.assertTrue(O.running, 'O.run() after O.run(100) stopped at %d' % O.iter)
+        O.pause()
+        it = O.iter
+        self.assertGreaterEqual(it, 300)
+        O.run(50, True)
+        self.assertEqual(O.iter, it + 50)
+        O.stopAtIter = it + 80
+        O.run()
+        O.wait()
+        self.assertEqual(O.iter, it + 80)
+        self.assertEqual(O.stopAtIter, it + 80)
+        O.pause()
+
+    def testDefaultEngines(self):
+        # at start-up and after O.reset(): the original's default list, its labels as globals, O.dynDt on
+        names = [e.name for e in O.engines]
+        self.assertEqual(names, ['ForceResetter', 'InsertionSortCollider', 'InteractionLoop', 'GlobalStiffnessTimeStepper', 'NewtonIntegrator'])
+        coll, loop, ts, newton = O.engines[1:]
+        self.assertEqual([f.name for f in coll.boundDispatcher.functors], ['Bo1_Sphere_Aabb', 'Bo1_Facet_Aabb', 'Bo1_Box_Aabb'])
+        self.assertEqual([f.name for f in loop.geomDispatcher.functors], ['Ig2_Sphere_Sphere_ScGeom', 'Ig2_Facet_Sphere_ScGeom', 'Ig2_Box_Sphere_ScGeom'])
+        self.assertEqual([f.name for f in loop.physDispatcher.functors], ['Ip2_FrictMat_FrictMat_FrictPhys'])
+        self.assertEqual([f.name for f in loop.lawDispatcher.functors], ['Law2_ScGeom_FrictPhys_CundallStrack'])
+        self.assertEqual(ts.timeStepUpdateInterval, 10)
+        self.assertTrue(O.dynDt)
+        for label, e in (('collider', coll), ('interactionLoop', loop), ('timeStepper', ts), ('newton', newton)):
+            self.assertEqual(e.label, label)
+            self.assertEqual(getattr(builtins, label), e)
+        self.assertEqual(newton.gravity, (0, 0, 0))
+        O.engines = []
+        O.resetThisScene()
+        self.assertEqual(len(O.engines), 5)
+        self.assertNotEqual(builtins.newton, newton)  # the new scene's engine
+        self.assertEqual(builtins.newton, O.engines[-1])
+
     def testEnginesAndLabels(self):
+        O.engines = []
         self.assertEqual(O.engines, [])
         e = GlobalEngine(label='myEngineLabel')
         O.engines = [Engine(), e]
