@@ -651,7 +651,7 @@ namespace {
                 s.ori = bp::extract<Quaternionr>(se3[1]);
                 SphereKinematics::bump();
 	}
-	void       facetSetVertices(Facet& f, const Vector3r& a, const Vector3r& b, const Vector3r& c) { f.setVertices(a, b, c), SphereKinematics::bump(); }
+	void       facetSetVertices(Facet& f, const Vector3r& a, const Vector3r& b, const Vector3r& c) { f.setVertices(a, b, c), SphereKinematics::bump(), Shape::edits++; }
 	bool       interactionIsReal(const Interaction& i) { return i.isReal(); }
 	std::shared_ptr<State> materialNewAssocState(const Material& m) { return m.newAssocState(); }
 	int        dispIndex(const Serializable& s) { return s.classInfo().classIndex; }
@@ -937,6 +937,11 @@ BOOST_PYTHON_MODULE(_yade) {
 		bp::object me(bp::handle<>(bp::borrowed(PyImport_AddModule("yade.minieigenHP"))));
 		bp::scope  s(me);
 		yade::exposeMinieigen();
+	}
+	{
+		bp::object t(bp::handle<>(bp::borrowed(PyImport_AddModule("yade._minieigenTest"))));
+		bp::scope  s(t);
+		yade::exposeMinieigenTestHelpers();
 	}
 	{
 		bp::object wr(bp::handle<>(bp::borrowed(PyImport_AddModule("yade.wrapper"))));

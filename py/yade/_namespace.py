@@ -10,69 +10,23 @@ calling it raises NotImplementedError naming the missing feature.
 import sys
 
 # ---- names whose feature is not in this version: name -> the feature, as the error message names it ----
-_CLUMPS = 'clumps'
+# (only names that no module has: a module's own stand-in, such as utils.polyhedron raising for the missing polyhedra,
+# is the module's, and is taken from it)
 _PERI = 'the periodic cell'
-_POLY = 'polyhedra'
 _GRIDS = 'grids (GridNode/GridConnection, PFacet)'
-_MPI = 'MPI parallel runs (yade.mpy)'
-_RENDER = 'the 3D view (OpenGL renderer)'
 _GTS = 'GTS surfaces (the gts module)'
-_LS = 'level-set bodies'
-_TETRA = 'tetrahedra'
-_CAPILLARY = 'the capillary law'
-_VISCEL = 'the visco-elastic models'
 _HP = 'the high-precision and complex minieigen types'
 _PACK = 'this function of yade.pack (or of its C++ parts)'
-_UTILS = 'this function of yade.utils'
 
 NOT_YET = {
-    # clumps
-    'clumpTemplate': _CLUMPS,
-    # periodic cell
-    'flipCell': _PERI, 'stressTensorOfPeriodicCell': _PERI, 'randomPeriPack': _PERI,
-    # polyhedra, tetrahedra, grids, level sets
-    'polyhedron': _POLY,
-    'tetra': _TETRA, 'tetraPoly': _TETRA, 'TetrahedronCentralInertiaTensor': _TETRA, 'TetrahedronInertiaTensor': _TETRA,
-    'TetrahedronSignedVolume': _TETRA, 'TetrahedronVolume': _TETRA, 'TetrahedronWithLocalAxesPrincipal': _TETRA,
+    'randomPeriPack': _PERI,
     'hexaNet': _GRIDS,
-    'levelSetBody': _LS, 'lsSimpleShape': _LS, 'nGP': _LS, 'phiIniPy': _LS, 'phiIniCppPy': _LS, 'distIniSE': _LS,
-    'distApproxSE': _LS, 'distApproxRose': _LS, 'distIniClump': _LS, 'insideClump': _LS,
-    # MPI
-    'initMPI': _MPI,
-    # the 3D view
-    'encodeVideoFromFrames': _RENDER, 'makeVideo': _RENDER,
-    # GTS
     'gts': _GTS, 'gtsSurface2Facets': _GTS, 'gtsSurfaceBestFitOBB': _GTS, 'inGtsSurface': _GTS, 'inGtsSurface_py': _GTS,
     'sweptPolylines2gtsSurface': _GTS,
-    # models not yet there
-    'getCapillaryStress': _CAPILLARY, 'getViscoelasticFromSpheresInteraction': _VISCEL,
-    # minieigen
     'HP1': _HP, 'HP2': _HP, 'Matrix3c': _HP, 'Matrix6c': _HP, 'MatrixX': _HP, 'MatrixXc': _HP, 'Vector2c': _HP,
     'Vector3c': _HP, 'Vector6c': _HP, 'VectorX': _HP, 'VectorXc': _HP,
-    # yade.pack functions of features that are here but not yet written
     'randomDensePack': _PACK, 'inHalfSpace': _PACK, 'SpherePackIterator': _PACK, 'inConvexPolyhedron': _PACK,
     'revolutionSurfaceMeridians': _PACK,
-    # yade.utils / yade._utils functions of features that are here, being written (issue 15)
-    'RayleighWaveTimeStep': _UTILS, 'aabbExtrema2d': _UTILS, 'angularMomentum': _UTILS, 'approxSectionArea': _UTILS,
-    'bodyNumInteractionsHistogram': _UTILS, 'bodyStressTensors': _UTILS, 'cart2spher': _UTILS,
-    'coordsAndDisplacements': _UTILS,
-    'fabricTensor': _UTILS, 'forcesOnCoordPlane': _UTILS, 'forcesOnPlane': _UTILS, 'getBodyIdsContacts': _UTILS,
-    'getDepthProfiles': _UTILS, 'getDepthProfiles_center': _UTILS, 'getDynamicStress': _UTILS,
-    'getSpheresVolume2D': _UTILS, 'getStress': _UTILS, 'getStressAndTangent': _UTILS, 'getStressProfile': _UTILS,
-    'getStressProfile_contact': _UTILS, 'getTotalDynamicStress': _UTILS, 'growParticle': _UTILS,
-    'growParticles': _UTILS, 'highlightNone': _UTILS, 'interactionAnglesHistogram': _UTILS, 'intrsOfEachBody': _UTILS,
-    'maxOverlapRatio': _UTILS, 'negPosExtremeIds': _UTILS, 'normalShearStressTensors': _UTILS,
-    'numIntrsOfEachBody': _UTILS, 'pointInsidePolygon': _UTILS, 'porosity': _UTILS, 'ptInAABB': _UTILS,
-    'setBodyAngularVelocity': _UTILS, 'setBodyColor': _UTILS, 'setBodyOrientation': _UTILS,
-    'setBodyPosition': _UTILS, 'setBodyVelocity': _UTILS, 'setContactFriction': _UTILS,
-    'setNewVerticesOfFacet': _UTILS, 'setRefSe3': _UTILS, 'shiftBodies': _UTILS, 'spher2cart': _UTILS,
-    'spiralProject': _UTILS, 'sumFacetNormalForces': _UTILS, 'sumForces': _UTILS, 'sumTorques': _UTILS,
-    'totalForceInVolume': _UTILS, 'voidratio2D': _UTILS, 'voxelPorosity': _UTILS, 'wireAll': _UTILS,
-    'wireNoSpheres': _UTILS, 'wireNone': _UTILS, 'fractionalBox': _UTILS,
-    'perpendicularArea': _UTILS, 'plotDirections': _UTILS, 'plotNumInteractionsHistogram': _UTILS, 'psd': _UTILS,
-    'randomOrientation': _UTILS, 'randomizeColors': _UTILS, 'replaceCollider': _UTILS, 'trackPerfomance': _UTILS,
-    'uniaxialTestFeatures': _UTILS, 'vmData': _UTILS, 'voxelPorosityTriaxial': _UTILS, 'xMirror': _UTILS,
-    'printAllVersions': 'yade.libVersions',
 }
 
 

@@ -4,8 +4,8 @@ import sys
 import unittest
 
 # modules of the suite, in the order they run
-allTests = ['test_minieigen', 'test_objectmodel', 'test_containers', 'test_omega', 'test_prompt', 'test_utils', 'test_geom', 'test_physics', 'test_plot', 'test_pack', 'test_save', 'test_tutorials', 'test_cli',
-            'test_tables', 'test_batch', 'test_modules', 'test_namespace', 'test_rendering']
+allTests = ['test_minieigen', 'test_objectmodel', 'test_containers', 'test_omega', 'test_prompt', 'test_utils', 'test_utils2', 'test_geom', 'test_physics', 'test_plot', 'test_pack', 'test_save',
+            'test_ymport', 'test_tutorials', 'test_cli', 'test_tables', 'test_batch', 'test_modules', 'test_namespace', 'test_rendering']
 
 
 def suite():
@@ -27,8 +27,10 @@ def runAll():
         traceback.print_exc()
         return 2
     failed = len(result.failures) + len(result.errors) + len(result.unexpectedSuccesses)
-    passed = result.testsRun - failed - len(result.skipped)
-    print('%d passed, %d failed, %d skipped' % (passed, failed, len(result.skipped)))
+    # (an expected failure, a test of a feature not built yet, counts as skipped: it passed nothing)
+    skipped = len(result.skipped) + len(result.expectedFailures)
+    passed = result.testsRun - failed - skipped
+    print('%d passed, %d failed, %d skipped' % (passed, failed, skipped))
     if failed:
         print('*** SOME TESTS FAILED ***')
         return 1

@@ -182,19 +182,20 @@ class TestScriptNamespace(unittest.TestCase):
         from yade import _namespace, _utils
         marker = lambda: 'real'  # noqa: E731
         had = sys.modules.get('yade.libVersions')
+        name = [n for n in sorted(_namespace.NOT_YET) if _namespace.isNotYet(_namespace.fill({})[n])][0]
         try:
-            _utils.getStress = marker
+            setattr(_utils, name, marker)
             if had is None:
                 lv = types.ModuleType('yade.libVersions')
                 lv.printAllVersions = marker
                 sys.modules['yade.libVersions'] = lv
             ns = _namespace.fill({})
-            self.assertIs(ns['getStress'], marker)
+            self.assertIs(ns[name], marker)
             if had is None:
                 self.assertIs(ns['printAllVersions'], marker)
-            self.assertTrue(_namespace.isNotYet(ns['initMPI']))
+            self.assertTrue(all(_namespace.isNotYet(ns[n]) for n in _namespace.NOT_YET if n != name))
         finally:
-            del _utils.getStress
+            delattr(_utils, name)
             if had is None:
                 del sys.modules['yade.libVersions']
 
@@ -310,7 +311,7 @@ class TestScriptNamespace(unittest.TestCase):
         self.assertIn('EXECFILE OK', out)
 
     def testPromptHasTheNamespace(self):
-        rc, out, err = runYade(['-n'], '', stdin='print("P", type(execfile).__name__, defaultEngines[1].label, GranularMat.newName, type(getStress).__name__, pi)\n')
+        rc, out, err = runYade(['-n'], '', stdin='print("P", type(execfile).__name__, defaultEngines[1].label, GranularMat.newName, type(randomDensePack).__name__, pi)\n')
         self.assertEqual(rc, 0, err)
         self.assertIn('P function collider FrictMat NotYet %r' % math.pi, out)
 
