@@ -10,6 +10,6 @@ newton.damping = .4
 Gl1_Sphere.stripes = True       # the view's settings are accepted (there is no view here)
 O.tags['started'] = time.strftime('%Y-%m-%d %H:%M:%S')
 volume = sum(4 / 3. * math.pi * b.shape.radius ** 3 for b in O.bodies if isinstance(b.shape, Sphere))
-print('%d spheres, %.4f m3 of solid, dt from the time stepper' % (len(O.bodies) - 12, volume))
+print('%d spheres, %.4f m3 of solid, dt=%.3g s from the time stepper' % (len([b for b in O.bodies if isinstance(b.shape, Sphere)]), volume, O.dt))
 O.run(4000, True)
 print('after %d steps (t=%.3f s): unbalanced force %.3f, %d contacts' % (O.iter, O.time, unbalancedForce(), O.interactions.countReal()))

@@ -1804,3 +1804,12 @@ for _name in _CXX_MODULE_NAMES:
     if not hasattr(_cxx, _name):
         setattr(_cxx, _name, globals()[_name])
 del _name
+
+
+def __getattr__(name):
+    """``yade.utils.defaultEngines`` (the documentation assigns ``O.engines=yade.utils.defaultEngines``): a new list of
+    the default engines at each use, as a new scene has them."""
+    if name == 'defaultEngines':
+        from yade._namespace import makeDefaultEngines
+        return makeDefaultEngines()
+    raise AttributeError("module 'yade.utils' has no attribute '%s'" % name)

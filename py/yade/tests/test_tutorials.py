@@ -44,3 +44,22 @@ print('UNB %.4f FILE %s ROWS %d KEYS %s' % (unbalancedForce(), os.path.exists('b
         self.assertIn('FILE True', out)
         for k in ('gravWork', 'kinetic', 'nonviscDamp', 'elastPotential'):
             self.assertIn(k, out)
+
+
+originalStyle = os.path.join(getattr(config, 'sourceDir', ''), 'examples', 'original-style', 'gravity-deposition.py')
+
+
+@unittest.skipUnless(os.path.isfile(originalStyle), 'the examples are not next to this build')
+class TestOriginalStyleScript(unittest.TestCase):
+    def testRunsUnchanged(self):
+        # issue 15: no imports; math.pi, time.strftime, SpherePack(), Gl1_Sphere.stripes, the default engines with
+        # newton.gravity set; the spheres settle in the box (the unbalanced force falls, contacts form)
+        rc, out, err = runYade(['-n', '-x', originalStyle], timeout=300)
+        self.assertEqual(rc, 0, out + err)
+        n = int(out.split(' spheres, ')[0].split()[-1])
+        self.assertGreater(n, 100)
+        after = out.split('after ')[1]
+        self.assertTrue(after.startswith('4000 steps'), after)
+        self.assertLess(float(after.split('unbalanced force ')[1].split(',')[0]), .5)
+        self.assertGreater(int(after.split(', ')[1].split()[0]), n)  # resting spheres touch the floor and each other
+        self.assertNotIn('Traceback', err)

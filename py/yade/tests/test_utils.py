@@ -141,6 +141,15 @@ class TestWhatANewUserRanInto(unittest.TestCase):
         self.assertEqual(s.radius, 1)  # a refused value leaves the previous one
         self.assertTrue(math.isnan(Sphere().radius))  # (the documented default)
 
+    def testDefaultEnginesOfUtils(self):
+        # documentation line 35742: O.engines=yade.utils.defaultEngines (a new list each time)
+        O.engines = utils.defaultEngines
+        self.assertEqual([e.name for e in O.engines], ['ForceResetter', 'InsertionSortCollider', 'InteractionLoop', 'GlobalStiffnessTimeStepper',
+                                                       'NewtonIntegrator'])
+        self.assertIsNot(utils.defaultEngines[0], utils.defaultEngines[0])
+        with self.assertRaises(AttributeError):
+            utils.noSuchThing
+
     def testPWaveTimeStepNamesTheMaterial(self):
         O.materials.append(FrictMat(young=0, density=1000, label='jelly'))
         O.bodies.append(utils.sphere((0, 0, 0), 1, material='jelly'))
