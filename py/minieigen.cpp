@@ -292,6 +292,13 @@ template <class M> struct Dense {
 	static int rows(const M&) { return R; }
 	static int cols(const M&) { return C; }
 
+	// integer ones
+	static long meanInt(const M& a) { return long(a.sum()) / long(a.size()); }
+	static bool isApproxInt(const M& a, const M& b, int prec)
+	{
+		const double d = (a - b).template cast<double>().squaredNorm(), p = double(prec) * prec;
+		return d <= p * std::min(a.template cast<double>().squaredNorm(), b.template cast<double>().squaredNorm());
+	}
 	// floating-point only
 	static double mean(const M& a) { return toPy(a.mean()); }
 	static double norm(const M& a) { return toPy(a.norm()); }
@@ -351,6 +358,9 @@ template <class M> struct Dense {
 			        .def("normalize", &normalize, "Normalize in place.")
 			        .def("isApprox", &isApprox, (py::arg("other"), py::arg("prec") = 1e-12))
 			        .def("pruned", &pruned, (py::arg("absTol") = 1e-6), "Copy with coefficients smaller than absTol (in absolute value) set to zero.");
+		} else {
+			cl.def("mean", &meanInt, "Mean value over all elements (integer division, as Eigen's).")
+			        .def("isApprox", &isApproxInt, (py::arg("other"), py::arg("prec") = 0), "|self-other|^2 <= prec^2 min(|self|^2,|other|^2); with prec=0, equality.");
 		}
 	}
 };
@@ -395,6 +405,7 @@ template <class V> struct Vec : Dense<V> {
 	static long len(const V&) { return N; }
 	static PS   dot(const V& a, const V& b) { return toPy(a.dot(b)); }
 	static V    unit(long i) { return V::Unit(normIndex(i, N)); }
+	static V    identity() { return V::Identity(); }  // (Eigen's: the first unit vector)
 	static V    UnitX() { return V::UnitX(); }
 	static V    UnitY() { return V::UnitY(); }
 	static V    UnitZ() { return V::UnitZ(); }
@@ -449,7 +460,8 @@ template <class V> struct Vec : Dense<V> {
 		        .def("Unit", &unit)
 		        .staticmethod("Unit")
 		        .add_static_property("UnitX", &UnitX)
-		        .add_static_property("UnitY", &UnitY);
+		        .add_static_property("UnitY", &UnitY)
+		        .add_static_property("Identity", &identity);
 		if constexpr (N >= 3 && N <= 4) cl.add_static_property("UnitZ", &UnitZ);
 		if constexpr (N == 4) cl.add_static_property("UnitW", &UnitW);
 		if constexpr (N == 3) {
@@ -578,7 +590,7 @@ template <class M> struct Mat : Dense<M> {
 	static Matrix3r ll(const M& m) { return m.template bottomLeftCorner<3, 3>(); }
 	static Matrix3r lr(const M& m) { return m.template bottomRightCorner<3, 3>(); }
 
-	// Matrix3-only decompositions
+	// decompositions (Matrix3 and Matrix6)
 	static py::tuple spectralDecomposition(const M& m)
 	{
 		Eigen::SelfAdjointEigenSolver<M> es(m);
@@ -650,11 +662,15 @@ template <class M> struct Mat : Dense<M> {
 		        .def("diagonal", &diagonal)
 		        .def("row", &row)
 		        .def("col", &col);
+		// the decompositions under both their documented names (both sizes)
+		cl.def("selfAdjointEigenDecomposition", &spectralDecomposition, "Compute eigen (spectral) decomposition of symmetric matrix, returns (eigVecs,eigVals): eigVecs orthogonal with the normalized eigenvectors as columns; self=eigVecs*diag(eigVals)*eigVecs.transpose().")
+		        .def("spectralDecomposition", &spectralDecomposition, "Alias for selfAdjointEigenDecomposition.")
+		        .def("jacobiSVD", &svd, "Compute SVD decomposition of square matrix, returns (U,S,V) such that self=U*S*V.transpose().")
+		        .def("svd", &svd, "Alias for jacobiSVD.")
+		        .def("computeUnitaryPositive", &polarDecomposition, "Compute polar decomposition (unitary matrix U and positive semi-definite symmetric matrix P such that self=U*P).")
+		        .def("polarDecomposition", &polarDecomposition, "Alias for computeUnitaryPositive.");
 		if constexpr (N == 3) {
-			cl.def("spectralDecomposition", &spectralDecomposition, "(eigenvectors as columns of a Matrix3, eigenvalues as Vector3) of a symmetric matrix.")
-			        .def("svd", &svd, "(U, singular values as Vector3, V) with self = U·diag(S)·Vᵀ.")
-			        .def("polarDecomposition", &polarDecomposition, "(U orthogonal, P symmetric positive semi-definite) with self = U·P.")
-			        .def("toVoigt", &matrix3ToVoigt, (py::arg("strain") = false), "Voigt vector (xx,yy,zz,yz,zx,xy) of the symmetric part; strain=True doubles the shear terms.");
+			cl.def("toVoigt", &matrix3ToVoigt, (py::arg("strain") = false), "Voigt vector (xx,yy,zz,yz,zx,xy) of the symmetric part; strain=True doubles the shear terms.");
 		} else {
 			cl.def("ul", &ul).def("ur", &ur).def("ll", &ll).def("lr", &lr);
 		}
@@ -682,6 +698,11 @@ struct Quat {
 	{
 		AngleAxisr aa(q);
 		return py::make_tuple(Vector3r(aa.axis()), toPy(aa.angle()));
+	}
+	static Vector3r toRotationVector(const Q& q)
+	{
+		AngleAxisr aa(q);
+		return Vector3r(aa.axis() * aa.angle());
 	}
 	static py::tuple toAngleAxis(const Q& q)
 	{
@@ -757,6 +778,7 @@ struct Quat {
 		        .def("__reduce__", &reduce)
 		        .add_static_property("Identity", &Identity)
 		        .def("toAxisAngle", &toAxisAngle, "(axis, angle)")
+		        .def("toRotationVector", &toRotationVector, "The rotation as one vector: axis times angle.")
 		        .def("toAngleAxis", &toAngleAxis, "(angle, axis)")
 		        .def("toRotationMatrix", &toRotationMatrix)
 		        .def("Rotate", &mulV, "Rotate a vector.")
@@ -804,6 +826,7 @@ template <class Box> struct BoxW {
 	static void   extendBox(Box& b, const Box& o) { b.extend(o); }
 	static Box    intersection(const Box& b, const Box& o) { return b.intersection(o); }
 	static Box    merged(const Box& b, const Box& o) { return b.merged(o); }
+	static void   clamp(Box& b, const Box& o) { b.clamp(o); }  // (in place: self becomes its intersection with o)
 	static bool   empty(const Box& b) { return b.isEmpty(); }
 	static void   setEmpty(Box& b) { b.setEmpty(); }
 	static bool   eq(const Box& a, const Box& b) { return a.min() == b.min() && a.max() == b.max(); }
@@ -847,6 +870,7 @@ template <class Box> struct BoxW {
 		        .def("extend", &extendPt)
 		        .def("intersection", &intersection)
 		        .def("merged", &merged)
+		        .def("clamp", &clamp, "Clamp self to the other box (self becomes the intersection).")
 		        .def("empty", &empty)
 		        .def("setEmpty", &setEmpty);
 		cl.setattr("__hash__", py::object());

@@ -24,6 +24,7 @@ else:
     from . import minieigenHP, wrapper  # noqa: E402
 
     sys.modules.setdefault('minieigen', minieigenHP)
+    sys.modules.setdefault('yade._minieigenHP', minieigenHP)  # (the reference's name of the module)
 
     from . import _extras  # noqa: E402,F401  (Python-level additions to the wrapped classes)
     from . import _rendering  # noqa: E402,F401  (OpenGLRenderer.clipPlaneSe3)

@@ -732,6 +732,60 @@ class TestAlignedBoxMethods(Helpers):
 		self.assertEqual(b.merged(AlignedBox2((5, 5), (6, 6))).max, Vector2(6, 6))
 
 
+class TestDocumentedMembers(Helpers):
+	"""Members the reference (§2.4.9) documents that were missing (issue 15)."""
+
+	def testDecompositionsUnderTheirNames(self):
+		for M, n in ((Matrix3, 3), (Matrix6, 6)):
+			m = M.Identity * 2
+			for i in range(n):
+				for j in range(n):
+					if i != j:
+						m[i, j] = m[j, i] = 1. / (1 + i + j)  # symmetric
+			V, l = m.selfAdjointEigenDecomposition()
+			D = M.Zero
+			for i in range(n):
+				D[i, i] = l[i]
+			self.assertLess((V * D * V.transpose() - m).maxAbsCoeff(), 1e-12)
+			self.assertLess((V * V.transpose() - M.Identity).maxAbsCoeff(), 1e-12)
+			self.assertEqual(m.spectralDecomposition()[1], l)
+			U, S, W = m.jacobiSVD()
+			for i in range(n):
+				D[i, i] = S[i]
+			self.assertLess((U * D * W.transpose() - m).maxAbsCoeff(), 1e-12)
+			self.assertEqual(m.svd()[1], S)
+			m[0, 1] = 3  # (not symmetric)
+			U, P = m.computeUnitaryPositive()
+			self.assertLess((U * P - m).maxAbsCoeff(), 1e-12)
+			self.assertLess((U * U.transpose() - M.Identity).maxAbsCoeff(), 1e-12)
+			self.assertLess((P - P.transpose()).maxAbsCoeff(), 1e-12)
+			self.assertGreater(min(P.selfAdjointEigenDecomposition()[1]), -1e-12)
+			self.assertEqual(m.polarDecomposition()[1], P)
+
+	def testVectorIdentity(self):
+		self.assertEqual(Vector3.Identity, Vector3(1, 0, 0))
+		self.assertEqual(Vector2.Identity, Vector2(1, 0))
+		self.assertEqual(Vector6i.Identity, Vector6i(1, 0, 0, 0, 0, 0))
+
+	def testIntegerVectorMeanAndIsApprox(self):
+		self.assertEqual(Vector3i(1, 2, 4).mean(), 2)
+		self.assertTrue(Vector3i(1, 2, 3).isApprox(Vector3i(1, 2, 3)))
+		self.assertFalse(Vector3i(1, 2, 3).isApprox(Vector3i(1, 2, 4)))
+		self.assertTrue(Vector3i(10, 0, 0).isApprox(Vector3i(11, 0, 0), 1))
+
+	def testQuaternionRotationVector(self):
+		q = Quaternion(Vector3(1, 2, 2) / 3., .5)
+		self.assertLess((q.toRotationVector() - Vector3(1, 2, 2) / 3. * .5).norm(), 1e-15)
+
+	def testBoxClamp(self):
+		b = AlignedBox3((0, 0, 0), (2, 2, 2))
+		self.assertIsNone(b.clamp(AlignedBox3((1, 1, 1), (3, 3, 3))))
+		self.assertEqual((b.min, b.max), (Vector3(1, 1, 1), Vector3(2, 2, 2)))
+		b2 = AlignedBox2((0, 0), (1, 1))
+		b2.clamp(AlignedBox2((.5, -1), (2, .5)))
+		self.assertEqual((b2.min, b2.max), (Vector2(.5, 0), Vector2(1, .5)))
+
+
 class TestRepr(Helpers):
 	def testVectors(self):
 		self.assertEqual(repr(Vector3(0, 0, 2)), 'Vector3(0,0,2)')
