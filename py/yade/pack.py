@@ -62,7 +62,8 @@ from yade.minieigenHP import Matrix3, Quaternion, Vector3
 
 __all__ = ['SpherePack', 'SpherePack_toSimulation', 'Predicate', 'PredicateBoolean', 'PredicateUnion', 'PredicateIntersection',
            'PredicateDifference', 'PredicateSymmetricDifference', 'inAlignedBox', 'inSphere', 'inCylinder', 'inEllipsoid',
-           'inHyperboloid', 'inParallelepiped', 'notInNotch', 'inSpace', 'regularOrtho', 'regularHexa', 'filterSpherePack']
+           'inHyperboloid', 'inParallelepiped', 'notInNotch', 'inSpace', 'inHalfSpace', 'inConvexPolyhedron', 'regularOrtho', 'regularHexa',
+           'filterSpherePack', 'SpherePackIterator', 'revolutionSurfaceMeridians']
 
 _inf = float('inf')
 
@@ -316,6 +317,28 @@ class _PSD:
 # ------------------------------------------------------------------------------------------------------------------
 # SpherePack
 # ------------------------------------------------------------------------------------------------------------------
+class SpherePackIterator(object):
+    """Iterator over a :class:`SpherePack`: each item is ``(center, radius)`` (documentation: yade._packSpheres)."""
+
+    def __init__(self, sp):
+        if isinstance(sp, SpherePackIterator):  # (the documented constructor takes another iterator)
+            self._sp, self._i = sp._sp, sp._i
+        else:
+            self._sp, self._i = sp, 0
+
+    def __iter__(self):
+        return self
+
+    def __next__(self):
+        if self._i >= len(self._sp):
+            raise StopIteration
+        item = self._sp[self._i]
+        self._i += 1
+        return item
+
+    next = __next__
+
+
 class SpherePack(object):
     """Set of spheres represented as centers and radii. This class is returned by :func:`pack.randomDensePack`,
     :func:`pack.randomPeriPack` and others. The object supports iteration over spheres, as in
@@ -357,8 +380,7 @@ class SpherePack(object):
         return (Vector3(*self._c[i]), self._r[i])
 
     def __iter__(self):
-        for c, r in zip(self._c, self._r):
-            yield (Vector3(*c), r)
+        return SpherePackIterator(self)
 
     def __repr__(self):
         return '<SpherePack: %d spheres%s>' % (len(self), ', periodic %s' % (self.cellSize,) if self.isPeriodic else '')
@@ -1225,6 +1247,89 @@ class inSpace(Predicate):
 
     def center(self):
         return Vector3(self._c)
+
+
+class inHalfSpace(Predicate):
+    """The half-space of the points x with (x - center)·dir >= 0, that is on the side *dir* points to (the
+    documentation names it only; doc/decisions.md); its bounding box is infinite (unless *dir* is along an axis: then
+    bounded on that axis' one side)."""
+
+    def __init__(self, center, dir):
+        self._c, self._d = _vec(center), _vec(dir)
+        if not self._d.norm() > 0:
+            raise ValueError('inHalfSpace: dir must not be zero.')
+        self._d = self._d / self._d.norm()
+
+    def __call__(self, pt, pad=0.):
+        return (_vec(pt) - self._c).dot(self._d) >= pad
+
+    def aabb(self):
+        mn, mx = Vector3(-_inf, -_inf, -_inf), Vector3(_inf, _inf, _inf)
+        axes = [k for k in range(3) if self._d[k] != 0]
+        if len(axes) == 1:
+            k = axes[0]
+            (mn if self._d[k] > 0 else mx)[k] = self._c[k]
+        return (mn, mx)
+
+    def center(self):
+        return Vector3(self._c)
+
+
+class inConvexPolyhedron(Predicate):
+    """The intersection of half-spaces given as *planes*, a sequence of (point, outward normal): x is inside when
+    (x - point)·normal <= -pad for every plane (the documentation names it only; doc/decisions.md). Its bounding box is
+    that of the polyhedron's vertices (infinite if it is unbounded)."""
+
+    def __init__(self, planes):
+        self._planes = []
+        for p, n in planes:
+            n = _vec(n)
+            if not n.norm() > 0:
+                raise ValueError('inConvexPolyhedron: a normal is zero.')
+            self._planes.append((_vec(p), n / n.norm()))
+        if len(self._planes) < 4:
+            raise ValueError('inConvexPolyhedron: a bounded polyhedron needs at least 4 planes (got %d).' % len(self._planes))
+        self._box = self._vertexBox()
+
+    def __call__(self, pt, pad=0.):
+        x = _vec(pt)
+        return all((x - p).dot(n) <= -pad for p, n in self._planes)
+
+    def _vertexBox(self):
+        import itertools
+        vs = []
+        for (p1, n1), (p2, n2), (p3, n3) in itertools.combinations(self._planes, 3):
+            det = n1.dot(n2.cross(n3))
+            if abs(det) < 1e-12:
+                continue
+            v = (n2.cross(n3) * n1.dot(p1) + n3.cross(n1) * n2.dot(p2) + n1.cross(n2) * n3.dot(p3)) / det
+            if all((v - p).dot(n) <= 1e-9 * max(1., v.norm()) for p, n in self._planes):
+                vs.append(v)
+        if not vs:
+            raise ValueError('inConvexPolyhedron: the planes enclose no volume.')
+        mn = Vector3(*[min(v[k] for v in vs) for k in range(3)])
+        mx = Vector3(*[max(v[k] for v in vs) for k in range(3)])
+        # unbounded: a direction along which no plane faces
+        for d in (Vector3(1, 0, 0), Vector3(-1, 0, 0), Vector3(0, 1, 0), Vector3(0, -1, 0), Vector3(0, 0, 1), Vector3(0, 0, -1)):
+            if all(n.dot(d) <= 0 for p, n in self._planes):
+                k = [i for i in range(3) if d[i] != 0][0]
+                (mx if d[k] > 0 else mn)[k] = _inf if d[k] > 0 else -_inf
+        return (mn, mx)
+
+    def aabb(self):
+        return (Vector3(self._box[0]), Vector3(self._box[1]))
+
+
+def revolutionSurfaceMeridians(sects, angles, origin=Vector3(0, 0, 0), orientation=Quaternion((1, 0, 0), 0)):
+    """Revolution surface given sequences of 2d points and sequence of corresponding angles, returning sequences of 3d
+    points representing meridian sections of the revolution surface. The 2d sections are turned around z-axis, but
+    they can be transformed using the origin and orientation arguments to give arbitrary orientation. (A 2d point
+    (u, v) at angle a becomes (u cos a, u sin a, v).)"""
+    sects, angles = list(sects), list(angles)
+    if len(sects) != len(angles):
+        raise ValueError('revolutionSurfaceMeridians: %d sections but %d angles.' % (len(sects), len(angles)))
+    origin = _vec(origin)
+    return [[origin + orientation * Vector3(u * math.cos(a), u * math.sin(a), v) for u, v in sect] for sect, a in zip(sects, angles)]
 
 
 # ------------------------------------------------------------------------------------------------------------------

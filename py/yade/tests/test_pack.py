@@ -363,6 +363,51 @@ class TestPredicates(unittest.TestCase):
     def setUp(self):
         O.reset()
 
+    def testHalfSpaceAndConvexPolyhedron(self):
+        h = pack.inHalfSpace((0, 0, 1), (0, 0, 2))
+        self.assertTrue(h((5, -3, 1.5)))
+        self.assertFalse(h((0, 0, .5)))
+        self.assertFalse(h((0, 0, 1.5), .6))  # (pad: .5 from the plane is not enough)
+        self.assertEqual(h.aabb()[0][2], 1)
+        self.assertEqual(h.aabb()[1][2], float('inf'))
+        # the unit cube as six planes (point, outward normal)
+        planes = [((0, 0, 0), (-1, 0, 0)), ((1, 0, 0), (1, 0, 0)), ((0, 0, 0), (0, -1, 0)), ((0, 1, 0), (0, 1, 0)), ((0, 0, 0), (0, 0, -1)),
+                  ((0, 0, 1), (0, 0, 1))]
+        c = pack.inConvexPolyhedron(planes)
+        self.assertTrue(c((.5, .5, .5), .4))
+        self.assertFalse(c((.5, .5, .5), .6))
+        self.assertFalse(c((1.1, .5, .5)))
+        self.assertEqual(c.aabb(), (Vector3(0, 0, 0), Vector3(1, 1, 1)))
+        self.assertEqual(c.center(), Vector3(.5, .5, .5))
+        # a tetrahedron: its box from its vertices
+        t = pack.inConvexPolyhedron([((0, 0, 0), (-1, 0, 0)), ((0, 0, 0), (0, -1, 0)), ((0, 0, 0), (0, 0, -1)), ((1, 0, 0), (1, 1, 1))])
+        self.assertEqual(t.aabb(), (Vector3(0, 0, 0), Vector3(1, 1, 1)))
+        self.assertTrue(t((.2, .2, .2)))
+        self.assertFalse(t((.5, .5, .5)))
+        sp = pack.regularOrtho(c, radius=.1, gap=0)
+        self.assertEqual(len(sp), 125)  # 5 x 5 x 5 spheres of diameter .2 in the unit cube
+        with self.assertRaises(ValueError):
+            pack.inConvexPolyhedron(planes[:3])
+
+    def testRevolutionSurfaceMeridians(self):
+        # the documentation's use (line 3976): 2d sections (u, v) turned about z by their angles
+        m = pack.revolutionSurfaceMeridians([[(1, 0), (2, 1)], [(1, 0), (2, 1)]], [0, math.pi / 2], origin=(0, 0, 5))
+        self.assertEqual(len(m), 2)
+        self.assertLess((m[0][1] - Vector3(2, 0, 6)).norm(), 1e-15)
+        self.assertLess((m[1][1] - Vector3(0, 2, 6)).norm(), 1e-15)
+        with self.assertRaises(ValueError):
+            pack.revolutionSurfaceMeridians([[(1, 0)]], [0, 1])
+
+    def testSpherePackIterator(self):
+        sp = pack.SpherePack([((0, 0, 0), 1), ((1, 2, 3), .5)])
+        it = iter(sp)
+        self.assertIsInstance(it, pack.SpherePackIterator)
+        self.assertEqual(it.next(), (Vector3(0, 0, 0), 1))
+        self.assertEqual(next(it), (Vector3(1, 2, 3), .5))
+        with self.assertRaises(StopIteration):
+            next(it)
+        self.assertEqual([r for c, r in sp], [1, .5])
+
     def testPrimitives(self):
         box = pack.inAlignedBox((0, 0, 0), (2, 2, 2))
         self.assertTrue(box((1, 1, 1), .9))
