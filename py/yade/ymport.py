@@ -569,12 +569,15 @@ def iges(fileName, shift=(0, 0, 0), scale=1.0, returnConnectivityTable=False, **
 
 def _tetgen(nodeFileName, eleFileName):
     """Nodes ({number: (x,y,z)}) and tetrahedra ([(line, 4 node numbers)]) of TetGen's .node and .ele files."""
-    nodeLines = _dataLines(nodeFileName)
-    first = next(nodeLines, None)
-    if first is None:
-        raise ValueError('%s: empty .node file.' % nodeFileName)
-    n, tok = first
-    count, dim = _numbers(nodeFileName, n, tok, 2, 'number of points, dimension', int)
+    def header(fileName, what, kind):
+        """The file's data lines and the two numbers of its first line."""
+        lines = _dataLines(fileName)
+        first = next(lines, None)
+        if first is None:
+            raise ValueError('%s: empty %s file.' % (fileName, kind))
+        n, tok = first
+        return lines, n, _numbers(fileName, n, tok, 2, what, int)
+    nodeLines, n, (count, dim) = header(nodeFileName, 'number of points, dimension', '.node')
     if dim != 3:
         raise _fileError(nodeFileName, n, 'the dimension must be 3, got %d.' % dim)
     nodes = {}
@@ -585,12 +588,7 @@ def _tetgen(nodeFileName, eleFileName):
         n, tok = entry
         label = _number(nodeFileName, n, tok[0], int)
         nodes[label] = tuple(_numbers(nodeFileName, n, tok[1:], 3, 'point x y z'))
-    eleLines = _dataLines(eleFileName)
-    first = next(eleLines, None)
-    if first is None:
-        raise ValueError('%s: empty .ele file.' % eleFileName)
-    n, tok = first
-    count, perTet = _numbers(eleFileName, n, tok, 2, 'number of tetrahedra, nodes per tetrahedron', int)
+    eleLines, n, (count, perTet) = header(eleFileName, 'number of tetrahedra, nodes per tetrahedron', '.ele')
     if perTet not in (4, 10):
         raise _fileError(eleFileName, n, 'nodes per tetrahedron must be 4 or 10, got %d.' % perTet)
     tets = []
