@@ -10,7 +10,7 @@ BUILD_DIR=${BUILD_DIR:-build}
 JOBS=${JOBS:-$(nproc)}
 
 PACKAGES=(cmake ninja-build g++ libeigen3-dev libboost-python-dev libboost-iostreams-dev libboost-serialization-dev
-	libsqlite3-dev libgtest-dev python3-dev python3-numpy python3-matplotlib python3-ipython python3-meshio python3-gengeo gmsh libgts-bin chromium)
+	libsqlite3-dev libgtest-dev python3-dev python3-numpy python3-matplotlib python3-ipython python3-mpmath python3-meshio python3-gengeo gmsh libgts-bin chromium)
 
 install_missing() {
 	local missing=()
