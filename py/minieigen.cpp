@@ -294,9 +294,9 @@ template <class M> struct Dense {
 
 	// integer ones
 	static long meanInt(const M& a) { return long(a.sum()) / long(a.size()); }
-	static bool isApproxInt(const M& a, const M& b, int prec)
+	static bool isApproxInt(const M& a, const M& b, double prec)
 	{
-		const double d = (a - b).template cast<double>().squaredNorm(), p = double(prec) * prec;
+		const double d = (a - b).template cast<double>().squaredNorm(), p = prec * prec;
 		return d <= p * std::min(a.template cast<double>().squaredNorm(), b.template cast<double>().squaredNorm());
 	}
 	// floating-point only

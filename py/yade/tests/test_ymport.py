@@ -34,8 +34,25 @@ def globalVertices(b):
     return [b.state.pos + b.state.ori * v for v in b.shape.vertices]
 
 
+# in a build whose Real is wider than double, the files' decimal numbers and the arithmetic of shift and scale are
+# rounded at that precision, the expected values (Python floats) at double's: equal to a few double ulps then
+from yade import wrapper as _wrapper
+_EXACT = _wrapper._realType() == 'double'
+
+
 class _FilesTest(unittest.TestCase):
     """A temporary directory for the files of a test, and comparisons of vectors."""
+
+    def assertSpheres(self, bs, expected):
+        """The bodies' (position, radius) are the expected ones: exactly in a double build."""
+        got = [(b.state.pos, b.shape.radius) for b in bs]
+        if _EXACT:
+            return self.assertEqual(got, expected)
+        self.assertEqual(len(got), len(expected))
+        for (p, r), (q, s) in zip(got, expected):
+            q = Vector3(q)
+            self.assertLessEqual((p - q).norm(), 1e-15 * max(1., q.norm()), (p, q))
+            self.assertLessEqual(abs(r - s), 1e-15 * max(1., abs(s)), (r, s))
 
     def setUp(self):
         O.reset()
@@ -75,11 +92,11 @@ class TestSphereText(_FilesTest):
     def testTextColumnsCommentsShiftScale(self):
         p = self.write('s.txt', '# x y z r\n0 0 0 1\n\n  1.5 -2 3e-1 0.25   \n# the end\n')
         bs = ymport.text(p)
-        self.assertEqual([(b.state.pos, b.shape.radius) for b in bs], [(Vector3(0, 0, 0), 1), (Vector3(1.5, -2, .3), .25)])
+        self.assertSpheres(bs, [(Vector3(0, 0, 0), 1), (Vector3(1.5, -2, .3), .25)])
         self.assertTrue(all(isinstance(b.shape, Sphere) for b in bs))
         # p*scale+shift, radius*scale
         bs = ymport.text(p, shift=(10, 20, 30), scale=2)
-        self.assertEqual([(b.state.pos, b.shape.radius) for b in bs], [(Vector3(10, 20, 30), 2), (Vector3(13, 16, 30.6), .5)])
+        self.assertSpheres(bs, [(Vector3(10, 20, 30), 2), (Vector3(13, 16, 30.6), .5)])
 
     def testKeywordsGoToUtilsSphere(self):
         p = self.write('s.txt', '0 0 0 1\n1 1 1 .5\n')
@@ -461,7 +478,7 @@ class TestGengeoFile(_FilesTest):
         ref = [((s.Centre().X(), s.Centre().Y(), s.Centre().Z()), s.Radius()) for s in table.getSphereListFromGroup(0)]
         self.assertGreater(len(ref), 3)
         bs = ymport.gengeo(table, shift=(1, 0, 0), scale=2, color=(0, 1, 0))
-        self.assertEqual([(b.state.pos, b.shape.radius) for b in bs],
+        self.assertSpheres(bs,
                          [(Vector3(2 * x + 1, 2 * y, 2 * z), 2 * r) for (x, y, z), r in ref])
         self.assertEqual(bs[0].shape.color, Vector3(0, 1, 0))
         # the library's own .geo file (10 significant digits)
