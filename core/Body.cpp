@@ -14,7 +14,10 @@ void State::postLoad(const std::string& attr) {
 	else if (attr == "angMom" && inertia.minCoeff() > 0) angVel = ori * (ori.conjugate() * angMom).cwiseQuotient(inertia);
 }
 
-void Body::postLoad(const std::string&) { Interaction::edits++, Shape::edits++; }
+void Body::postLoad(const std::string& attr) {
+	Interaction::edits++;
+	if (!attr.empty()) Shape::edits++;  // (a shape set from Python; not a scene being loaded: its colliders need not run for it)
+}
 
 // State: blockedDOFs is seen from Python and in files as a string of 'xyzXYZ'
 YADE_PLUGIN_CUSTOM(State)

@@ -73,7 +73,9 @@ private:
 	};
 	std::vector<SweepRef> refs;
 	unsigned long         refsStamp = ~0ul;
-	unsigned long         shapeEditsAtRun = ~0ul;  // Shape::edits at the last run (a change: a run)
+	// Shape::edits at the last run (a change: a run); from its making on (a collider loaded with a scene does not run
+	// only for having been loaded: restarts stay bit-exact)
+	unsigned long         shapeEditsAtRun = Shape::edits.load();
 	const Scene*          refsScene = nullptr;  // (the same engines may run on two scenes in turn)
 	bool                  checkObjects();  // isActivated on the Body, State and Bound objects; fills refs
 	// (isActivated's shortcut, valid while sweepBound: the approach at the last check of all bodies, the smallest

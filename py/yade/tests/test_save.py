@@ -208,6 +208,21 @@ class TestSaveLoad(unittest.TestCase):
         O.reload()
         self.assertEqual(len(O.bodies), 15)
 
+    def testRestartsAtManyIterations(self):
+        # a restart is bit-exact wherever it is made: saved at iteration k, loaded, run on to 700, the same as the run
+        # without a restart (a load that forced the collider to run, by counting itself as a shape change, broke this
+        # at 206 and 226 only: the new interactions came in another order)
+        frictionScene()
+        O.run(700, True)
+        straight = stateOf()
+        for k in (150, 206, 219, 226, 250, 400):
+            frictionScene()
+            O.run(k, True)
+            O.save(self.path('k.yade'))
+            O.load(self.path('k.yade'))
+            O.run(700 - k, True)
+            self.assertEqual(stateOf(), straight, 'restart at iteration %d' % k)
+
     def testSaveWhileRunningIsConsistent(self):
         # saves taken while the loop runs are states between two steps: each, loaded and run on to the same iteration,
         # gives to the bit what the run itself gave there (restarts are bit-exact; a save taken in the middle of a step
