@@ -14,7 +14,7 @@
 namespace yade { namespace py {
 
 namespace {
-	// (every entry point below is an access: YADE_ACCESS in exposeOmega, or a SceneAccess of its own)
+	// (every entry point below is an access: YADE_ACCESS in exposeOmega wraps each of them)
 	Scene& scene() { return accessedScene(); }
 	struct GilRelease {
 		PyThreadState* st;
@@ -63,7 +63,6 @@ namespace {
 	struct pyBodyContainer {
 		long appendOne(const std::shared_ptr<Body>& b) {
 			if (!b) throw TypeError("Cannot append None to O.bodies.");
-			SceneAccess l;
 			Scene&   s = scene();
 			return s.bodies->insert(b, s.iter, s.time);
 		}
@@ -87,7 +86,6 @@ namespace {
 				if (!seen.insert(bs[i].get()).second) throw IndexError("The same body is twice in the list appended to O.bodies.");
 			}
 			bp::list ids;
-			SceneAccess l;
 			Scene&   s = scene();
 			for (auto& b : bs)
 				ids.append(s.bodies->insert(b, s.iter, s.time));
@@ -103,7 +101,6 @@ namespace {
 		}
 		bool erase(long id, bool eraseClumpMembers) {
 			(void)eraseClumpMembers;  // clumps come later
-			SceneAccess l;
 			Scene&   s = scene();
 			if (!s.bodies->exists(Body::id_t(id))) return false;
 			// interactions of the erased body go with it
@@ -112,7 +109,6 @@ namespace {
 			return s.bodies->erase(Body::id_t(id));
 		}
 		void clear() {
-			SceneAccess l;
 			for (auto& b : *scene().bodies)
 				if (b) b->id = Body::ID_NONE;
 			scene().bodies->clear();
@@ -123,7 +119,6 @@ namespace {
 			return append(o);
 		}
 		long insertAtId(const std::shared_ptr<Body>& b, long id) {
-			SceneAccess l;
 			return scene().bodies->insertAtId(b, Body::id_t(id), scene().iter, scene().time);
 		}
 	};
@@ -171,15 +166,12 @@ namespace {
 			return I && (!onlyReal || I->isReal());
 		}
 		void erase(long id1, long id2) {
-			SceneAccess l;
 			if (!scene().interactions->erase(Body::id_t(id1), Body::id_t(id2))) throw IndexError("No such interaction");
 		}
 		void eraseNonReal() {
-			SceneAccess l;
 			scene().interactions->eraseNonReal();
 		}
 		void clear() {
-			SceneAccess l;
 			scene().interactions->clear();
 		}
 		bool getSerializeSorted() { return scene().interactions->serializeSorted; }
@@ -214,7 +206,6 @@ namespace {
 		Vector3r permT(long id) { return scene().forces.getPermTorque(checked(id)); }
 		bool     getPermForceUsed() { return scene().forces.permForceUsed(); }
 		void     reset(bool resetAll) {
-                        SceneAccess l;
                         scene().forces.reset(resetAll);
 		}
 		long syncCount() { return scene().forces.syncCount; }
@@ -397,7 +388,6 @@ namespace {
 				scene().nextEngines    = es;
 				scene().nextEnginesSet = true;
 			} else {
-				SceneAccess l;
 				scene().engines        = es;
 				scene().nextEnginesSet = false;
 				scene().nextEngines.clear();
@@ -461,7 +451,6 @@ namespace {
 		}
 		void reset() {
 			pause();
-			SceneAccess l;
 			o().scenes.clear();
 			o().scenes.push_back(o().newScene());
 			o().currentScene = 0;
@@ -471,7 +460,6 @@ namespace {
 		}
 		void resetThisScene() {
 			pause();
-			SceneAccess l;
 			o().setScene(o().newScene());
 			updateLabels(scene().engines);
 		}
@@ -479,7 +467,6 @@ namespace {
 		// in-memory snapshots (a deep copy through the attributes; files come with the saving issue)
 		static inline std::map<std::string, std::shared_ptr<Scene>> tmpScenes;
 		std::shared_ptr<Scene> snapshot() {
-			SceneAccess l;
 			scene().storePermForces();
 			auto c = std::dynamic_pointer_cast<Scene>(scene().clone());
 			if (!c) throw std::runtime_error("Could not copy the scene.");
@@ -505,7 +492,6 @@ namespace {
 			if (file.empty()) throw IOError("O.save needs a file name.");
 			std::shared_ptr<Scene> s;
 			{
-				SceneAccess l;  // between two steps, also while running
 				scene().storePermForces();
 				s = Omega::instance().scene();
 				GilRelease g;
@@ -558,14 +544,12 @@ namespace {
 			return l;
 		}
 		int  addScene() {
-                        SceneAccess l;
                         o().scenes.push_back(o().newScene());
                         return int(o().scenes.size()) - 1;
 		}
 		void switchToScene(int i) {
 			if (i < 0 || size_t(i) >= o().scenes.size()) throw IndexError("Scene number out of range.");
 			pause();
-			SceneAccess l;
 			o().currentScene = i;
 		}
 		void switchScene() {
@@ -575,14 +559,12 @@ namespace {
 		int  thisScene() { return o().currentScene; }
 		void resetAllScenes() {
 			pause();
-			SceneAccess l;
 			for (auto& s : o().scenes)
 				s = o().newScene();
 			updateLabels(scene().engines);
 		}
 		void runEngine(const std::shared_ptr<Engine>& e) {
 			if (!e) throw TypeError("O.runEngine needs an Engine.");
-			SceneAccess l;
 			e->scene = &scene();
 			if (!e->keepsKinematics()) SphereKinematics::bump();
 			e->action();
@@ -753,7 +735,6 @@ namespace {
 	}
 	// for tests of the container before there are functors to make contacts: adds an interaction directly
 	std::shared_ptr<Interaction> insertInteraction(long id1, long id2, const std::shared_ptr<IGeom>& g, const std::shared_ptr<IPhys>& p) {
-		SceneAccess l;
 		if (!scene().bodies->exists(Body::id_t(id1)) || !scene().bodies->exists(Body::id_t(id2))) throw IndexError("Body id out of range.");
 		auto I  = std::make_shared<Interaction>(Body::id_t(id1), Body::id_t(id2));
 		I->geom = g;
@@ -919,6 +900,13 @@ void exposeOmega() {
 	def("_unguardedBodyCount", +[]() { return long(scene().bodies->size()); });
 	// the message of an exception that stopped the loop and that no O.wait() re-raised yet ('' if none, or running)
 	def("_uncollectedLoopError", +[]() { return Omega::instance().isRunning() ? std::string() : Omega::instance().loopError; });
+	// a new list of the default engines (the one source of it: new scenes, the namespace's defaultEngines, utils)
+	def("_defaultEngines", +[]() {
+		bp::list l;
+		for (auto& e : defaultEngines())
+			l.append(e);
+		return l;
+	});
 	def("_setNumThreads", &setNumThreads);
 	def("_realType", &realType);
 	def("_compiledVersions", &compiledVersions, "Versions of the libraries of this build: eigen, boost, sqlite (compiled) and sqliteRuntime, python, compiler, openmp (_OPENMP date), real (the precision's name), digits10.");

@@ -79,17 +79,10 @@ def execfile(filename, myglobals=None, mylocals=None):
 
 
 def makeDefaultEngines():
-    """A new list of the original's default engines (what O.engines is at start-up)."""
-    from yade import wrapper as w
-    return [
-        w.ForceResetter(),
-        w.InsertionSortCollider([w.Bo1_Sphere_Aabb(), w.Bo1_Facet_Aabb(), w.Bo1_Box_Aabb()], label='collider'),
-        w.InteractionLoop([w.Ig2_Sphere_Sphere_ScGeom(), w.Ig2_Facet_Sphere_ScGeom(), w.Ig2_Box_Sphere_ScGeom()],
-                          [w.Ip2_FrictMat_FrictMat_FrictPhys()], [w.Law2_ScGeom_FrictPhys_CundallStrack()],
-                          label='interactionLoop'),
-        w.GlobalStiffnessTimeStepper(timeStepUpdateInterval=10, label='timeStepper'),
-        w.NewtonIntegrator(label='newton'),
-    ]
+    """A new list of the original's default engines (what O.engines is at start-up; made by the core, which gives
+    every new scene the same list)."""
+    from yade import wrapper
+    return wrapper._defaultEngines()
 
 
 def checkVersions():
