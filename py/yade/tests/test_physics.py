@@ -342,6 +342,40 @@ class TestAspherical(unittest.TestCase):
         w2, q2, dL, dE, turned = self.tumble(5e-5)
         self.assertTrue(1.6 < w1 / w2 < 4.5 and 1.6 < q1 / q2 < 4.5, 'no convergence: %g %g, then %g %g' % (w1, q1, w2, q2))
 
+    def testAsphericalDampingFormula(self):
+        # doc/decisions.md, "aspherical damping": the torque on an aspherical body is damped component by component,
+        # M_k (1 - lambda sgn(M_k w_k)), before the rotation step. A box spinning about a principal axis (along z) under
+        # a permanent torque about that axis: L_z grows by dt M (1 - lambda) per step when M and w agree in sign, by
+        # dt M (1 + lambda) when they oppose, by dt M when w is zero (sgn 0 = 0); the other components stay zero.
+        lam, dt, n, M = .3, 1e-4, 50, 2.
+        for w0, torque, factor in ((1., M, 1 - lam), (1., -M, 1 + lam), (-1., -M, 1 - lam)):
+            O.reset()
+            b = utils.box((0, 0, 0), (1, .6, .3))
+            O.bodies.append(b)
+            self.assertTrue(b.aspherical)
+            O.engines = [ForceResetter(), NewtonIntegrator(damping=lam, gravity=(0, 0, 0))]
+            O.dt = dt
+            b.state.angVel = (0, 0, w0)
+            I = b.state.inertia[2]
+            O.forces.setPermT(0, (0, 0, torque))
+            O.run(n, True)  # (|torque| n dt / I is small: w keeps its sign)
+            L = b.state.angMom
+            expected = I * w0 + n * dt * torque * factor
+            # (sums of n terms: rounding only)
+            self.assertLess(abs(L[2] - expected), 1e-12 * abs(expected), (w0, torque, L[2], expected))
+            self.assertEqual((L[0], L[1]), (0, 0))
+            self.assertLess(abs(b.state.angVel[2] - L[2] / I), 1e-12 * abs(L[2] / I))
+        # w = 0: no damping in the first step, then w takes the torque's sign (damped by 1 - lambda)
+        O.reset()
+        b = utils.box((0, 0, 0), (1, .6, .3))
+        O.bodies.append(b)
+        O.engines = [ForceResetter(), NewtonIntegrator(damping=lam, gravity=(0, 0, 0))]
+        O.dt = dt
+        O.forces.setPermT(0, (0, 0, M))
+        O.run(n, True)
+        expected = dt * M + (n - 1) * dt * M * (1 - lam)
+        self.assertLess(abs(b.state.angMom[2] - expected), 1e-12 * expected)
+
 
 class TestFacetContacts(unittest.TestCase):
     """Ig2_Facet_Sphere_ScGeom at a face, an edge and a vertex of the facet (0,0,0) (1,0,0) (0,1,0), and shrinkFactor;
