@@ -1,12 +1,32 @@
 #include "core/Containers.hpp"
 #include "lib/base/Threads.hpp"
 
+#include <algorithm>
 #include <omp.h>
 
 namespace yade {
 
 YADE_PLUGIN(BodyContainer)
-YADE_PLUGIN(InteractionContainer)
+// InteractionContainer: with serializeSorted, the interactions are written (saved, copied by saveTmp) ordered by the
+// ids of their bodies (id1, then id2) instead of in the table's order, so that files of the same state compare equal
+YADE_PLUGIN_CUSTOM(InteractionContainer)
+void InteractionContainer::yadeDescribe(ClassInfo& ci) {
+	yadeDescribeAttrs(ci);
+	for (AttrInfo& a : ci.attrs) {
+		if (a.name != "interaction") continue;
+		a.get = [plain = a.get](const Serializable& s) {
+			AttrValue v = plain(s);
+			if (!static_cast<const InteractionContainer&>(s).serializeSorted) return v;
+			auto& all = std::get<SerPtrVec>(v);
+			const auto ids = [](const SerPtr& p) {
+				const Interaction& I = static_cast<const Interaction&>(*p);
+				return std::make_pair(I.id1, I.id2);
+			};
+			std::stable_sort(all.begin(), all.end(), [&](const SerPtr& x, const SerPtr& y) { return ids(x) < ids(y); });
+			return v;
+		};
+	}
+}
 
 const std::shared_ptr<Body>& BodyContainer::at(long id, bool allowNegative) const {
 	if (allowNegative && id < 0) id += long(body.size());

@@ -89,6 +89,41 @@ class TestSaveLoad(unittest.TestCase):
             self.assertAlmostEqual(f.normal.norm(), 1, delta=1e-12)
         self.assertEqual([n for n in os.listdir(self.dir) if 'tmp' in n], [])  # no temporary files left
 
+    def testSerializeSortedOrdersTheFileByIds(self):
+        # InteractionContainer.serializeSorted: "Sort interactions by ids before saving (makes files comparable)".
+        # A chain of spheres whose ids run against space: the collider keeps the table in space order, so the
+        # table's order is not the ids' order; the file follows the table unless serializeSorted, then the ids.
+        import re
+        O.reset()
+        n = 12
+        for i in range(n):
+            O.bodies.append(utils.sphere(((n - 1 - i) * .19, 0, 0), .1))
+        O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()], doSort=True),
+                     InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()], [Law2_ScGeom_FrictPhys_CundallStrack()]),
+                     NewtonIntegrator(gravity=(0, 0, 0))]
+        O.dt = 1e-5
+        O.step()
+        table = [(i.id1, i.id2) for i in O.interactions]
+        self.assertEqual(sorted(table), [(i, i + 1) for i in range(n - 1)])
+        self.assertNotEqual(table, sorted(table))  # (else this test could not tell the orders apart)
+
+        def written(sortedIds):
+            O.interactions.serializeSorted = sortedIds
+            O.save(self.path('s.xml'))
+            text = open(self.path('s.xml')).read()
+            return [(int(a), int(b)) for a, b in re.findall(r'<id1>(\d+)</id1>\s*<id2>(\d+)</id2>', text)]
+        self.assertEqual(written(False), table)
+        self.assertEqual(written(True), sorted(table))
+        self.assertEqual([(i.id1, i.id2) for i in O.interactions], table)  # (the table itself is left as it was)
+        # binary files too; the loaded scene has the same contacts with the same forces, and the flag
+        O.save(self.path('s.bin'))
+        forces = {(i.id1, i.id2): tuple(i.phys.normalForce) for i in O.interactions}
+        O.load(self.path('s.bin'))
+        self.assertTrue(O.interactions.serializeSorted)
+        self.assertEqual([(i.id1, i.id2) for i in O.interactions], sorted(table))
+        self.assertEqual({(i.id1, i.id2): tuple(i.phys.normalForce) for i in O.interactions}, forces)
+        O.step()
+
     def testNoSaveAttributesAreNotWritten(self):
         frictionScene(5)
         O.timingEnabled = True
