@@ -209,12 +209,40 @@ namespace {
 			std::vector<const AttrInfo*> attrs;
 		};
 		std::vector<ClassDef> classes;
+		// the encoding of the first version-1 files (before the classes were described once, encoding 2): every object
+		// gives its class name and, with each value, the attribute's name and type tag
+		bool   perObject = false;
+		SerPtr objPerObject(int depth) {
+			std::string      cls = str();
+			const ClassInfo* ci  = ClassRegistry::find(cls);
+			if (!ci) fail("unknown class '" + cls + "'");
+			if (!ci->factory) fail("class '" + cls + "' is abstract");
+			SerPtr p = ci->factory();
+			objs.push_back(p);
+			uint32_t n = count(5);
+			for (uint32_t k = 0; k < n; k++) {
+				std::string     name = str();
+				uint8_t         tag  = raw<uint8_t>();
+				const AttrInfo* a    = ci->findAttr(name);
+				if (!a) fail("class " + cls + " has no attribute '" + name + "'");
+				if (a->type != tag) fail("attribute " + cls + "." + name + " has another type in the file");
+				AttrValue v = value(tag, a->ptrBase, depth);
+				try {
+					a->set(*p, std::move(v));
+				} catch (std::exception& e) {
+					fail(std::string("bad value of ") + cls + "." + name + ": " + e.what());
+				}
+			}
+			loaded.push_back(p);
+			return p;
+		}
 		SerPtr obj(int depth = 0) {
 			if (depth > 200) fail("objects are nested too deeply");
 			uint32_t id = raw<uint32_t>();
 			if (id == 0) return SerPtr();
 			if (id <= objs.size()) return objs[id - 1];
 			if (id != objs.size() + 1) fail("an object reference points nowhere");
+			if (perObject) return objPerObject(depth);
 			uint32_t cix = raw<uint32_t>();
 			if (cix == classes.size() + 1) {
 				std::string      cls = str();
@@ -573,7 +601,7 @@ std::string toBinary(const SerPtr& root) {
 	w.obj(root);
 	std::string head(magic, sizeof(magic));
 	BinWriter   h;
-	h.raw(uint32_t(formatVersion));
+	h.raw(uint32_t(binaryVersion));
 	h.str(realTypeName());
 	h.raw(uint64_t(w.out.size()));
 	h.raw(uint32_t(crc32(w.out)));
@@ -586,8 +614,8 @@ SerPtr fromBinary(const std::string& data, const std::string& what) {
 	BinReader h(data, what);
 	h.pos            = sizeof(magic);
 	uint32_t version = h.raw<uint32_t>();
-	if (version > formatVersion)
-		throw IOError(what + ": written by a newer format version (" + std::to_string(version) + ") than this program reads (" + std::to_string(formatVersion) + ").");
+	if (version > binaryVersion)
+		throw IOError(what + ": written by a newer format version (" + std::to_string(version) + ") than this program reads (" + std::to_string(binaryVersion) + ").");
 	std::string real = h.str();
 	if (real != realTypeName()) throw IOError(what + ": written with Real=" + real + ", this build uses " + realTypeName() + " (use an XML file to convert).");
 	uint64_t size = h.raw<uint64_t>();
@@ -596,7 +624,15 @@ SerPtr fromBinary(const std::string& data, const std::string& what) {
 	std::string payload = data.substr(h.pos);
 	if (crc32(payload) != crc) throw IOError(what + ": checksum mismatch, the file is corrupted.");
 	BinReader r(payload, what);
-	SerPtr    root = r.obj();
+	// version 1 covers two encodings (the class descriptions came without a new version number): the root object's
+	// id is followed by its class index, 1, in the later one, by the length of its class name (more than one
+	// character) in the first
+	if (version == 1 && payload.size() >= 8) {
+		uint32_t second;
+		std::memcpy(&second, payload.data() + 4, sizeof second);
+		r.perObject = second != 1;
+	}
+	SerPtr root = r.obj();
 	if (r.pos != payload.size()) throw IOError(what + ": unexpected data after the scene.");
 	runPostLoad(r.loaded, what);
 	return root;

@@ -6,7 +6,10 @@
 
 namespace yade {
 namespace serialization {
+	// the XML encoding's version, and the binary one's (2: each class described once, then objects as values; the
+	// binary files of version 1 are read in either of its two encodings, doc/file-format.md)
 	constexpr unsigned formatVersion = 1;
+	constexpr unsigned binaryVersion = 2;
 	enum class Format { binary, xml };
 	// binary unless the name contains "xml"; compression from the .gz / .bz2 ending
 	Format formatOf(const std::string& fileName);

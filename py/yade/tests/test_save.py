@@ -302,3 +302,79 @@ class TestSaveLoad(unittest.TestCase):
             p.wait()
         O.load(target)  # complete, whatever moment the writer was killed at
         self.assertEqual(len(O.bodies), 4000)
+
+
+class TestOldFiles(unittest.TestCase):
+    """Files written by other builds (issue 23): py/yade/tests/data/ holds a scene saved by two earlier versions of this
+    program (commits d1c2db2 and 93c1ed4, XML and binary) and a binary file of a long-double build, each made by
+    data/make-fixture.py, whose values the checks below restate."""
+    data = os.path.join(os.path.dirname(__file__), 'data')
+
+    def tearDown(self):
+        O.reset()
+
+    def checkFixture(self):
+        # the values make-fixture.py set (exact binary fractions: equal to the bit in any precision)
+        self.assertEqual(len(O.bodies), 4)
+        self.assertIsInstance(O.bodies[0].shape, Wall)
+        for i in range(3):
+            s = O.bodies[i + 1].state
+            self.assertEqual(tuple(s.pos), (.25 * i, .5, .125))
+            self.assertEqual(tuple(s.vel), (1, -2, .5 * i))
+            self.assertEqual(O.bodies[i + 1].shape.radius, .125)
+            self.assertEqual(repr(O.bodies[i + 1].material), repr(O.bodies[1].material))  # (one material, shared: the same address)
+        m = O.bodies[1].material
+        self.assertEqual((m.young, m.poisson, m.density, m.frictionAngle, m.label), (1.25e6, .25, 2500, .5, 'grains'))
+        self.assertEqual([e.__class__.__name__ for e in O.engines], ['ForceResetter', 'InsertionSortCollider', 'InteractionLoop', 'NewtonIntegrator'])
+        self.assertEqual((tuple(O.engines[3].gravity), O.engines[3].damping, O.engines[3].label), ((0, 0, -10), .25, 'newton'))
+        self.assertEqual(O.dt, 1e-4)
+        self.assertEqual(O.tags['fixture'], 'yes')
+
+    def testEarlierVersionsLoadWithDefaultsForWhatTheyLack(self):
+        # d1c2db2: binary format version 1 in its first encoding (class name and attribute names with every object),
+        # before InteractionLoop had sphereFastPath; 93c1ed4: version 1 in its second encoding (each class described
+        # once); both with XML beside
+        import xml.etree.ElementTree as ET
+        from yade import config
+        lacking = set()
+        for version in ('d1c2db2', '93c1ed4'):
+            # the attributes that version wrote, per class (from its XML file)
+            written = {}
+            for el in ET.parse(os.path.join(self.data, 'v%s.xml' % version)).iter():
+                if 'class' in el.attrib:
+                    written.setdefault(el.attrib['class'], set()).update(c.tag for c in el)
+            for f in ('v%s.xml' % version, 'v%s.yade' % version):
+                O.reset()
+                if f.endswith('.yade') and config.realType != 'double':  # (binary files of a double build)
+                    with self.assertRaisesRegex(OSError, 'written with Real=double'):
+                        O.load(os.path.join(self.data, f))
+                    continue
+                O.load(os.path.join(self.data, f))
+                self.checkFixture()
+                # every attribute the file lacks is at its default (a fresh object's value)
+                objs = [O.bodies[1].shape, O.bodies[1].state, O.bodies[1].material, O.bodies[0].shape] + list(O.engines)
+                for o in objs:
+                    fresh, have = type(o)(), written[type(o).__name__]
+                    for name in o.dict():
+                        v = getattr(o, name)
+                        if name in have or ' instance at 0x' in repr(v):  # (objects, e.g. the noSave timingDeltas)
+                            continue
+                        lacking.add('%s.%s' % (type(o).__name__, name))
+                        self.assertEqual(repr(v), repr(getattr(fresh, name)), '%s: %s.%s' % (f, type(o).__name__, name))
+                O.run(20, True)  # (and it runs: the spheres fall onto the wall)
+                self.assertLess(O.bodies[1].state.vel[2], 0)
+        # (the earlier version lacked an attribute: else the defaults above were not tested)
+        self.assertIn('InteractionLoop.sphereFastPath', lacking)
+
+    def testOtherPrecisionIsRefusedOrLoaded(self):
+        from yade import config
+        f = os.path.join(self.data, 'longdouble.yade')
+        if config.realType == 'long double':
+            O.load(f)
+            self.checkFixture()
+            return
+        O.reset()
+        O.bodies.append(utils.sphere((1, 2, 3), .5))
+        with self.assertRaisesRegex(OSError, 'written with Real=long double, this build uses %s' % config.realType):
+            O.load(f)
+        self.assertEqual((len(O.bodies), tuple(O.bodies[0].state.pos)), (1, (1, 2, 3)))  # (the scene kept)
