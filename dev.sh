@@ -3,7 +3,8 @@
 #   ./dev.sh example   builds (installing missing Debian packages first) and runs a bundled example headless
 #   ./dev.sh test      builds the same way and runs the whole test suite (C++ unit tests and `yade --test`)
 #   ./dev.sh build     only installs what is missing and builds
-# BUILD_DIR (default: build) and JOBS (default: number of cores) can be set in the environment.
+# BUILD_DIR (default: build), JOBS (default: number of cores) and YADE_REAL (the precision of the build:
+# double, long double or float128; default double) can be set in the environment.
 set -euo pipefail
 cd "$(dirname "$(readlink -f "$0")")"
 BUILD_DIR=${BUILD_DIR:-build}
@@ -28,7 +29,9 @@ install_missing() {
 build() {
 	install_missing
 	if [ ! -f "$BUILD_DIR/build.ninja" ]; then
-		cmake -S . -B "$BUILD_DIR" -G Ninja -DPython3_EXECUTABLE=/usr/bin/python3
+		cmake -S . -B "$BUILD_DIR" -G Ninja -DPython3_EXECUTABLE=/usr/bin/python3 ${YADE_REAL:+"-DYADE_REAL=$YADE_REAL"}
+	elif [ -n "${YADE_REAL:-}" ]; then
+		cmake -S . -B "$BUILD_DIR" "-DYADE_REAL=$YADE_REAL" > /dev/null
 	fi
 	cmake --build "$BUILD_DIR" -j "$JOBS"
 }
