@@ -4,7 +4,7 @@ target_link_libraries(yadepy PUBLIC yadecore Boost::python${Python3_VERSION_MAJO
 
 # the package is copied into the build tree (lib/yade/py/yade) at every build, so edits to .py files take effect
 configure_file(yade/config.py.in ${CMAKE_CURRENT_BINARY_DIR}/config.py @ONLY)
-file(GLOB_RECURSE YADE_PY_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/yade/*.py ${CMAKE_CURRENT_SOURCE_DIR}/yade/tests/data/*)
+file(GLOB_RECURSE YADE_PY_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/yade/*.py ${CMAKE_CURRENT_SOURCE_DIR}/yade/*/data/*)
 set(YADE_PY_STAMP ${CMAKE_CURRENT_BINARY_DIR}/pypackage.stamp)
 add_custom_command(OUTPUT ${YADE_PY_STAMP}
 	COMMAND ${CMAKE_COMMAND} -E remove_directory ${YADE_PY_DIR}/yade

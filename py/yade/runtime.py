@@ -6,8 +6,6 @@ import traceback
 
 _SCENE_EXTENSIONS = ('.xml', '.xml.bz2', '.xml.gz', '.yade', '.yade.gz', '.yade.bz2', '.bin', '.bin.gz', '.bin.bz2')
 _NOT_YET = {
-    'check': 'the user check tests (--check)',
-    'checkall': 'the full user check tests (--checkall)',
     'performance': 'the productivity test (--performance)',
     'stdperformance': 'the standard benchmark (--stdperformance)',
     'quickperformance': 'the quick benchmark (--quickperformance)',
@@ -36,7 +34,7 @@ def _parser():
     p.add_argument('-n', dest='nogui', action='store_true', help='Run without graphical interface (equivalent to unsetting the DISPLAY environment variable)')
     p.add_argument('--test', action='store_true', help='Run regression test suite and exit; the exists status is 0 if all tests pass, 1 if a test fails and 2 for an unspecified exception.')
     p.add_argument('--check', action='store_true', help='Run a series of user-defined check tests as described in scripts/checks-and-tests/checks/README and http://yade-dem.org/doc/prog.html#regression-tests')
-    p.add_argument('--checkall', action='store_true', help=argparse.SUPPRESS)
+    p.add_argument('--checkall', action='store_true', help='Run all user-defined check tests, also those over 30 s (the --check scripts and those under checks/long/; doc/checks.md).')
     p.add_argument('--performance', action='store_true', help='Starts a test to measure the productivity.')
     p.add_argument('--stdperformance', action='store_true', help='Starts a standarded test to measure the productivity, which will keep retrying to run the benchmark until standard deviation of the performance is below 1%%. A common type of simulation is done: the spheres fall down in a box and are given enough time to settle in there. Note: better to use this with argument -j THREADS (explained above).')
     p.add_argument('--quickperformance', action='store_true', help='Starts a quick test to measure the productivity. Same as above, but only two short runs are performed, without the attempts to find the computer performance with small error.')
@@ -160,6 +158,9 @@ def main(argv):
         _startBatchReporter()
     if opts.test:
         return _runTests()
+    if opts.check or opts.checkall:
+        from yade import checks
+        return checks.runAll(everything=opts.checkall)
     sys.argv = ([opts.script] + opts.args) if opts.script else ['']
     ns = startupNamespace(opts=opts, parser=parser, args=sys.argv, prog=os.path.basename(argv[0]) if argv else 'yade')
     status = 0

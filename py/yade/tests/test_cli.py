@@ -76,7 +76,7 @@ class TestCommandLine(unittest.TestCase):
         self.assertIn('Yade: normal exit.', out)
 
     def testUnavailableOptionsSaySoAndFail(self):
-        for opt in (['--check'], ['--performance'], ['--stdperformance'], ['--quickperformance']):
+        for opt in (['--performance'], ['--stdperformance'], ['--quickperformance']):
             rc, out, err = runYade(opt)
             self.assertEqual(rc, 2, opt)
             self.assertIn('not available in this version yet', err, opt)
