@@ -3,6 +3,7 @@
 #include "core/Dispatching.hpp"
 #include "core/Omega.hpp"
 #include "core/Serialization.hpp"
+#include "pkg/common/Clump.hpp"
 #include "pkg/common/Shapes.hpp"
 #include "py/minieigen.hpp"
 #include "py/pySerializable.hpp"
@@ -101,13 +102,109 @@ namespace {
                         return l.attr("__iter__")();
 		}
 		bool erase(long id, bool eraseClumpMembers) {
-			(void)eraseClumpMembers;  // clumps come later
-			Scene&   s = scene();
-			if (!s.bodies->exists(Body::id_t(id))) return false;
-			// interactions of the erased body go with it
-			for (auto& I : s.interactions->withBody(Body::id_t(id)))
-				s.interactions->erase(I->id1, I->id2);
-			return s.bodies->erase(Body::id_t(id));
+			// (interactions of the erased body go with it; a clump's members become standalone, or go too)
+			if (id < 0 || id > long(std::numeric_limits<Body::id_t>::max())) return false;
+			return clumps::erase(scene(), Body::id_t(id), eraseClumpMembers);
+		}
+		// ---- clumps ----
+		// a body id, or a list of them (ids: ints, numpy's too)
+		static Body::id_t idOf(bp::object o, const char* where) {
+			bp::extract<long> e(o);
+			if (PyBool_Check(o.ptr()) || !e.check()) throw TypeError(std::string(where) + ": body ids must be integers, not " + Py_TYPE(o.ptr())->tp_name + ".");
+			const long v = e();
+			if (v < 0 || v > long(std::numeric_limits<Body::id_t>::max())) throw IndexError(std::string(where) + ": there is no body #" + std::to_string(v) + ".");
+			return Body::id_t(v);
+		}
+		static std::vector<Body::id_t> idList(bp::object o, const char* where, bool oneAllowed) {
+			std::vector<Body::id_t> r;
+			if (oneAllowed && bp::extract<long>(o).check() && !PySequence_Check(o.ptr())) return { idOf(o, where) };
+			if (!PySequence_Check(o.ptr()) || PyUnicode_Check(o.ptr()))
+				throw TypeError(std::string(where) + ": a list of body ids is expected, not " + Py_TYPE(o.ptr())->tp_name + ".");
+			for (long i = 0; i < bp::len(o); i++)
+				r.push_back(idOf(o[i], where));
+			return r;
+		}
+		bp::tuple appendClumped(bp::object o, int discretization) {
+			if (!PySequence_Check(o.ptr()) || PyUnicode_Check(o.ptr()))
+				throw TypeError("appendClumped takes a list of Bodies, not " + std::string(Py_TYPE(o.ptr())->tp_name) + ".");
+			if (bp::len(o) == 0) throw ValueError("appendClumped: the list of bodies is empty.");
+			for (long i = 0; i < bp::len(o); i++) {
+				bp::extract<std::shared_ptr<Body>> e(o[i]);
+				if (!e.check() || !e()) throw TypeError("appendClumped: item " + std::to_string(i) + " is not a Body.");
+			}
+			bp::list ids = bp::extract<bp::list>(append(o));  // (checks all before appending any)
+			std::vector<Body::id_t> v;
+			for (long i = 0; i < bp::len(ids); i++)
+				v.push_back(bp::extract<Body::id_t>(ids[i]));
+			const Body::id_t cid = clumps::make(scene(), v, discretization);
+			return bp::make_tuple(cid, ids);
+		}
+		long clump(bp::object o, int discretization) { return clumps::make(scene(), idList(o, "clump", false), discretization); }
+		void addToClump(bp::object b, bp::object c, int discretization) {
+			clumps::addTo(scene(), idList(b, "addToClump", true), idOf(c, "addToClump"), discretization);
+		}
+		void releaseFromClump(bp::object b, bp::object c, int discretization) {
+			const Body::id_t bid = idOf(b, "releaseFromClump"), cid = idOf(c, "releaseFromClump");
+			if (!clumps::release(scene(), bid, cid, discretization))
+				if (PyErr_WarnEx(PyExc_UserWarning,
+				                 ("releaseFromClump: clump #" + std::to_string(cid) + " has only 2 members; body #" + std::to_string(bid) +
+				                  " is not released (erase the clump instead).")
+				                         .c_str(),
+				                 1) < 0)
+					bp::throw_error_already_set();
+		}
+		bp::list replaceByClumps(bp::object templates, bp::object amounts, int discretization) {
+			if (!PySequence_Check(templates.ptr()) || !PySequence_Check(amounts.ptr()))
+				throw TypeError("replaceByClumps takes a list of clump templates (utils.clumpTemplate) and a list of amounts.");
+			std::vector<clumps::Template> ts;
+			for (long k = 0; k < bp::len(templates); k++) {
+				bp::object t = templates[k];
+				if (!PyObject_HasAttrString(t.ptr(), "relRadii") || !PyObject_HasAttrString(t.ptr(), "relPositions"))
+					throw TypeError("replaceByClumps: template " + std::to_string(k) + " is not a clump template (utils.clumpTemplate: relRadii and relPositions).");
+				clumps::Template c;
+				bp::object       rr = t.attr("relRadii"), rp = t.attr("relPositions");
+				for (long i = 0; i < bp::len(rr); i++)
+					c.radii.push_back(bp::extract<Real>(rr[i])());
+				for (long i = 0; i < bp::len(rp); i++) {
+					bp::extract<Vector3r> e(rp[i]);
+					if (!e.check()) throw TypeError("replaceByClumps: template " + std::to_string(k) + ": relPositions[" + std::to_string(i) + "] is not a Vector3.");
+					c.pos.push_back(e());
+				}
+				ts.push_back(std::move(c));
+			}
+			std::vector<Real> am;
+			for (long k = 0; k < bp::len(amounts); k++) {
+				bp::extract<Real> e(amounts[k]);
+				if (!e.check()) throw TypeError("replaceByClumps: amount " + std::to_string(k) + " is not a number.");
+				am.push_back(e());
+			}
+			bp::list r;
+			for (auto& [cid, ids] : clumps::replaceByClumps(scene(), ts, am, discretization)) {
+				bp::list l;
+				for (Body::id_t i : ids)
+					l.append(i);
+				r.append(bp::make_tuple(cid, l));
+			}
+			return r;
+		}
+		double getRoundness(bp::object excludeList) { return static_cast<double>(clumps::roundness(scene(), idList(excludeList, "getRoundness", false))); }
+		void   updateClumpProperties(bp::object excludeList, int discretization) {
+                        clumps::updateAll(scene(), idList(excludeList, "updateClumpProperties", false), discretization);
+		}
+		void deleteClumpMember(const std::shared_ptr<Body>& clumpBody, const std::shared_ptr<Body>& memberBody) {
+			if (!clumpBody || !memberBody) throw TypeError("deleteClumpMember takes the clump's Body and the member's Body.");
+			Scene& s = scene();
+			clumps::clumpBody(s, clumpBody->id, "deleteClumpMember");
+			if (!(memberBody->isClumpMember() && memberBody->clumpId == clumpBody->id) || !s.bodies->exists(memberBody->id) || s.bodies->body[memberBody->id] != memberBody)
+				throw ValueError("deleteClumpMember: body #" + std::to_string(memberBody->id) + " is not a member of clump #" + std::to_string(clumpBody->id) + ".");
+			clumps::erase(s, memberBody->id, false);
+		}
+		void deleteClumpBody(const std::shared_ptr<Body>& clumpBody) {
+			if (!clumpBody) throw TypeError("deleteClumpBody takes the clump's Body.");
+			Scene& s = scene();
+			Body&  b = clumps::clumpBody(s, clumpBody->id, "deleteClumpBody");
+			if (&b != clumpBody.get()) throw ValueError("deleteClumpBody: the body given is not the one in O.bodies.");
+			clumps::erase(s, clumpBody->id, false);
 		}
 		void clear() {
 			for (auto& b : *scene().bodies)
@@ -615,6 +712,13 @@ namespace {
 	bool     bodyIsClump(const Body& b) { return b.isClump(); }
 	bool     bodyIsClumpMember(const Body& b) { return b.isClumpMember(); }
 	bool     bodyIsStandalone(const Body& b) { return b.isStandalone(); }
+	// Clump.members: {id: (relPos, relOri)}
+	bp::dict clumpMembers(const Clump& c) {
+		bp::dict d;
+		for (size_t k = 0; k < c.memberIds.size() && k < c.relPos.size() && 4 * k + 3 < c.relOri.size(); k++)
+			d[c.memberIds[k]] = bp::make_tuple(c.relPos[k], c.memberOri(k));
+		return d;
+	}
 	bp::list bodyIntrs(const Body& b) {
 		bp::list l;
 		if (b.id < 0) return l;
@@ -683,6 +787,7 @@ namespace {
 		addProperty("Body", "isClumpMember", make_function(YADE_ACCESS(&bodyIsClumpMember)), bp::object(), "True if this body is clump member, false otherwise.");
 		addProperty("Body", "isStandalone", make_function(YADE_ACCESS(&bodyIsStandalone)), bp::object(), "True if this body is neither clump, nor clump member; false otherwise.");
 		addMethod("Body", "intrs", make_function(YADE_ACCESS(&bodyIntrs)));
+		addProperty("Clump", "members", make_function(YADE_ACCESS(&clumpMembers)), bp::object(), "Return clump members as {'id1':(relPos,relOri),...}");
 		addMethod("State", "displ", make_function(YADE_ACCESS(&stateDispl)));
 		addMethod("State", "rot", make_function(YADE_ACCESS(&stateRot)));
 		addProperty("State", "se3", make_function(YADE_ACCESS(&stateSe3)), make_function(YADE_ACCESS(&stateSetSe3)), "Position and orientation as one object.");
@@ -769,6 +874,7 @@ void exposeOmega() {
 	SerConverters<Engine>::reg();
 	SerConverters<Functor>::reg();
 	SerConverters<Facet>::reg();
+	SerConverters<Clump>::reg();
 	SerConverters<EnergyTracker>::reg();
 
 	exposeSerializables(scope());
@@ -784,7 +890,16 @@ void exposeOmega() {
 	        .def("__len__", YADE_ACCESS(&pyBodyContainer::len))
 	        .def("__iter__", YADE_ACCESS(&pyBodyContainer::iter))
 	        .def("append", YADE_ACCESS(&pyBodyContainer::append), (arg("self"), arg("b")), "Append one Body instance (returns its id) or a list of them (returns the list of ids).")
-	        .def("erase", YADE_ACCESS(&pyBodyContainer::erase), (arg("self"), arg("id"), arg("eraseClumpMembers") = false), "Erase body with the given id; all interaction will be deleted by InteractionLoop in the next step.")
+	        .def("erase", YADE_ACCESS(&pyBodyContainer::erase), (arg("self"), arg("id"), arg("eraseClumpMembers") = false), "Erase body with the given id; all interaction will be deleted by InteractionLoop in the next step. If a clump is erased use *O.bodies.erase(clumpId,True)* to erase the clump AND its members.")
+	        .def("appendClumped", YADE_ACCESS(&pyBodyContainer::appendClumped), (arg("self"), arg("b"), arg("discretization") = 0), "Append given list of bodies as a clump (rigid aggregate); returns a tuple of (``clumpId``, [``memberId1,memberId2,...``]). Clump masses and inertia are computed automatically depending upon *discretization* (for details see :yref:`clump()<BodyContainer.clump>`).")
+	        .def("clump", YADE_ACCESS(&pyBodyContainer::clump), (arg("self"), arg("ids"), arg("discretization") = 0), "Clump given bodies together (creating a rigid aggregate); returns ``clumpId``. A precise definition of clump masses and inertia when clump members overlap requires *discretization*>0 and is achieved in this case by integration/summation over mass points using a regular grid of cells (grid cells length is defined as $L_{min}$/*discretization*, where $L_{min}$ is the minimum length of an Axis-Aligned Bounding Box. If *discretization*<=0 sum of inertias from members is simply used, which is faster but accurate only for non-overlapping members).")
+	        .def("addToClump", YADE_ACCESS(&pyBodyContainer::addToClump), (arg("self"), arg("b"), arg("c"), arg("discretization") = 0), "Add body b (or a list of bodies) to an existing clump c. c must be clump and b may not be a clump member of c. Clump masses and inertia are adapted automatically (for details see :yref:`clump()<BodyContainer.clump>`).\n\n.. note:: If b is a clump itself, then all members will be added to c and b will be deleted. If b is a clump member of clump d, then all members from d will be added to c and d will be deleted. If you need to add just clump member b, :yref:`release<BodyContainer.releaseFromClump>` this member from d first.")
+	        .def("releaseFromClump", YADE_ACCESS(&pyBodyContainer::releaseFromClump), (arg("self"), arg("b"), arg("c"), arg("discretization") = 0), "Release body b from clump c. b must be a clump member of c. Clump masses and inertia are adapted automatically (for details see :yref:`clump()<BodyContainer.clump>`).\n\n.. note:: If c contains only 2 members b will not be released and a warning will appear. In this case clump c should be :yref:`erased<BodyContainer.erase>`.")
+	        .def("replaceByClumps", YADE_ACCESS(&pyBodyContainer::replaceByClumps), (arg("self"), arg("ctList"), arg("amounts"), arg("discretization") = 0), "Replace spheres by clumps using a list of clump templates and a list of amounts; returns a list of tuples: ``[(clumpId1,[memberId1,memberId2,...]),(clumpId2,[memberId1,memberId2,...]),...]``. A new clump will have the same volume as the sphere, that was replaced. Clump masses and inertia are adapted automatically (for details see :yref:`clump()<BodyContainer.clump>`).\n\n\t *O.bodies.replaceByClumps( [utils.clumpTemplate([1,1],[.5,.5])] , [.9] ) #will replace 90 % of all standalone spheres by 'dyads'*")
+	        .def("getRoundness", YADE_ACCESS(&pyBodyContainer::getRoundness), (arg("self"), arg("excludeList") = bp::list()), "Returns roundness coefficient RC = R2/R1. R1 is the equivalent sphere radius of a clump. R2 is the minimum radius of a sphere, that imbeds the clump. If just spheres are present RC = 1. If clumps are present 0 < RC < 1. Bodies can be excluded from the calculation by giving a list of ids: *O.bodies.getRoundness([ids])*.")
+	        .def("updateClumpProperties", YADE_ACCESS(&pyBodyContainer::updateClumpProperties), (arg("self"), arg("excludeList") = bp::list(), arg("discretization") = 5), "Manually force Yade to update clump properties mass, volume and inertia (for details of 'discretization' value see :yref:`clump()<BodyContainer.clump>`). Can be used, when clumps are modified or erased during a simulation. Clumps can be excluded from the calculation by giving a list of ids: *O.bodies.updateProperties([ids])*.")
+	        .def("deleteClumpMember", YADE_ACCESS(&pyBodyContainer::deleteClumpMember), (arg("self"), arg("clumpBody"), arg("memberBody")), "Erase clump member.")
+	        .def("deleteClumpBody", YADE_ACCESS(&pyBodyContainer::deleteClumpBody), (arg("self"), arg("clumpBody")), "Erase clump member.")
 	        .def("clear", YADE_ACCESS(&pyBodyContainer::clear), "Remove all bodies (interactions not checked)")
 	        .def("replace", YADE_ACCESS(&pyBodyContainer::replace), (arg("self"), arg("b")), "Replace all bodies by the given list.")
 	        .def("insertAtId", YADE_ACCESS(&pyBodyContainer::insertAtId), (arg("self"), arg("b"), arg("insertatid")), "Insert a body at the given id (which must be free).");
