@@ -1,5 +1,6 @@
 #include "pkg/dem/NewtonIntegrator.hpp"
 #include "lib/base/Lanes.hpp"
+#include "pkg/common/Clump.hpp"
 
 #include <atomic>
 #include <functional>
@@ -139,7 +140,7 @@ namespace {
 	YADE_ALWAYS_INLINE bool plainBody(const Body* b, long i, bool exact) {
 		const State& s = *b->state;
 		return s.blockedDOFs == 0 && s.isDamped && s.mass > 0 && s.inertia[0] > 0 && s.inertia[1] > 0 && s.inertia[2] > 0 && b->id == i &&
-		       !b->isClumpMember() && !(exact && b->isAspherical());
+		       b->isStandalone() && !(exact && b->isAspherical());
 	}
 	// one body i of the loop: by the general code if it is not of the common case
 	template <bool energy>
@@ -357,6 +358,25 @@ namespace {
 #endif
 		return integratePlain(P, bodies, begin, end, F, T, general, E);
 	}
+	// A clump (§2.1 "Clumps"): its members' forces and torques added to its own, F_c = Σ F_i, T_c = Σ r_i × F_i + T_i
+	// (r_i from the clump's centroid, before the motion); the sums are left in the clump's entry of the force container
+	// (force + permanent force there: the whole of it, as O.forces.f(clumpId) shows)
+	void addClumpForces(const Body& b, const std::vector<std::shared_ptr<Body>>& bodies, ForceContainer& fc, bool usePerm, Vector3r& f, Vector3r& m) {
+		const Clump& c  = static_cast<const Clump&>(*b.shape);
+		const State& cs = *b.state;
+		const size_t nb = bodies.size();
+		Vector3r     sf = fc.getForce(b.id), st = fc.getTorque(b.id);
+		for (const int id : c.memberIds) {
+			if (size_t(id) >= nb || !bodies[id]) continue;
+			Vector3r fi = fc.getForce(id), ti = fc.getTorque(id);
+			if (usePerm) fi += fc.getPermForce(id), ti += fc.getPermTorque(id);
+			sf += fi;
+			st += ti + (bodies[id]->state->pos - cs.pos).cross(fi);
+		}
+		if (size_t(b.id) < fc.size()) fc.forceData(0)[b.id] = sf, fc.torqueData(0)[b.id] = st;
+		f = sf, m = st;
+		if (usePerm) f += fc.getPermForce(b.id), m += fc.getPermTorque(b.id);
+	}
 	// one Fincham/Allen step for aspherical rotation (§2.1.5); updates angMom, angVel and ori
 	void asphericalRotate(State& s, const Vector3r& M, Real dt) {
 		Matrix3r A = s.ori.conjugate().toRotationMatrix();  // global -> local
@@ -403,11 +423,12 @@ void NewtonIntegrator::action() {
 
 	auto integrate = [&](long i, Real& mv2, StepEnergies& E, double& md, bool& bad) {
 		const auto& bp = bodies[i];
-		if (!bp || bp->isClumpMember()) return;  // (clump members, when clumps come, must keep the SphereKinematics too)
+		if (!bp || bp->isClumpMember()) return;  // (its clump moves it)
 		Body&    b = *bp;
 		State&   s = *b.state;
 		Vector3r f = sc.forces.getForce(b.id), m = sc.forces.getTorque(b.id);
 		if (usePerm) f += sc.forces.getPermForce(b.id), m += sc.forces.getPermTorque(b.id);
+		if (b.isClump()) addClumpForces(b, bodies, sc.forces, usePerm, f, m);
 		if (energy) {
 			addKinetic(s, b.isAspherical(), kinSplit, E);
 			if (gravity != Vector3r::Zero() && s.blockedDOFs != State::DOF_ALL) E.grav += -gravity.dot(s.vel) * s.mass * dt;
@@ -443,15 +464,35 @@ void NewtonIntegrator::action() {
 			s.pos += s.vel * dt;
 			if (b.isAspherical() && exactAsphericalRot && s.blockedDOFs != State::DOF_ALL && s.inertia.minCoeff() > 0) {
 				Vector3r M = m;
-				if (damping != 0 && s.isDamped)  // first-order form: the angular acceleration is not known in global axes
+				if (damping != 0 && s.isDamped) {  // first-order form: the angular acceleration is not known in global axes
+					const Vector3r undamped = M;
 					for (int k = 0; k < 3; k++)
 						M[k] *= 1 - damping * math::sign(M[k] * s.angVel[k]);
+					if (energy) E.damp += dampingWork(undamped - M, Vector3r::Ones(), s.angVel, dt);
+				}
 				asphericalRotate(s, blockedZero(M, s.blockedDOFs, 3), dt);
 			} else
 				rotateByAngVel(s.ori, s.angVel, dt);
 			mv2 = std::max(mv2, s.vel.squaredNorm());
 		}
 		if (writeK) keepKinematics(K.pr[i], K.va[i], s.pos, s.vel, s.angVel, md, bad);
+		if (b.isClump()) {
+			// the members where the clump puts them: their relative positions and orientations in its local axes kept,
+			// their velocities those of the rigid motion (the only thread that writes them: members are not moved alone)
+			const Clump& c = static_cast<const Clump&>(*b.shape);
+			for (size_t k = 0; k < c.memberIds.size(); k++) {
+				const int id = c.memberIds[k];
+				if (id < 0 || id >= nb || !bodies[id]) continue;
+				State&         ms = *bodies[id]->state;
+				const Vector3r r  = s.ori * c.relPos[k];
+				ms.pos            = s.pos + r;
+				ms.ori            = s.ori * c.memberOri(k);
+				ms.vel            = s.vel + s.angVel.cross(r);
+				ms.angVel         = s.angVel;
+				mv2               = std::max(mv2, ms.vel.squaredNorm());
+				if (writeK) keepKinematics(K.pr[id], K.va[id], ms.pos, ms.vel, ms.angVel, md, bad);
+			}
+		}
 	};
 
 	// the common case (see integratePlain): all bodies of a step without permanent forces or a group mask
