@@ -202,7 +202,7 @@ namespace {
 	Vector3r momentum() {
 		Vector3r r = Vector3r::Zero();
 		for (auto& b : *scene().bodies)
-			if (b && b->isDynamic()) r += b->state->mass * b->state->vel;
+			if (b && b->isDynamic() && !b->isClumpMember()) r += b->state->mass * b->state->vel;  // (a clump counts once)
 		return r;
 	}
 	void calm(int mask) {

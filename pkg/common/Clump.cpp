@@ -59,6 +59,47 @@ namespace {
 			throw IndexError(std::string(where) + ": there is no body " + bodyName(Body::id_t(id)) + ".");
 		return Body::id_t(id);
 	}
+	// A spherical cap of a sphere of radius R (density 1) beyond the plane at distance a from its centre, along its
+	// axis: volume, first moment, inertia about the axis and about a transverse axis through the sphere's centre (the
+	// integrals of π(R²-z²), π z(R²-z²), π(R²-z²)²/2 and π[(R²-z²)²/4 + z²(R²-z²)] from a to R)
+	struct Cap {
+		Real V, Fz, Iax, Iperp;
+	};
+	Cap cap(Real R, Real a) {
+		const Real R2 = R * R;
+		auto       v  = [&](Real z) { return R2 * z - z * z * z / 3; };
+		auto       f  = [&](Real z) { return R2 * z * z / 2 - math::pow2(z * z) / 4; };
+		auto       q  = [&](Real z) { return R2 * R2 * z - 2 * R2 * z * z * z / 3 + math::pow2(z * z) * z / 5; };
+		auto       p  = [&](Real z) { return R2 * z * z * z / 3 - math::pow2(z * z) * z / 5; };
+		return { math::pi * (v(R) - v(a)), math::pi * (f(R) - f(a)), math::pi / 2 * (q(R) - q(a)), math::pi / 4 * (q(R) - q(a)) + math::pi * (p(R) - p(a)) };
+	}
+	// subtracts from the sums about x0 (mass M, first moment F, second moment S, own inertias J, volume) a cap of the
+	// sphere at c (radius R) cut at distance a along the unit axis n
+	void capSubtract(const Vector3r& c, Real R, Real a, const Vector3r& n, Real rho, const Vector3r& x0, Real& M, Vector3r& F, Matrix3r& S, Matrix3r& J, Real& vol) {
+		const Cap k = cap(R, a);
+		if (!(k.V > 0)) return;
+		const Real     m = rho * k.V;
+		const Vector3r g = c + n * (k.Fz / k.V);                                                               // its centroid
+		const Matrix3r Ic = rho * (k.Iax * n * n.transpose() + k.Iperp * (Matrix3r::Identity() - n * n.transpose()));  // about c
+		const Vector3r q = g - x0;
+		M -= m, F -= m * q, S -= m * q * q.transpose(), J -= Ic - m * parallelAxis(g - c), vol -= k.V;
+	}
+	// the lens (intersection) of two spheres: a cap of each beyond their radical plane, or the smaller one whole
+	void lensSubtract(const Vector3r& c1, Real r1, const Vector3r& c2, Real r2, Real rho, const Vector3r& x0, Real& M, Vector3r& F, Matrix3r& S, Matrix3r& J,
+	                  Real& vol) {
+		const Real d = (c2 - c1).norm();
+		if (d >= r1 + r2) return;
+		if (d <= math::abs(r1 - r2)) {
+			const bool     first = r1 <= r2;
+			const Vector3r c     = first ? c1 : c2;
+			capSubtract(c, first ? r1 : r2, -(first ? r1 : r2), Vector3r::UnitX(), rho, x0, M, F, S, J, vol);
+			return;
+		}
+		const Vector3r n  = (c2 - c1) / d;
+		const Real     a1 = (d * d + r1 * r1 - r2 * r2) / (2 * d), a2 = d - a1;
+		capSubtract(c1, r1, a1, n, rho, x0, M, F, S, J, vol);
+		capSubtract(c2, r2, a2, -n, rho, x0, M, F, S, J, vol);
+	}
 }  // namespace
 
 void changed() {
@@ -133,6 +174,18 @@ MassProps massProps(const std::vector<const Body*>& members, int discretization)
 		}
 		J += sumOwn * Matrix3r::Identity();
 	}
+	if (discretization < 0) {
+		// the pair overlaps (lenses) of sphere members subtracted (replaceByClumps): each lens with the density of the
+		// later member of the pair, as the grid counts an overlap once with the earlier member's density
+		for (size_t j = 0; j < others.size(); j++)
+			for (size_t i = 0; i < j; i++) {
+				const Sphere *si = sphereOf(*others[i]), *sj = sphereOf(*others[j]);
+				if (!si || !sj) continue;
+				const State &a = *others[i]->state, &b = *others[j]->state;
+				const Real   Vj = Real(4) / 3 * math::pi * math::pow3(sj->radius), rho = Vj > 0 ? b.mass / Vj : Real(0);
+				lensSubtract(a.pos, si->radius, b.pos, sj->radius, rho, x0, M, F, S, J, P.volume);
+			}
+	}
 	P.mass = M;
 	if (M > 0) {
 		const Vector3r e = F / M;
@@ -145,7 +198,7 @@ MassProps massProps(const std::vector<const Body*>& members, int discretization)
 		P.centroid = c / Real(members.size());
 		P.inertia  = J;
 	}
-	if (discretization <= 0 && M > 0) {
+	if (discretization == 0 && M > 0) {
 		// (the documented sum about the centroid directly: Σ m_i d_i² + I_i)
 		Matrix3r I = Matrix3r::Zero();
 		for (const Body* b : members)
@@ -415,7 +468,7 @@ std::vector<std::pair<Body::id_t, std::vector<Body::id_t>>> replaceByClumps(Scen
 			std::vector<Body::id_t> ids;
 			for (auto& b : made)
 				ids.push_back(s.bodies->insert(b, s.iter, s.time));
-			const Body::id_t cid = make(s, ids, discretization);
+			const Body::id_t cid = make(s, ids, discretization > 0 ? discretization : -1);  // (-1: pair overlaps subtracted)
 			ret.emplace_back(cid, ids);
 		}
 	}

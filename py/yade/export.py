@@ -95,9 +95,29 @@ def textExt(filename, format='x_y_z_r', comment='', mask=-1, attrs=[]):
 
 
 def textClumps(filename, format='x_y_z_r_clumpId', comment='', mask=-1):
-    """Save clumps-members into a text file. Needs clumps, which are not available in this version yet: raises
-    NotImplementedError."""
-    raise _missing('export.textClumps', 'clumps')
+    """Save clumps-members into a text file. Non-clumps members are bodies are silently skipped.
+
+    :param string filename: the name of the file, where sphere coordinates will be exported.
+    :param string format: the only format is 'x_y_z_r_clumpId' (the first row is ``#format x_y_z_r_clumpId``)
+    :param string comment: the text, which will be added as a comment at the top of file. If you want to create
+        several lines of text, please use '\\n#' for next lines.
+    :param int mask: export only spheres with the corresponding mask
+    :returns: number of clumps, number of spheres which were written (a tuple).
+    """
+    if format != 'x_y_z_r_clumpId':
+        raise ValueError("export.textClumps: unknown format %r (supported: 'x_y_z_r_clumpId')." % (format,))
+    rows, clumps = [], set()
+    with O.hold():
+        for b in _spheres(mask):
+            if not b.isClumpMember:
+                continue
+            rows.append(' '.join(_num(x) for x in list(b.state.pos) + [b.shape.radius, b.clumpId]) + '\n')
+            clumps.add(b.clumpId)
+    with open(filename, 'w') as out:
+        out.write('#format %s\n' % format)
+        out.write(_commentLines(comment))
+        out.writelines(rows)
+    return len(clumps), len(rows)
 
 
 def textPolyhedra(fileName, comment='', mask=-1, explanationComment=True, attrs=[]):

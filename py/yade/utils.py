@@ -212,6 +212,61 @@ def NormalRestitution2DampingRate(en):
 
 
 # ----------------------------------------------------------------------------------------------------------------
+# clumps
+# ----------------------------------------------------------------------------------------------------------------
+class clumpTemplate(object):
+    """Create a clump template by a list of relative radii and a list of relative positions. Both lists must have the
+    same length.
+
+    :param [float,float,..] relRadii: list of relative radii (minimum length = 2)
+    :param [Vector3,Vector3,..] relPositions: list of relative positions (minimum length = 2)
+
+    Used by :yref:`O.bodies.replaceByClumps<BodyContainer.replaceByClumps>`: the positions are relative to the centre
+    of the sphere replaced, and the template is scaled so that the clump has the sphere's volume.
+    """
+
+    def __init__(self, relRadii=[], relPositions=[[], []]):
+        fn = 'clumpTemplate'
+        if isinstance(relRadii, (str, bytes)) or isinstance(relPositions, (str, bytes)):
+            raise TypeError('%s: relRadii and relPositions must be lists.' % fn)
+        relRadii, relPositions = list(relRadii), list(relPositions)
+        if len(relRadii) != len(relPositions):
+            raise ValueError('%s: relRadii (%d) and relPositions (%d) must have the same length.' % (fn, len(relRadii), len(relPositions)))
+        if len(relRadii) < 2:
+            raise ValueError('%s: a template needs at least 2 spheres (got %d).' % (fn, len(relRadii)))
+        radii = []
+        for r in relRadii:
+            try:
+                r = float(r)
+            except (TypeError, ValueError):
+                raise TypeError('%s: relRadii must be numbers, not %s.' % (fn, type(r).__name__)) from None
+            if not r > 0:
+                raise ValueError('%s: relRadii must be positive (got %r).' % (fn, r))
+            radii.append(r)
+        self.relRadii = radii
+        self.relPositions = [_vec3(p, 'relPositions[%d]' % k, fn) for k, p in enumerate(relPositions)]
+        self.numCM = len(radii)
+
+    def __repr__(self):
+        return 'clumpTemplate(relRadii=%r, relPositions=%r)' % (self.relRadii, self.relPositions)
+
+
+def insideClump(point, clump):
+    """Whether *point* lies inside one of the spheres of *clump* (a clump :yref:`Body`, or its id)."""
+    fn = 'insideClump'
+    p = _vec3(point, 'point', fn)
+    with _O.hold():
+        b = clump if isinstance(clump, Body) else _body(clump, fn)
+        if not b.isClump:
+            raise ValueError('%s: body #%d is not a clump.' % (fn, b.id))
+        for i in b.shape.members:
+            m = _O.bodies[i]
+            if m is not None and isinstance(m.shape, Sphere) and (p - m.state.pos).squaredNorm() <= m.shape.radius ** 2:
+                return True
+        return False
+
+
+# ----------------------------------------------------------------------------------------------------------------
 # helpers: one consistent view of the scene, checked arguments
 # ----------------------------------------------------------------------------------------------------------------
 def _held(f):
@@ -1739,7 +1794,6 @@ def _missing(name, feature):
 
 
 _PERIODIC = 'the periodic cell'
-_CLUMPS = 'clumps'
 _POLYHEDRA = 'polyhedra (Polyhedra)'
 _TETRA = 'tetrahedral bodies (Tetra)'
 _LEVELSET = 'level-set bodies (LevelSet)'
@@ -1751,9 +1805,7 @@ stressTensorOfPeriodicCell = _missing('stressTensorOfPeriodicCell', _PERIODIC)
 getStressAndTangent = _missing('getStressAndTangent', _PERIODIC)
 getDynamicStress = _missing('getDynamicStress', _PERIODIC)
 getTotalDynamicStress = _missing('getTotalDynamicStress', _PERIODIC)
-clumpTemplate = _missing('clumpTemplate', _CLUMPS)
-distIniClump = _missing('distIniClump', _CLUMPS)
-insideClump = _missing('insideClump', _CLUMPS)
+distIniClump = _missing('distIniClump', _LEVELSET)
 polyhedron = _missing('polyhedron', _POLYHEDRA)
 tetraPoly = _missing('tetraPoly', _POLYHEDRA)
 tetra = _missing('tetra', _TETRA)

@@ -148,9 +148,42 @@ def textExt(fileName, format='x_y_z_r', shift=Vector3(0, 0, 0), scale=1.0, attrs
 
 
 def textClumps(fileName, shift=Vector3(0, 0, 0), discretization=0, orientation=Quaternion((1, 0, 0), 0), scale=1.0, **kw):
-    """Load clumps-members from file (formats ``'x_y_z_r'``, ``'x_y_z_r_clumpId'``) and insert them to the
-    simulation. Needs clumps, which are not available in this version yet: raises NotImplementedError."""
-    raise _missing('ymport.textClumps', 'clumps')
+    """Load clumps-members from file, insert them to the simulation.
+
+    :param str filename: file name
+    :param str format: the format is that of the file's lines (there is no argument): ``'x_y_z_r'`` (4 columns:
+        all spheres of the file are one clump) or ``'x_y_z_r_clumpId'`` (5 columns, as :func:`yade.export.textClumps`
+        writes: the spheres of one clumpId are one clump, the clumps in the order their ids first appear)
+    :param [float,float,float] shift: [X,Y,Z] parameter moves the specimen.
+    :param int discretization: passed to :yref:`O.bodies.appendClumped<BodyContainer.appendClumped>`
+    :param Quaternion orientation: rotation of the data (about the origin, before the shift)
+    :param float scale: factor scales the given data.
+    :param \\*\\*kw: (unused keyword arguments) is passed to :func:`yade.utils.sphere`
+    :returns: list of the clumps inserted, as ``[(clumpId,[memberId1,...]),...]`` (what appendClumped returns).
+
+    Lines starting with # are skipped. The file is read whole before anything is inserted: a bad line changes nothing.
+    """
+    from yade import O
+    xf = _transform(shift, scale, orientation)
+    groups, order, columns = {}, [], None
+    for n, tok in _dataLines(fileName):
+        cols = 5 if len(tok) >= 5 else 4
+        if columns is None:
+            columns = cols
+        elif cols != columns:
+            raise _fileError(fileName, n, 'expected %d columns (%s) as on the first line, got %d.'
+                             % (columns, 'x y z r clumpId' if columns == 5 else 'x y z r', len(tok)))
+        x, y, z, r = _numbers(fileName, n, tok, 4, 'x y z r [clumpId]')
+        if not r > 0:
+            raise _fileError(fileName, n, 'the radius must be positive, got %r.' % tok[3])
+        cid = _number(fileName, n, tok[4], int) if cols == 5 else 0
+        if cid not in groups:
+            groups[cid] = []
+            order.append(cid)
+        groups[cid].append(utils.sphere(xf((x, y, z)), r * scale, **kw))
+    if not order:
+        warnings.warn('%s: no spheres in the file; no clumps inserted.' % fileName, stacklevel=2)
+    return [O.bodies.appendClumped(groups[c], discretization=discretization) for c in order]
 
 
 _FACET_FORMATS = {  # format: (leading id column, trailing matId column)

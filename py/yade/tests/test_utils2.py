@@ -727,7 +727,7 @@ class TestNamesAndMissingFeatures(unittest.TestCase):
 
     def testMissingFeaturesRaiseNamingTheFeature(self):
         cases = {'flipCell': 'periodic cell', 'stressTensorOfPeriodicCell': 'periodic cell', 'getStressAndTangent': 'periodic cell',
-                 'clumpTemplate': 'clumps', 'distIniClump': 'clumps', 'insideClump': 'clumps', 'polyhedron': 'polyhedra',
+                 'distIniClump': 'LevelSet', 'polyhedron': 'polyhedra',
                  'tetra': 'Tetra', 'tetraPoly': 'polyhedra', 'levelSetBody': 'LevelSet', 'initMPI': 'MPI',
                  'getCapillaryStress': 'capillary',
                  'voidratio2D': '2D', 'voxelPorosityTriaxial': 'TriaxialCompressionEngine', 'makeVideo': 'video'}

@@ -553,9 +553,7 @@ class TestBadInput(_FilesTest):
         self.assertFileError(p, 1, export.text2vtk, p, self.path('o.vtk'))
 
     def testMissingFeaturesSaySo(self):
-        for call, name, feature in ((lambda: ymport.textClumps('f'), 'ymport.textClumps', 'clumps'),
-                                    (lambda: ymport.textPolyhedra('f', 0), 'ymport.textPolyhedra', 'polyhedra'),
-                                    (lambda: export.textClumps('f'), 'export.textClumps', 'clumps'),
+        for call, name, feature in ((lambda: ymport.textPolyhedra('f', 0), 'ymport.textPolyhedra', 'polyhedra'),
                                     (lambda: export.textPolyhedra('f'), 'export.textPolyhedra', 'polyhedra'),
                                     (lambda: export.VTKExporter('f'), 'export.VTKExporter', 'VTK output'),
                                     (lambda: export.VTKWriter('f'), 'export.VTKWriter', 'VTK output')):
@@ -563,7 +561,7 @@ class TestBadInput(_FilesTest):
                 call()
             self.assertRegex(str(cm.exception), r'^yade\.%s needs .*%s.*, which (is|are) not available in this version yet\.'
                              % (name, feature))
-            self.assertEqual(' are ' in str(cm.exception), feature in ('clumps', 'polyhedra'), str(cm.exception))
+            self.assertEqual(' are ' in str(cm.exception), feature == 'polyhedra', str(cm.exception))
 
 
 class TestVtkAndGmsh(_FilesTest):
