@@ -136,16 +136,16 @@ namespace {
 			std::vector<Body::id_t> v;
 			for (long i = 0; i < bp::len(ids); i++)
 				v.push_back(bp::extract<Body::id_t>(ids[i]));
-			const Body::id_t cid = clumps::make(scene(), v, discretization);
+			const Body::id_t cid = clumps::make(scene(), v, std::max(0, discretization));
 			return bp::make_tuple(cid, ids);
 		}
-		long clump(bp::object o, int discretization) { return clumps::make(scene(), idList(o, "clump", false), discretization); }
+		long clump(bp::object o, int discretization) { return clumps::make(scene(), idList(o, "clump", false), std::max(0, discretization)); }
 		void addToClump(bp::object b, bp::object c, int discretization) {
-			clumps::addTo(scene(), idList(b, "addToClump", true), idOf(c, "addToClump"), discretization);
+			clumps::addTo(scene(), idList(b, "addToClump", true), idOf(c, "addToClump"), std::max(0, discretization));
 		}
 		void releaseFromClump(bp::object b, bp::object c, int discretization) {
 			const Body::id_t bid = idOf(b, "releaseFromClump"), cid = idOf(c, "releaseFromClump");
-			if (!clumps::release(scene(), bid, cid, discretization))
+			if (!clumps::release(scene(), bid, cid, std::max(0, discretization)))
 				if (PyErr_WarnEx(PyExc_UserWarning,
 				                 ("releaseFromClump: clump #" + std::to_string(cid) + " has only 2 members; body #" + std::to_string(bid) +
 				                  " is not released (erase the clump instead).")
@@ -189,7 +189,7 @@ namespace {
 		}
 		double getRoundness(bp::object excludeList) { return static_cast<double>(clumps::roundness(scene(), idList(excludeList, "getRoundness", false))); }
 		void   updateClumpProperties(bp::object excludeList, int discretization) {
-                        clumps::updateAll(scene(), idList(excludeList, "updateClumpProperties", false), discretization);
+                        clumps::updateAll(scene(), idList(excludeList, "updateClumpProperties", false), std::max(0, discretization));
 		}
 		void deleteClumpMember(const std::shared_ptr<Body>& clumpBody, const std::shared_ptr<Body>& memberBody) {
 			if (!clumpBody || !memberBody) throw TypeError("deleteClumpMember takes the clump's Body and the member's Body.");
