@@ -173,6 +173,8 @@ MassProps massProps(const std::vector<const Body*>& members, int discretization)
 					}
 		}
 		J += sumOwn * Matrix3r::Identity();
+		// (a grid so coarse that no cell's centre is in a sphere: the sum instead, not a clump without mass)
+		if (std::find(taken.begin(), taken.end(), char(1)) == taken.end()) return massProps(members, 0);
 	}
 	if (discretization < 0) {
 		// the pair overlaps (lenses) of sphere members subtracted (replaceByClumps): each lens with the density of the

@@ -92,7 +92,17 @@ class Harness:
         O.stopAtIter = 0
 
     def sphereIds(self):
-        return [b.id for b in O.bodies if b is not None and b.id != 0]
+        return [b.id for b in O.bodies if b is not None and b.id != 0 and not b.isClump]
+
+    def clumpIds(self):
+        return [b.id for b in O.bodies if b is not None and b.isClump]
+
+    def newClump(self, rng, n=None):
+        """Spheres for appendClumped: *n* (2 to 4 by default) overlapping spheres around a random place."""
+        n = n or rng.randint(2, 4)
+        x, y, z = rng.uniform(.1, .9), rng.uniform(.1, .9), rng.uniform(.3, 2)
+        r = rng.uniform(.015, .025)
+        return [sphere((x + rng.uniform(-r, r), y + rng.uniform(-r, r), z + k * r), r) for k in range(n)]
 
     def randomSphere(self, rng):
         """A sphere of the scene (None if there is none), picked in one consistent view."""
@@ -125,11 +135,30 @@ class Harness:
             check(O.bodies[I.id1] is not None and O.bodies[I.id2] is not None,
                   '%s: interaction %s of an erased body' % (where, key))
             check(O.interactions.has(I.id1, I.id2), '%s: interaction %s not found by its ids' % (where, key))
+            b1, b2 = O.bodies[I.id1], O.bodies[I.id2]
+            check(not (b1.isClumpMember and b2.isClumpMember and b1.clumpId == b2.clumpId),
+                  '%s: interaction %s between members of clump #%d' % (where, key, b1.clumpId))
+        self.checkClumps(where)
         for i in range(n):
             if O.bodies[i] is not None:
                 f = O.forces.f(i)  # the force container covers every body (else IndexError)
                 check(all(math.isfinite(x) for x in f), '%s: force on #%d is %s' % (where, i, f))
         self.views += 1
+
+    def checkClumps(self, where):
+        """Every clump's members are there and name it; every member's clump is there and lists it."""
+        n = len(O.bodies)
+        for b in O.bodies:
+            if b.isClump:
+                ids = b.shape.ids
+                check(ids and list(b.shape.members.keys()) == ids, '%s: clump #%d lists members %s / %s' % (where, b.id, ids, list(b.shape.members.keys())))
+                for i in ids:
+                    m = O.bodies[i] if i < n else None
+                    check(m is not None and m.clumpId == b.id and m.isClumpMember, '%s: member #%d of clump #%d is %s' % (where, i, b.id, m and m.clumpId))
+                check(b.state.mass > 0 and all(math.isfinite(x) for x in b.state.pos), '%s: clump #%d mass %s at %s, members %s' % (where, b.id, b.state.mass, b.state.pos, [(i, O.bodies[i].state.mass, O.bodies[i].dynamic, O.bodies[i].shape) for i in ids]))
+            elif b.isClumpMember:
+                c = O.bodies[b.clumpId] if b.clumpId < n else None
+                check(c is not None and c.isClump and b.id in c.shape.ids, '%s: #%d is a member of #%d, which does not list it' % (where, b.id, b.clumpId))
 
     # ---- a run ----
     def run(self, ops, timeLimit=None):
@@ -396,6 +425,102 @@ def _utils(h, rng):
     utils.unbalancedForce(), utils.kineticEnergy(), utils.momentum(), utils.getSpheresVolume()
 
 
+# ---------------- clumps from the prompt ----------------
+@operation('clumpAppend', weight=2)
+def _clumpAppend(h, rng):
+    bs = h.newClump(rng)
+    cid, ids = O.bodies.appendClumped(bs)
+    # (a body's id is -1 when the PyRunner erased it since)
+    check(len(ids) == len(bs) and all(b.id in (i, -1) for b, i in zip(bs, ids)), 'appendClumped returned %s for bodies %s' % (ids, [b.id for b in bs]))
+    with O.hold():
+        c = bodyAt(cid)
+        if c is not None and c.isClump and c.shape.ids == ids:  # (unless the PyRunner erased it or one of its members)
+            check(all(O.bodies[i].clumpId == cid for i in ids), 'members of the new clump #%d do not name it' % cid)
+
+
+@operation('clumpMany', weight=.3)
+def _clumpMany(h, rng):
+    bs = h.newClump(rng, rng.randint(10, 30))  # (a clump with many members)
+    cid, ids = O.bodies.appendClumped(bs, discretization=rng.choice([0, 0, 3]))
+    check(len(ids) == len(bs), 'appendClumped of %d gave %d members' % (len(bs), len(ids)))
+
+
+@operation('clumpExisting', errors=(ValueError, IndexError), weight=1)
+def _clumpExisting(h, rng):
+    with O.hold():
+        ids = [i for i in h.sphereIds() if O.bodies[i].isStandalone]
+    if len(ids) < 2:
+        return
+    pick = rng.sample(ids, 2)
+    cid = O.bodies.clump(pick)  # (refused if the PyRunner erased or clumped one meanwhile: documented)
+    with O.hold():
+        c = bodyAt(cid)
+        if c is not None and c.isClump and c.shape.ids == pick:
+            check(all(O.bodies[i].clumpId == cid for i in pick), 'clump() of %s: members do not name #%d' % (pick, cid))
+
+
+@operation('clumpErase', weight=2)
+def _clumpErase(h, rng):
+    with O.hold():
+        ids = h.clumpIds()
+        if not ids:
+            return
+        cid = rng.choice(ids)
+        members = O.bodies[cid].shape.ids
+        withMembers = rng.random() < .5
+        check(O.bodies.erase(cid, withMembers), 'erase of clump #%d returned False' % cid)
+        check(bodyAt(cid) is None or not bodyAt(cid).isClump, 'clump #%d still there' % cid)
+        for i in members:
+            m = bodyAt(i)
+            check((m is None) if withMembers else (m is not None and m.isStandalone),
+                  'member #%d of erased clump #%d: %s' % (i, cid, 'still there' if withMembers else 'not standalone'))
+    O.bodies.erase(rng.choice(ids), rng.random() < .5)  # (between two steps; False if erased meanwhile)
+
+
+@operation('clumpEdit', errors=(ValueError, IndexError), weight=1)
+def _clumpEdit(h, rng):
+    with O.hold():
+        clumps = h.clumpIds()
+        free = [i for i in h.sphereIds() if O.bodies[i].isStandalone]
+        if not clumps:
+            return
+        cid = rng.choice(clumps)
+        members = O.bodies[cid].shape.ids
+        if free and rng.random() < .5:
+            b = rng.choice(free)
+            O.bodies.addToClump(b, cid)
+            check(O.bodies[b].clumpId == cid and b in O.bodies[cid].shape.ids, 'addToClump: #%d not in clump #%d' % (b, cid))
+        elif len(members) > 2:
+            b = rng.choice(members)
+            O.bodies.releaseFromClump(b, cid)
+            check(O.bodies[b].isStandalone and b not in O.bodies[cid].shape.ids, 'releaseFromClump: #%d still in clump #%d' % (b, cid))
+        else:
+            b = rng.choice(members)
+            O.bodies.erase(b)  # a member erased: the clump goes on without it (or goes, with its last one)
+            c = bodyAt(cid)
+            check(bodyAt(b) is None and (c is None or not c.isClump or b not in c.shape.ids), 'erased member #%d still in clump #%d' % (b, cid))
+        h.checkClumps('after a clump edit')
+    if free:
+        O.bodies.addToClump(rng.choice(free), rng.choice(clumps))  # (outside a hold: refused when stale, documented)
+
+
+@operation('clumpReplace', weight=.2)
+def _clumpReplace(h, rng):
+    from yade.utils import clumpTemplate
+    ret = O.bodies.replaceByClumps([clumpTemplate([1, .8], [(-.4, 0, 0), (.5, 0, 0)])], [.005])
+    with O.hold():
+        for cid, ids in ret:
+            c = bodyAt(cid)
+            if c is not None and c.isClump and c.shape.ids == ids:
+                check(all(O.bodies[i].clumpId == cid for i in ids), 'replaceByClumps: members of #%d do not name it' % cid)
+
+
+@operation('clumpProperties', weight=.2)
+def _clumpProperties(h, rng):
+    O.bodies.updateClumpProperties(discretization=rng.choice([0, 2]))
+    O.bodies.getRoundness()
+
+
 # ---------------- the operations from inside the loop (a PyRunner, iterPeriod=1) ----------------
 @operation('loopNothing', weight=6, inLoop=True)
 def _loopNothing(h, rng):
@@ -417,6 +542,23 @@ def _loopErase(h, rng):
     i = rng.choice(ids)
     check(O.bodies.erase(i), 'erase of existing #%d from the loop returned False' % i)
     check(bodyAt(i) is None, 'erased from the loop: #%d still there' % i)
+
+
+@operation('loopClump', weight=.5, inLoop=True)
+def _loopClump(h, rng):
+    cid, ids = O.bodies.appendClumped(h.newClump(rng))
+    check(O.bodies[cid].isClump and O.bodies[cid].shape.ids == ids, 'appendClumped from the loop: #%d is not that clump' % cid)
+
+
+@operation('loopClumpErase', weight=.5, inLoop=True)
+def _loopClumpErase(h, rng):
+    ids = h.clumpIds()
+    if not ids:
+        return
+    cid = rng.choice(ids)
+    members = O.bodies[cid].shape.ids
+    check(O.bodies.erase(rng.choice(members) if rng.random() < .3 else cid, rng.random() < .5), 'erase from the loop returned False')
+    h.checkClumps('after erasing from the loop')
 
 
 @operation('loopEngine', weight=.5, inLoop=True)
