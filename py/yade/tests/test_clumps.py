@@ -619,6 +619,49 @@ class TestPackingsAndFiles(unittest.TestCase):
         self.assertEqual(len(O.bodies), n)
 
 
+class TestThreads(unittest.TestCase):
+    def testNewtonOnSeveralThreadsMovesClumpsAlike(self):
+        # more than 2000 bodies (NewtonIntegrator's threads share them out): 1, 2 and 3 threads move the clumps and
+        # their members to the same bits (a body's motion does not depend on the thread that moves it), on the common
+        # path and the general one (a group mask)
+        def run(threads, mask):
+            O.reset()
+            O.bodies.append(utils.wall((0, 0, 0), axis=2))
+            sp = pack.SpherePack()
+            sp.makeClumpCloud((0, 0, .03), (2, 2, .6), [pack.SpherePack([((0, 0, 0), .02), ((.025, 0, 0), .015), ((0, .025, 0), .015)])],
+                              num=700, seed=7)
+            sp.toSimulation()
+            self.assertGreater(len(O.bodies), 2000)
+            O.engines = engines(damping=.2)
+            O.engines[2].ompThreads = 1
+            O.engines[-1].ompThreads = threads
+            O.engines[-1].mask = mask
+            O.dt = 1e-4
+            O.run(400, True)
+            return [tuple(b.state.pos) + tuple(b.state.vel) for b in O.bodies]
+        for mask in (-1, 1):
+            ref = run(1, mask)
+            self.assertEqual(run(2, mask), ref)
+            self.assertEqual(run(3, mask), ref)
+
+
+hopper = os.path.join(getattr(__import__('yade.config').config, 'sourceDir', ''), 'examples', 'clumps', 'hopper.py')
+
+
+@unittest.skipUnless(os.path.isfile(hopper), 'the examples are not next to this build')
+class TestHopperExample(unittest.TestCase):
+    def testRunsAndRestartsToTheBit(self):
+        # examples/clumps/hopper.py with 60 clumps for 4000 steps: the script checks O.bodies' counts, ids and flags
+        # at every stage (a PyRunner) and compares the run loaded from the middle with the straight one (to the bit)
+        from yade.tests.test_cli import runYade
+        rc, out, err = runYade(['-n', '-x', hopper, '60', '4000'], timeout=300)
+        self.assertEqual(rc, 0, out + err)
+        self.assertIn('hopper: 60 clumps', out)
+        self.assertIn('ends the same to the bit', out)
+        n = int(out.split('end: ')[1].split(' clumps of ')[0].split(', ')[-1])
+        self.assertGreater(n, 0)  # (some have left the hopper)
+
+
 class TestSaveLoad(unittest.TestCase):
     def scene(self):
         O.reset()
