@@ -15,6 +15,9 @@ void State::postLoad(const std::string& attr) {
 }
 
 void Body::postLoad(const std::string& attr) {
+	// (a clump's body is moved from its Clump shape's members: it keeps one; pkg/common/Clump.hpp)
+	if (attr == "shape" && isClump() && !(shape && shape->getClassName() == "Clump"))
+		throw ValueError("Body #" + std::to_string(id) + " is a clump: its shape must stay a Clump (erase the clump to free its members).");
 	Interaction::edits++;
 	if (!attr.empty()) Shape::edits++;  // (a shape set from Python; not a scene being loaded: its colliders need not run for it)
 }

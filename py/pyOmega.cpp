@@ -128,10 +128,13 @@ namespace {
 			if (!PySequence_Check(o.ptr()) || PyUnicode_Check(o.ptr()))
 				throw TypeError("appendClumped takes a list of Bodies, not " + std::string(Py_TYPE(o.ptr())->tp_name) + ".");
 			if (bp::len(o) == 0) throw ValueError("appendClumped: the list of bodies is empty.");
+			std::vector<const Body*> bs;
 			for (long i = 0; i < bp::len(o); i++) {
 				bp::extract<std::shared_ptr<Body>> e(o[i]);
 				if (!e.check() || !e()) throw TypeError("appendClumped: item " + std::to_string(i) + " is not a Body.");
+				bs.push_back(e().get());
 			}
+			clumps::checkGrid(bs, std::max(0, discretization));  // (before anything is appended)
 			bp::list ids = bp::extract<bp::list>(append(o));  // (checks all before appending any)
 			std::vector<Body::id_t> v;
 			for (long i = 0; i < bp::len(ids); i++)

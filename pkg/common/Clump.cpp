@@ -114,6 +114,26 @@ Real lensVolume(Real r1, Real r2, Real d) {
 	return math::pi * math::pow2(r1 + r2 - d) * (d * d + 2 * d * (r1 + r2) - 3 * math::pow2(r1 - r2)) / (12 * d);
 }
 
+void checkGrid(const std::vector<const Body*>& members, int discretization) {
+	Vector3r lo = Vector3r::Constant(std::numeric_limits<Real>::infinity()), hi = -lo;
+	bool     any = false;
+	for (const Body* b : members) {
+		if (!b->state->pos.allFinite()) throw ValueError("clump: body #" + std::to_string(b->id) + " is at a position that is not finite.");
+		if (const Sphere* s = sphereOf(*b)) {
+			lo = lo.cwiseMin(b->state->pos - Vector3r::Constant(s->radius)), hi = hi.cwiseMax(b->state->pos + Vector3r::Constant(s->radius));
+			any = true;
+		}
+	}
+	if (discretization <= 0 || !any) return;
+	const Vector3r L = hi - lo;
+	double         cells = 1;
+	for (int a = 0; a < 3; a++)
+		cells *= std::max(1., std::ceil(static_cast<double>(L[a] / L.minCoeff() * discretization) - 1e-9));
+	if (!(cells <= maxGridCells))
+		throw ValueError("clump: discretization=" + std::to_string(discretization) + " makes " + std::to_string(cells) + " grid cells (at most " +
+		                 std::to_string(long(maxGridCells)) + ").");
+}
+
 MassProps massProps(const std::vector<const Body*>& members, int discretization) {
 	MassProps P;
 	if (members.empty()) return P;
@@ -143,11 +163,11 @@ MassProps massProps(const std::vector<const Body*>& members, int discretization)
 		}
 		const Vector3r L = hi - lo;
 		const Real     h = L.minCoeff() / discretization;
-		Vector3i       n;
+		checkGrid(members, discretization);
+		Vector3i n;
 		for (int a = 0; a < 3; a++)
 			n[a] = std::max(1, int(std::ceil(static_cast<double>(L[a] / h) - 1e-9)));
-		const double cells = double(n[0]) * n[1] * n[2];
-		if (cells > 2e8) throw ValueError("clump: discretization=" + std::to_string(discretization) + " makes " + std::to_string(cells) + " grid cells (at most 2e8).");
+		const double      cells = double(n[0]) * n[1] * n[2];
 		std::vector<char> taken(size_t(cells), 0);
 		const Real        dV = h * h * h, cellOwn = h * h / 6;  // (a cube's inertia per unit mass about its centre: h²/6)
 		Real              sumOwn = 0;
@@ -286,6 +306,10 @@ Body::id_t make(Scene& s, const std::vector<Body::id_t>& ids, int discretization
 		if (b.isClumpMember()) throw ValueError("clump: body " + bodyName(id) + " is already a member of clump " + bodyName(b.clumpId) + ".");
 		if (!seen.insert(id).second) throw ValueError("clump: body " + bodyName(id) + " is twice in the list.");
 	}
+	std::vector<const Body*> mb;
+	for (Body::id_t id : ids)
+		mb.push_back(s.bodies->body[id].get());
+	checkGrid(mb, discretization);
 	const Body& first = *s.bodies->body[ids[0]];
 	auto        cb    = std::make_shared<Body>();
 	auto        shape = std::make_shared<Clump>();
@@ -372,6 +396,14 @@ void addTo(Scene& s, const std::vector<Body::id_t>& bodies, Body::id_t cid, int 
 		else
 			throw ValueError("addToClump: body " + bodyName(id) + " is twice in the list.");
 	}
+	{
+		std::vector<const Body*> mb;
+		for (Body::id_t m : shapeOf(cb).memberIds)
+			mb.push_back(s.bodies->body[m].get());
+		for (Body::id_t m : join)
+			mb.push_back(s.bodies->body[m].get());
+		checkGrid(mb, discretization);
+	}
 	for (Body::id_t d : absorbed) {
 		for (Body::id_t m : shapeOf(*s.bodies->body[d]).memberIds)
 			s.bodies->body[m]->clumpId = Body::ID_NONE;
@@ -393,6 +425,10 @@ bool release(Scene& s, Body::id_t bid, Body::id_t cid, int discretization) {
 	if (!(b.isClumpMember() && b.clumpId == cid)) throw ValueError("releaseFromClump: body " + bodyName(bid) + " is not a member of clump " + bodyName(cid) + ".");
 	Clump& c = shapeOf(cb);
 	if (c.memberIds.size() <= 2) return false;
+	std::vector<const Body*> mb;
+	for (Body::id_t m : c.memberIds)
+		if (m != bid) mb.push_back(s.bodies->body[m].get());
+	checkGrid(mb, discretization);
 	const size_t k = size_t(std::find(c.memberIds.begin(), c.memberIds.end(), bid) - c.memberIds.begin());
 	c.memberIds.erase(c.memberIds.begin() + k);
 	b.clumpId = Body::ID_NONE;  // (it keeps the velocity of the clump's motion at its place)
@@ -504,6 +540,13 @@ Real roundness(Scene& s, const std::vector<Body::id_t>& exclude) {
 
 void updateAll(Scene& s, const std::vector<Body::id_t>& exclude, int discretization) {
 	const std::unordered_set<Body::id_t> ex(exclude.begin(), exclude.end());
+	for (auto& b : *s.bodies)
+		if (b && b->isClump() && !ex.count(b->id)) {
+			std::vector<const Body*> mb;
+			for (Body::id_t m : shapeOf(*b).memberIds)
+				mb.push_back(s.bodies->body[m].get());
+			checkGrid(mb, discretization);
+		}
 	for (auto& b : *s.bodies)
 		if (b && b->isClump() && !ex.count(b->id)) updateProperties(s, *b, discretization, true);
 }

@@ -35,6 +35,9 @@ namespace clumps {
 	// integrated over a regular grid of cells of size L_min/discretization inside their bounding box (a cell counts
 	// once, with the density of the first member containing its centre), other members summed
 	MassProps massProps(const std::vector<const Body*>& members, int discretization);
+	// ValueError when a member's position is not finite, or the grid would have more than maxGridCells cells
+	constexpr double maxGridCells = 2e7;
+	void             checkGrid(const std::vector<const Body*>& members, int discretization);
 	// volume of the intersection of two spheres of radii r1, r2 at distance d
 	Real lensVolume(Real r1, Real r2, Real d);
 	// the body of clump id (ValueError naming it when id is not a clump)

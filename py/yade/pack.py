@@ -42,7 +42,8 @@ Choices made where the documentation leaves things open
 * ``save`` writes ``x y z r`` (plus a ``clumpId`` column when there are clumps) with 17 significant digits, after a
   ``##PERIODIC:: sx sy sz`` line for a periodic packing. ``load`` skips other lines starting with ``#``.
 * ``makeClumpCloud`` places copies of the given clumps (chosen at random) without rotating them; a clump's
-  reference point is its spheres' mean centre. One-sphere clumps become standalone spheres.
+  reference point is its spheres' mean centre. One-sphere clumps become standalone spheres. In a periodic cloud the
+  reference points are in the cell and a clump's spheres stay together (they may reach out of the cell).
 * Predicates are called as ``pred(point, pad=0)``; ``A - B`` tests ``B`` with the padding negated (the point must be
   at least ``pad`` away from ``B``). ``inEllipsoid`` and ``inHyperboloid`` pad approximately (by shrinking the
   semi-axes / radii). ``regularOrtho``/``regularHexa`` accept spheres that touch the predicate boundary within a
@@ -898,19 +899,18 @@ class SpherePack(object):
             if ok:
                 for _ in range(self.maxTry):
                     ref = [a + s * rng.random() for (a, s) in ranges]
-                    members = []
+                    # (the members stay together, the reference point in the cell: only the checks wrap them)
+                    members, wrapped = [], []
                     for (dx, dy, dz, r) in shape:
                         p = [ref[0] + dx, ref[1] + dy, ref[2] + dz]
-                        for k in range(3):
-                            if peri[k]:
-                                p[k] = lo[k] + (p[k] - lo[k]) % size[k]
                         members.append((p, r))
-                    if all(grid.fits(p[0], p[1], p[2], r) for p, r in members):
+                        wrapped.append(([lo[k] + (p[k] - lo[k]) % size[k] if peri[k] else p[k] for k in range(3)], r))
+                    if all(grid.fits(p[0], p[1], p[2], r) for p, r in wrapped):
                         cid = nextId if len(members) > 1 else -1
                         if len(members) > 1:
                             nextId += 1
-                        for p, r in members:
-                            grid.insert(p[0], p[1], p[2], r, 0)
+                        for (p, r), (w, _r) in zip(members, wrapped):
+                            grid.insert(w[0], w[1], w[2], r, 0)
                             self.add(p, r, cid)
                         placed = True
                         break

@@ -407,9 +407,15 @@ class TestBadInput(unittest.TestCase):
         self.assertIn('between 0 and 1', self.assertRefused(ValueError, O.bodies.replaceByClumps, [utils.clumpTemplate([1, 1], [(0, 0, 0), (1, 0, 0)])], [1.5]))
         self.assertIn('amounts', self.assertRefused(ValueError, O.bodies.replaceByClumps, [utils.clumpTemplate([1, 1], [(0, 0, 0), (1, 0, 0)])], [.5, .5]))
         self.assertIn('not a clump template', self.assertRefused(TypeError, O.bodies.replaceByClumps, [3], [.5]))
-        # the clump's members stay clump members: no attribute makes them standalone
+        self.assertIn('grid cells', self.assertRefused(ValueError, O.bodies.appendClumped, [utils.sphere((0, 0, 0), 1), utils.sphere((1, 0, 0), 1)],
+                                                       discretization=100000))
+        self.assertIn('grid cells', self.assertRefused(ValueError, O.bodies.updateClumpProperties, discretization=100000))
+        self.assertIn('grid cells', self.assertRefused(ValueError, O.bodies.addToClump, self.s, self.cid, discretization=100000))
+        # the clump's members stay clump members: no attribute makes them standalone; a clump keeps its Clump shape
         with self.assertRaises(AttributeError):
             O.bodies[self.ids[0]].clumpId = -1
+        self.assertIn('must stay a Clump', self.assertRefused(ValueError, setattr, O.bodies[self.cid], 'shape', Sphere(radius=1)))
+        self.assertIsInstance(O.bodies[self.cid].shape, Clump)
 
     def testTemplates(self):
         self.assertRaises(ValueError, utils.clumpTemplate, [1], [(0, 0, 0)])      # minimum length = 2
@@ -582,6 +588,21 @@ class TestPackingsAndFiles(unittest.TestCase):
         back = pack.SpherePack()
         back.fromSimulation()
         self.assertEqual(len(back.getClumps()[1]), 10)
+
+    def testPeriodicClumpCloudKeepsClumpsTogether(self):
+        # tutorial 06's cloud (its clump template, periodic): each clump's spheres at the template's offsets from
+        # their mean centre (1e-15; none wrapped to the other side of the cell), the mean centre in the cell
+        c1 = pack.SpherePack([((0, 0, 0), .03333), ((.03, 0, 0), .017), ((0, .03, 0), .017)])
+        sp = pack.SpherePack()
+        self.assertEqual(sp.makeClumpCloud((0, 0, 0), (2, 2, 2), [c1], periodic=True, num=500), 500)
+        ref = [Vector3(0, 0, 0), Vector3(.03, 0, 0), Vector3(0, .03, 0)]
+        mean = sum(ref, Vector3(0, 0, 0)) / 3
+        for members in sp.getClumps()[1]:
+            pts = [sp[i][0] for i in members]
+            m = sum(pts, Vector3(0, 0, 0)) / 3
+            self.assertTrue(all(0 <= m[k] < 2 for k in range(3)), m)
+            for p, q in zip(pts, ref):
+                self.assertLess(((p - m) - (q - mean)).norm(), 1e-15)
 
     def testTextClumpsRoundTrip(self):
         # export.textClumps, then ymport.textClumps into a new scene: the same members (positions, radii: all digits),
