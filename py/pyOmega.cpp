@@ -194,6 +194,10 @@ namespace {
 		void   updateClumpProperties(bp::object excludeList, int discretization) {
                         clumps::updateAll(scene(), idList(excludeList, "updateClumpProperties", false), std::max(0, discretization));
 		}
+		void growClump(bp::object c, double m, bool updateMass) {
+			Scene& s = scene();
+			clumps::grow(s, clumps::clumpBody(s, idOf(c, "growParticles"), "growParticles"), Real(m), updateMass);
+		}
 		void deleteClumpMember(const std::shared_ptr<Body>& clumpBody, const std::shared_ptr<Body>& memberBody) {
 			if (!clumpBody || !memberBody) throw TypeError("deleteClumpMember takes the clump's Body and the member's Body.");
 			Scene& s = scene();
@@ -901,6 +905,7 @@ void exposeOmega() {
 	        .def("replaceByClumps", YADE_ACCESS(&pyBodyContainer::replaceByClumps), (arg("self"), arg("ctList"), arg("amounts"), arg("discretization") = 0), "Replace spheres by clumps using a list of clump templates and a list of amounts; returns a list of tuples: ``[(clumpId1,[memberId1,memberId2,...]),(clumpId2,[memberId1,memberId2,...]),...]``. A new clump will have the same volume as the sphere, that was replaced. Clump masses and inertia are adapted automatically (for details see :yref:`clump()<BodyContainer.clump>`).\n\n\t *O.bodies.replaceByClumps( [utils.clumpTemplate([1,1],[.5,.5])] , [.9] ) #will replace 90 % of all standalone spheres by 'dyads'*")
 	        .def("getRoundness", YADE_ACCESS(&pyBodyContainer::getRoundness), (arg("self"), arg("excludeList") = bp::list()), "Returns roundness coefficient RC = R2/R1. R1 is the equivalent sphere radius of a clump. R2 is the minimum radius of a sphere, that imbeds the clump. If just spheres are present RC = 1. If clumps are present 0 < RC < 1. Bodies can be excluded from the calculation by giving a list of ids: *O.bodies.getRoundness([ids])*.")
 	        .def("updateClumpProperties", YADE_ACCESS(&pyBodyContainer::updateClumpProperties), (arg("self"), arg("excludeList") = bp::list(), arg("discretization") = 5), "Manually force Yade to update clump properties mass, volume and inertia (for details of 'discretization' value see :yref:`clump()<BodyContainer.clump>`). Can be used, when clumps are modified or erased during a simulation. Clumps can be excluded from the calculation by giving a list of ids: *O.bodies.updateProperties([ids])*.")
+	        .def("_growClump", YADE_ACCESS(&pyBodyContainer::growClump), (arg("self"), arg("c"), arg("multiplier"), arg("updateMass") = true), "(utils.growParticles' helper) Scale the clump c and its members by multiplier about its centroid.")
 	        .def("deleteClumpMember", YADE_ACCESS(&pyBodyContainer::deleteClumpMember), (arg("self"), arg("clumpBody"), arg("memberBody")), "Erase clump member.")
 	        .def("deleteClumpBody", YADE_ACCESS(&pyBodyContainer::deleteClumpBody), (arg("self"), arg("clumpBody")), "Erase clump member.")
 	        .def("clear", YADE_ACCESS(&pyBodyContainer::clear), "Remove all bodies (interactions not checked)")

@@ -538,6 +538,27 @@ Real roundness(Scene& s, const std::vector<Body::id_t>& exclude) {
 	return sum / n;
 }
 
+void grow(Scene& s, Body& cb, Real m, bool updateMass) {
+	if (!(m > 0) || !math::isfinite(m)) throw ValueError("growParticles: the multiplier must be positive and finite.");
+	Clump&       c  = shapeOf(cb);
+	State&       cs = *cb.state;
+	const Real   m3 = m * m * m, m5 = m3 * m * m;
+	for (size_t k = 0; k < c.memberIds.size(); k++) {
+		Body& b = *s.bodies->body[c.memberIds[k]];
+		if (b.shape && &b.shape->classInfo() == &Sphere::staticClassInfo()) static_cast<Sphere&>(*b.shape).radius *= m;
+		b.state->pos = cs.pos + m * (b.state->pos - cs.pos);
+		if (updateMass) b.state->mass *= m3, b.state->inertia *= m5;
+		c.relPos[k] *= m;
+	}
+	c.volume *= m3;
+	if (updateMass) {
+		cs.mass *= m3, cs.inertia *= m5;
+		cs.angMom = cs.ori * cs.inertia.cwiseProduct(cs.ori.conjugate() * cs.angVel);
+	}
+	membersFollow(s, cb);
+	changed();
+}
+
 void updateAll(Scene& s, const std::vector<Body::id_t>& exclude, int discretization) {
 	const std::unordered_set<Body::id_t> ex(exclude.begin(), exclude.end());
 	for (auto& b : *s.bodies)

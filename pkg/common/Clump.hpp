@@ -64,6 +64,8 @@ namespace clumps {
 	// O.bodies.getRoundness, updateClumpProperties
 	Real roundness(Scene& s, const std::vector<Body::id_t>& exclude);
 	void updateAll(Scene& s, const std::vector<Body::id_t>& exclude, int discretization);
+	// utils.growParticles: members' sizes and places about the centroid by m (mass by m³, inertia by m⁵ if updateMass)
+	void grow(Scene& s, Body& clump, Real m, bool updateMass);
 	// what may interact and what moves together changed: the collider runs again, the contact loop and the sphere
 	// arrays forget what they knew
 	void changed();

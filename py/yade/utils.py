@@ -1265,10 +1265,16 @@ def _grow(b, m, updateMass):
 
 def growParticle(bodyID, multiplier, updateMass=True):
     """Change the size of a single sphere (to be implemented: single clump). If updateMass=True, then the mass is
-    updated (mass·multiplier³, inertia·multiplier⁵)."""
+    updated (mass·multiplier³, inertia·multiplier⁵). A clump's id grows the clump: its members' sizes and places about
+    its centroid."""
     m = _multiplierArg(multiplier, 'growParticle')
     with _O.hold():
         b = _body(bodyID, 'growParticle')
+        if b.isClump:
+            _O.bodies._growClump(b.id, m, updateMass)
+            return
+        if b.isClumpMember:
+            raise ValueError('growParticle: body #%d is a member of clump #%d (grow the clump).' % (b.id, b.clumpId))
         if not isinstance(b.shape, Sphere):
             raise TypeError('growParticle: body #%d is not a Sphere (its shape is %s).' % (b.id, type(b.shape).__name__))
         _grow(b, m, updateMass)
@@ -1279,9 +1285,13 @@ def growParticles(multiplier, updateMass=True, dynamicOnly=True):
     """Change the size of spheres and clumps of spheres by the multiplier. If updateMass=True, then the mass and
     inertia are updated. dynamicOnly=True will select dynamic bodies."""
     m = _multiplierArg(multiplier, 'growParticles')
-    for b in _spheres(list(_O.bodies)):
-        if b.dynamic or not dynamicOnly:
+    bodies = list(_O.bodies)
+    for b in _spheres(bodies):
+        if (b.dynamic or not dynamicOnly) and not b.isClumpMember:
             _grow(b, m, updateMass)
+    for b in bodies:  # a clump: its members' sizes and places about its centroid
+        if b.isClump and (b.dynamic or not dynamicOnly):
+            _O.bodies._growClump(b.id, m, updateMass)
 
 
 def setNewVerticesOfFacet(b, v1, v2, v3):

@@ -555,6 +555,29 @@ class TestContainerOperations(unittest.TestCase):
         for cid, ids in O.bodies.replaceByClumps([t], [1.], discretization=20):
             self.assertAlmostEqual(O.bodies[cid].state.mass, sphereMass(.3), delta=.03 * sphereMass(.3))
 
+    def testGrowParticles(self):
+        # growParticles: a clump grows about its centroid (members' radii and distances ×m), its mass ×m³ and
+        # inertia ×m⁵ (the same as building it at that size: 1e-12 relative); a standalone sphere as before
+        cid, ids = O.bodies.appendClumped([utils.sphere((0, 0, 0), .3), utils.sphere((.7, .1, 0), .2), utils.sphere((.1, .6, .3), .15)])
+        s = O.bodies.append(utils.sphere((5, 5, 5), .2))
+        c0 = O.bodies[cid].state
+        mass, inertia, pos = c0.mass, Vector3(c0.inertia), Vector3(c0.pos)
+        utils.growParticles(2)
+        c = O.bodies[cid]
+        self.assertAlmostEqual(c.state.mass, 8 * mass, delta=1e-12 * mass)
+        self.assertLess((c.state.inertia - 32 * inertia).norm(), 1e-12 * inertia.norm() * 32)
+        self.assertEqual([O.bodies[i].shape.radius for i in ids], [.6, .4, .3])
+        self.assertLess((O.bodies[ids[1]].state.pos - (pos + 2 * (Vector3(.7, .1, 0) - pos))).norm(), 1e-14)
+        self.assertEqual(O.bodies[s].shape.radius, .4)
+        O.reset()
+        cid2, ids2 = O.bodies.appendClumped([utils.sphere((0, 0, 0), .6), utils.sphere((1.4, .2, 0), .4), utils.sphere((.2, 1.2, .6), .3)])
+        self.assertAlmostEqual(O.bodies[cid2].state.mass, 8 * mass, delta=1e-12 * mass)
+        for a, b in zip(sorted(O.bodies[cid2].state.inertia), sorted(32 * inertia)):
+            self.assertAlmostEqual(a, b, delta=1e-12 * b)
+        utils.growParticle(cid2, .5)
+        self.assertAlmostEqual(O.bodies[cid2].state.mass, mass, delta=1e-12 * mass)
+        self.assertRaises(ValueError, utils.growParticle, ids2[0], 2)
+
     def testUpdateClumpProperties(self):
         cid, ids = O.bodies.appendClumped([utils.sphere((0, 0, -.5), 1), utils.sphere((0, 0, .5), 1)])
         self.assertAlmostEqual(O.bodies[cid].state.mass, 2 * sphereMass(1), delta=1e-9)  # (the sum: overlap twice)
