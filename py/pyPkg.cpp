@@ -166,6 +166,9 @@ namespace {
 		auto&  b2 = s.bodies->at(id2);
 		if (!b1 || !b2) throw IndexError("Body id out of range.");
 		if (s.interactions->find(Body::id_t(id1), Body::id_t(id2))) throw std::runtime_error("Interaction #" + std::to_string(id1) + "+#" + std::to_string(id2) + " already exists.");
+		if (b1->isClump() || b2->isClump()) throw ValueError("createInteraction: body #" + std::to_string(b1->isClump() ? id1 : id2) + " is a clump (its members interact, not the clump).");
+		if (b1->isClumpMember() && b2->isClumpMember() && b1->clumpId == b2->clumpId)
+			throw ValueError("createInteraction: #" + std::to_string(id1) + " and #" + std::to_string(id2) + " are members of one clump (they never interact).");
 		InteractionLoop* il = nullptr;
 		for (auto& e : s.engines)
 			if ((il = dynamic_cast<InteractionLoop*>(e.get()))) break;

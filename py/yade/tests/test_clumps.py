@@ -407,6 +407,9 @@ class TestBadInput(unittest.TestCase):
         self.assertIn('between 0 and 1', self.assertRefused(ValueError, O.bodies.replaceByClumps, [utils.clumpTemplate([1, 1], [(0, 0, 0), (1, 0, 0)])], [1.5]))
         self.assertIn('amounts', self.assertRefused(ValueError, O.bodies.replaceByClumps, [utils.clumpTemplate([1, 1], [(0, 0, 0), (1, 0, 0)])], [.5, .5]))
         self.assertIn('not a clump template', self.assertRefused(TypeError, O.bodies.replaceByClumps, [3], [.5]))
+        O.engines = engines()
+        self.assertIn('members of one clump', self.assertRefused(ValueError, utils.createInteraction, self.ids[0], self.ids[1]))
+        self.assertIn('is a clump', self.assertRefused(ValueError, utils.createInteraction, self.cid, self.s))
         self.assertIn('grid cells', self.assertRefused(ValueError, O.bodies.appendClumped, [utils.sphere((0, 0, 0), 1), utils.sphere((1, 0, 0), 1)],
                                                        discretization=100000))
         self.assertIn('grid cells', self.assertRefused(ValueError, O.bodies.updateClumpProperties, discretization=100000))
