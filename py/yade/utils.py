@@ -212,6 +212,61 @@ def NormalRestitution2DampingRate(en):
 
 
 # ----------------------------------------------------------------------------------------------------------------
+# clumps
+# ----------------------------------------------------------------------------------------------------------------
+class clumpTemplate(object):
+    """Create a clump template by a list of relative radii and a list of relative positions. Both lists must have the
+    same length.
+
+    :param [float,float,..] relRadii: list of relative radii (minimum length = 2)
+    :param [Vector3,Vector3,..] relPositions: list of relative positions (minimum length = 2)
+
+    Used by :yref:`O.bodies.replaceByClumps<BodyContainer.replaceByClumps>`: the positions are relative to the centre
+    of the sphere replaced, and the template is scaled so that the clump has the sphere's volume.
+    """
+
+    def __init__(self, relRadii=[], relPositions=[[], []]):
+        fn = 'clumpTemplate'
+        if isinstance(relRadii, (str, bytes)) or isinstance(relPositions, (str, bytes)):
+            raise TypeError('%s: relRadii and relPositions must be lists.' % fn)
+        relRadii, relPositions = list(relRadii), list(relPositions)
+        if len(relRadii) != len(relPositions):
+            raise ValueError('%s: relRadii (%d) and relPositions (%d) must have the same length.' % (fn, len(relRadii), len(relPositions)))
+        if len(relRadii) < 2:
+            raise ValueError('%s: a template needs at least 2 spheres (got %d).' % (fn, len(relRadii)))
+        radii = []
+        for r in relRadii:
+            try:
+                r = float(r)
+            except (TypeError, ValueError):
+                raise TypeError('%s: relRadii must be numbers, not %s.' % (fn, type(r).__name__)) from None
+            if not r > 0:
+                raise ValueError('%s: relRadii must be positive (got %r).' % (fn, r))
+            radii.append(r)
+        self.relRadii = radii
+        self.relPositions = [_vec3(p, 'relPositions[%d]' % k, fn) for k, p in enumerate(relPositions)]
+        self.numCM = len(radii)
+
+    def __repr__(self):
+        return 'clumpTemplate(relRadii=%r, relPositions=%r)' % (self.relRadii, self.relPositions)
+
+
+def insideClump(point, clump):
+    """Whether *point* lies inside one of the spheres of *clump* (a clump :yref:`Body`, or its id)."""
+    fn = 'insideClump'
+    p = _vec3(point, 'point', fn)
+    with _O.hold():
+        b = clump if isinstance(clump, Body) else _body(clump, fn)
+        if not b.isClump:
+            raise ValueError('%s: body #%d is not a clump.' % (fn, b.id))
+        for i in b.shape.members:
+            m = _O.bodies[i]
+            if m is not None and isinstance(m.shape, Sphere) and (p - m.state.pos).squaredNorm() <= m.shape.radius ** 2:
+                return True
+        return False
+
+
+# ----------------------------------------------------------------------------------------------------------------
 # helpers: one consistent view of the scene, checked arguments
 # ----------------------------------------------------------------------------------------------------------------
 def _held(f):
@@ -1210,10 +1265,16 @@ def _grow(b, m, updateMass):
 
 def growParticle(bodyID, multiplier, updateMass=True):
     """Change the size of a single sphere (to be implemented: single clump). If updateMass=True, then the mass is
-    updated (mass·multiplier³, inertia·multiplier⁵)."""
+    updated (mass·multiplier³, inertia·multiplier⁵). A clump's id grows the clump: its members' sizes and places about
+    its centroid."""
     m = _multiplierArg(multiplier, 'growParticle')
     with _O.hold():
         b = _body(bodyID, 'growParticle')
+        if b.isClump:
+            _O.bodies._growClump(b.id, m, updateMass)
+            return
+        if b.isClumpMember:
+            raise ValueError('growParticle: body #%d is a member of clump #%d (grow the clump).' % (b.id, b.clumpId))
         if not isinstance(b.shape, Sphere):
             raise TypeError('growParticle: body #%d is not a Sphere (its shape is %s).' % (b.id, type(b.shape).__name__))
         _grow(b, m, updateMass)
@@ -1224,9 +1285,13 @@ def growParticles(multiplier, updateMass=True, dynamicOnly=True):
     """Change the size of spheres and clumps of spheres by the multiplier. If updateMass=True, then the mass and
     inertia are updated. dynamicOnly=True will select dynamic bodies."""
     m = _multiplierArg(multiplier, 'growParticles')
-    for b in _spheres(list(_O.bodies)):
-        if b.dynamic or not dynamicOnly:
+    bodies = list(_O.bodies)
+    for b in _spheres(bodies):
+        if (b.dynamic or not dynamicOnly) and not b.isClumpMember:
             _grow(b, m, updateMass)
+    for b in bodies:  # a clump: its members' sizes and places about its centroid
+        if b.isClump and (b.dynamic or not dynamicOnly):
+            _O.bodies._growClump(b.id, m, updateMass)
 
 
 def setNewVerticesOfFacet(b, v1, v2, v3):
@@ -1739,7 +1804,6 @@ def _missing(name, feature):
 
 
 _PERIODIC = 'the periodic cell'
-_CLUMPS = 'clumps'
 _POLYHEDRA = 'polyhedra (Polyhedra)'
 _TETRA = 'tetrahedral bodies (Tetra)'
 _LEVELSET = 'level-set bodies (LevelSet)'
@@ -1751,9 +1815,7 @@ stressTensorOfPeriodicCell = _missing('stressTensorOfPeriodicCell', _PERIODIC)
 getStressAndTangent = _missing('getStressAndTangent', _PERIODIC)
 getDynamicStress = _missing('getDynamicStress', _PERIODIC)
 getTotalDynamicStress = _missing('getTotalDynamicStress', _PERIODIC)
-clumpTemplate = _missing('clumpTemplate', _CLUMPS)
-distIniClump = _missing('distIniClump', _CLUMPS)
-insideClump = _missing('insideClump', _CLUMPS)
+distIniClump = _missing('distIniClump', _LEVELSET)
 polyhedron = _missing('polyhedron', _POLYHEDRA)
 tetraPoly = _missing('tetraPoly', _POLYHEDRA)
 tetra = _missing('tetra', _TETRA)
