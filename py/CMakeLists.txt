@@ -1,5 +1,5 @@
 # The Boost.Python binding (few translation units: the heavy templates live only here) and the Python package.
-add_library(yadepy OBJECT pySerializable.cpp pyOmega.cpp pyPkg.cpp minieigen.cpp PyRunner.cpp)
+add_library(yadepy OBJECT pySerializable.cpp pyOmega.cpp pyPkg.cpp pyControllers.cpp minieigen.cpp PyRunner.cpp)
 target_link_libraries(yadepy PUBLIC yadecore Boost::python${Python3_VERSION_MAJOR}${Python3_VERSION_MINOR} Python3::Python)
 
 # the package is copied into the build tree (lib/yade/py/yade) at every build, so edits to .py files take effect

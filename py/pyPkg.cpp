@@ -258,7 +258,9 @@ std::vector<std::shared_ptr<Engine>> defaultEngines() {
 	return { std::make_shared<ForceResetter>(), coll, loop, ts, newton };
 }
 
+void exposeControllers();  // (py/pyControllers.cpp)
 void exposePkg() {
+	exposeControllers();
 	SerConverters<BoundDispatcher>::reg();
 	SerConverters<IGeomDispatcher>::reg();
 	SerConverters<IPhysDispatcher>::reg();

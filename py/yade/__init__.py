@@ -28,6 +28,7 @@ else:
 
     from . import _extras  # noqa: E402,F401  (Python-level additions to the wrapped classes)
     from . import _rendering  # noqa: E402,F401  (OpenGLRenderer.clipPlaneSe3)
+    from . import _preprocessors  # noqa: E402,F401  (FileGenerator.generate and load)
 
     O = wrapper.Omega()
     """The Omega singleton: the current simulation."""

@@ -16,7 +16,6 @@ _PERI = 'the periodic cell'
 _GRIDS = 'grids (GridNode/GridConnection, PFacet)'
 _GTS = 'GTS surfaces (the gts module)'
 _HP = 'the high-precision and complex minieigen types'
-_DENSE = 'the periodic cell (or TriaxialTest), which randomDensePack compresses,'
 
 NOT_YET = {
     'randomPeriPack': _PERI,
@@ -25,7 +24,6 @@ NOT_YET = {
     'sweptPolylines2gtsSurface': _GTS,
     'HP1': _HP, 'HP2': _HP, 'Matrix3c': _HP, 'Matrix6c': _HP, 'MatrixX': _HP, 'MatrixXc': _HP, 'Vector2c': _HP,
     'Vector3c': _HP, 'Vector6c': _HP, 'VectorX': _HP, 'VectorXc': _HP,
-    'randomDensePack': _DENSE,
 }
 
 

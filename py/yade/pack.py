@@ -63,7 +63,7 @@ from yade.minieigenHP import Matrix3, Quaternion, Vector3
 __all__ = ['SpherePack', 'SpherePack_toSimulation', 'Predicate', 'PredicateBoolean', 'PredicateUnion', 'PredicateIntersection',
            'PredicateDifference', 'PredicateSymmetricDifference', 'inAlignedBox', 'inSphere', 'inCylinder', 'inEllipsoid',
            'inHyperboloid', 'inParallelepiped', 'notInNotch', 'inSpace', 'inHalfSpace', 'inConvexPolyhedron', 'regularOrtho', 'regularHexa',
-           'filterSpherePack', 'SpherePackIterator', 'revolutionSurfaceMeridians']
+           'filterSpherePack', 'SpherePackIterator', 'revolutionSurfaceMeridians', 'randomDensePack']
 
 _inf = float('inf')
 
@@ -1424,6 +1424,138 @@ def filterSpherePack(predicate, spherePack, returnSpherePack=None, **kw):
         return ret
     from yade import utils
     return [utils.sphere(p, r, **kw) for p, r in sel]
+
+
+_DENSE_POROSITY = 0.33  # (the porosity assumed for the compacted packing: a little below what it reaches, so that it ends larger)
+
+
+def randomDensePack(predicate, radius, material=-1, dim=None, cropLayers=0, rRelFuzz=0.0, spheresInCell=0, memoizeDb=None,
+                    useOBB=False, memoDbg=False, color=None, returnSpherePack=None, seed=-1):
+    """Generator of random dense packing with given geometry properties, using TriaxialTest (aperiodic) or
+    PeriIsoCompressor (periodic). The periodicity depens on whether the spheresInCell parameter is given.
+
+    *O.switchScene()* magic is used to have clean simulation for TriaxialTest without deleting the original
+    simulation. This function therefore should never run in parallel with some code accessing your simulation.
+
+    :param predicate: solid-defining predicate for which we generate packing
+    :param spheresInCell: if given, the packing will be periodic, with given number of spheres in the periodic cell.
+    :param radius: mean radius of spheres
+    :param rRelFuzz: relative fuzz of the radius -- e.g. radius=10, rRelFuzz=.2, then spheres will have radii
+        10 ± (10*.2)), with an uniform distribution. 0 by default, meaning all spheres will have exactly the same radius.
+    :param cropLayers: (aperiodic only) how many layers of spheres will be added to the computed dimension of the box
+        so that there no (or not so much, at least) boundary effects at the boundaries of the predicate.
+    :param dim: dimension of the packing, to override dimensions of the predicate (if it is infinite, for instance)
+    :param memoizeDb: name of sqlite database (existent or nonexistent) to find an already generated packing or to
+        store the packing that will be generated, if not found. Fuzzy matching is used to select suitable candidate --
+        packing will be scaled, rRelFuzz and dimensions compared. Packing that are too small are dictarded. From the
+        remaining candidate, the one with the least number spheres will be loaded and returned.
+    :param useOBB: effective only if a inGtsSurface predicate is given (GTS surfaces are not in this version: ignored)
+    :param memoDbg: show packings that are considered and reasons why they are rejected/accepted
+    :param returnSpherePack: see the corresponding argument in :func:`filterSpherePack`
+    :return: SpherePack object with spheres, filtered by the predicate (or bodies, see :func:`filterSpherePack`).
+
+    The aperiodic route: a box of the predicate's dimensions (or *dim*), grown by *cropLayers* sphere diameters at
+    each side, is filled by :yref:`TriaxialTest` (a loose cloud of as many spheres of *radius* as the box holds
+    densely, compacted isotropically between its walls until it is stable) in a scene of its own; the spheres are
+    then filtered by the predicate.
+    """
+    if spheresInCell:
+        raise NotImplementedError('pack.randomDensePack with spheresInCell (a periodic packing, compressed by '
+                                  'PeriIsoCompressor) needs the periodic cell, which is not available in this version yet.')
+    radius, rRelFuzz, cropLayers = float(radius), float(rRelFuzz), int(cropLayers)
+    if not radius > 0 or not math.isfinite(radius):
+        raise ValueError('randomDensePack: radius must be positive (got %r).' % radius)
+    if not 0 <= rRelFuzz < 1:
+        raise ValueError('randomDensePack: rRelFuzz must be in [0,1) (got %r).' % rRelFuzz)
+    if cropLayers < 0:
+        raise ValueError('randomDensePack: cropLayers must not be negative (got %d).' % cropLayers)
+    if dim is not None:
+        fullDim = Vector3(*[float(x) for x in dim])
+    else:
+        fullDim = Vector3(predicate.dim())
+    if not all(math.isfinite(fullDim[k]) and fullDim[k] > 0 for k in range(3)):
+        raise ValueError('randomDensePack: the packing\'s dimensions %s are not finite and positive; an unbounded '
+                         'predicate needs dim=(x,y,z).' % (fullDim,))
+    fullDim = fullDim + Vector3(1, 1, 1) * (2 * cropLayers * 2 * radius)
+    sp = _memoLoad(memoizeDb, radius, rRelFuzz, fullDim, memoDbg) if memoizeDb else None
+    if sp is None:
+        sp = _triaxialDensePack(fullDim, radius, rRelFuzz, seed)
+        if memoizeDb:
+            _memoSave(memoizeDb, radius, rRelFuzz, sp)
+    return filterSpherePack(predicate, sp, returnSpherePack=returnSpherePack, material=material, color=color)
+
+
+def _triaxialDensePack(fullDim, radius, rRelFuzz, seed, maxIter=200000):
+    """A dense packing of about the box fullDim, made by TriaxialTest in a scene of its own."""
+    from yade import _preprocessors, wrapper
+    s = rRelFuzz
+    n = int(math.ceil(fullDim[0] * fullDim[1] * fullDim[2] * (1 - _DENSE_POROSITY) / (4. / 3 * math.pi * radius ** 3 * (1 + s * s))))
+    tt = wrapper.TriaxialTest(numberOfGrains=max(n, 1), radiusMean=radius, radiusStdDev=rRelFuzz, lowerCorner=(0, 0, 0),
+                              upperCorner=fullDim, internalCompaction=False, autoCompressionActivation=False, autoUnload=False,
+                              autoStopSimulation=True, noFiles=True, compactionFrictionDeg=0,
+                              seed=seed if seed >= 0 else random.randrange(1 << 30))
+    with _preprocessors._InScratchScene() as O:
+        _preprocessors._triaxialTest(tt, O)
+        triax = O.engines[4]
+        while triax.currentState != 5:  # (until STATE_LIMBO: compacted, stable, stopped)
+            if O.iter >= maxIter:
+                raise RuntimeError('randomDensePack: the compaction of %d spheres was not stable after %d steps.' % (n, O.iter))
+            O.run(1000, True)
+        ret = SpherePack()
+        for b in O.bodies:
+            if b is not None and b.dynamic and isinstance(b.shape, wrapper.Sphere):
+                ret.add(b.state.pos, b.shape.radius)
+    return ret
+
+
+def _memoConnect(db):
+    import sqlite3
+    con = sqlite3.connect(db)
+    con.execute('create table if not exists packings (radius real, rRelFuzz real, dimx real, dimy real, dimz real, N integer, '
+                'periodic integer, pack blob)')
+    return con
+
+
+def _memoLoad(db, radius, rRelFuzz, fullDim, memoDbg):
+    """The smallest memoized packing that, scaled to *radius*, covers fullDim with the same rRelFuzz (or None)."""
+    import os
+    import zlib
+    if not os.path.exists(db):
+        return None
+    con = _memoConnect(db)
+    best = None
+    for r, fuzz, dx, dy, dz, N, peri, blob in con.execute('select * from packings'):
+        scale = radius / r
+        why = None
+        if peri:
+            why = 'periodic'
+        elif abs(fuzz - rRelFuzz) > 1e-6 * max(1, rRelFuzz):
+            why = 'rRelFuzz %g differs' % fuzz
+        elif any(d * scale < fullDim[k] for k, d in enumerate((dx, dy, dz))):
+            why = 'too small: %s scaled by %g' % ((dx, dy, dz), scale)
+        if memoDbg:
+            print('randomDensePack: packing of %d spheres (radius %g, rRelFuzz %g, dims %s): %s' % (N, r, fuzz, (dx, dy, dz), why or 'suitable'))
+        if why is None and (best is None or N < best[0]):
+            best = (N, scale, blob)
+    con.close()
+    if best is None:
+        return None
+    sp = SpherePack()
+    for line in zlib.decompress(best[2]).decode().splitlines():
+        x, y, z, rr = (float(v) for v in line.split())
+        sp.add(Vector3(x, y, z), rr)
+    sp.scale(best[1])
+    return sp
+
+
+def _memoSave(db, radius, rRelFuzz, sp):
+    import zlib
+    d = sp.dim()
+    data = zlib.compress('\n'.join('%.17g %.17g %.17g %.17g' % (c[0], c[1], c[2], r) for c, r in sp).encode())
+    con = _memoConnect(db)
+    con.execute('insert into packings values (?,?,?,?,?,?,?,?)', (radius, rRelFuzz, d[0], d[1], d[2], len(sp), 0, data))
+    con.commit()
+    con.close()
 
 
 # the original's C++ submodules, for scripts importing them

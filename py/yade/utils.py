@@ -9,7 +9,7 @@ import warnings
 
 from yade.minieigenHP import Matrix3, Quaternion, Vector2, Vector3
 from yade.wrapper import (Aabb, Body, Box, Collider, ElastMat, Facet, FrictMat, FrictPhys, Material, NormShearPhys, ScGeom,
-                          Sphere, Wall)
+                          Sphere, TriaxialStressController, Wall)
 
 from yade import O as _O
 from yade import _utils as _cxx
@@ -1046,6 +1046,45 @@ def voxelPorosity(resolution=200, start=Vector3(0, 0, 0), end=Vector3(0, 0, 0)):
     return 1. - float(full.sum()) / res ** 3
 
 
+def voxelPorosityTriaxial(triax, resolution=200, offset=0):
+    """Calculate the porosity of a sample, given the TriaxialCompressionEngine.
+
+    A function :func:`voxelPorosity` is invoked, with the volume of a box enclosed by TriaxialCompressionEngine walls.
+    The additional parameter offset allows using a smaller volume inside the box, where each side of the volume is at
+    offset distance from the walls. By this way it is possible to find a more precise porosity of the sample, since at
+    walls' contact the porosity is usually reduced.
+
+    :param triax: the TriaxialCompressionEngine handle (any :yref:`TriaxialStressController`)
+    :param resolution: voxel grid resolution
+    :param offset: offset distance
+    :return: the porosity of the sample inside given volume
+    """
+    fn = 'voxelPorosityTriaxial'
+    if not isinstance(triax, TriaxialStressController):
+        raise TypeError('%s: triax must be a TriaxialStressController (e.g. a TriaxialCompressionEngine), not %s.' % (fn, type(triax).__name__))
+    offset = _finite(offset, 'offset', fn)
+    with _O.hold():
+        ids = [triax.wall_left_id, triax.wall_right_id, triax.wall_bottom_id, triax.wall_top_id, triax.wall_back_id, triax.wall_front_id]
+        walls = [_body(i, fn) for i in ids]
+        lo, hi = Vector3(0, 0, 0), Vector3(0, 0, 0)
+        for k in range(3):
+            for side, w in enumerate(walls[2 * k:2 * k + 2]):
+                if triax.thickness >= 0:
+                    h = triax.thickness / 2.
+                elif isinstance(w.shape, Box):
+                    R = w.state.ori.toRotationMatrix()
+                    h = sum(abs(R[k, j]) * w.shape.extents[j] for j in range(3))
+                else:
+                    h = 0.
+                if side == 0:
+                    lo[k] = w.state.pos[k] + h + offset
+                else:
+                    hi[k] = w.state.pos[k] - h - offset
+    if not all(hi[k] > lo[k] for k in range(3)):
+        raise ValueError('%s: the walls (less the offset %g) enclose no volume (%s...%s).' % (fn, offset, lo, hi))
+    return voxelPorosity(resolution, lo, hi)
+
+
 # ----------------------------------------------------------------------------------------------------------------
 # momentum, time steps
 # ----------------------------------------------------------------------------------------------------------------
@@ -1770,7 +1809,6 @@ initMPI = _missing('initMPI', 'MPI (the fluid coupling)')
 getCapillaryStress = _missing('getCapillaryStress', 'capillary physics (CapillaryPhys)')
 voidratio2D = _missing('voidratio2D', _2D)
 getSpheresVolume2D = _missing('getSpheresVolume2D', _2D)
-voxelPorosityTriaxial = _missing('voxelPorosityTriaxial', 'TriaxialCompressionEngine')
 getDepthProfiles = _missing('getDepthProfiles', _PROFILES)
 getDepthProfiles_center = _missing('getDepthProfiles_center', _PROFILES)
 getStressProfile = _missing('getStressProfile', _PROFILES)
