@@ -221,7 +221,7 @@ void SpheresFactory::action() {
 			if (!silent)
 				std::cerr << cls << ": no place found for a sphere of radius " << static_cast<double>(r) << " after " << maxAttempt << " attempts"
 				          << (stopIfFailed ? "; the factory stops (massFlowRate=0)." : "; trying again at the next step.") << std::endl;
-			if (stopIfFailed || silent) massFlowRate = 0;
+			if (stopIfFailed || silent) massFlowRate = 0, goalMass = totalMass;  // (stopped: no more attempts)
 			break;
 		}
 		auto b      = std::make_shared<Body>();

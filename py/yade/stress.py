@@ -26,7 +26,7 @@ from yade import O
 from yade.utils import sphere, wall
 from yade.wrapper import (ForceResetter, InsertionSortCollider, Bo1_Sphere_Aabb, Bo1_Wall_Aabb, InteractionLoop,
                           Ig2_Sphere_Sphere_ScGeom, Ig2_Wall_Sphere_ScGeom, Ip2_FrictMat_FrictMat_FrictPhys,
-                          Law2_ScGeom_FrictPhys_CundallStrack, NewtonIntegrator, PyRunner)
+                          Law2_ScGeom_FrictPhys_CundallStrack, NewtonIntegrator, PyRunner, BoxFactory, DomainLimiter)
 
 
 class StressFailure(AssertionError):
@@ -77,7 +77,12 @@ class Harness:
                 InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
                                 [Law2_ScGeom_FrictPhys_CundallStrack()]),
                 NewtonIntegrator(gravity=(0, 0, -9.81), damping=0.4, label='newton'),
-                PyRunner(iterPeriod=1, command='import yade.stress; yade.stress._inLoop()', label='stressRunner')]
+                PyRunner(iterPeriod=1, command='import yade.stress; yade.stress._inLoop()', label='stressRunner'),
+                # bodies added and erased by engines inside the step: a factory above the pile (armed by the operations
+                # factoryArm and loopFactory) and a domain limiter (moved by the operation limiter)
+                BoxFactory(center=(.5, .5, 2.5), extents=(.45, .45, .2), rMin=.015, rMax=.03, massFlowRate=3000, maxParticles=0,
+                           normal=(0, 0, -1), vMin=.1, vMax=.5, vAngle=.5, silent=True, stopIfFailed=False, label='factory'),
+                DomainLimiter(lo=(-1, -1, -1), hi=(2, 2, 3), iterPeriod=1, label='limiter')]
 
     def newSphere(self, rng):
         return sphere((rng.uniform(.05, .95), rng.uniform(.05, .95), rng.uniform(.1, 2)), rng.uniform(.015, .03))
@@ -388,6 +393,57 @@ def _attributes(h, rng):
     b.shape.radius, b.material.young, b.bound, b.intrs()
     check('pos' in d, 'State.dict() has no pos')
     O.iter, O.time, O.dt, O.speed, len(O.bodies), len(O.interactions), O.interactions.countReal()
+
+
+def _engine(label):
+    for e in O.engines:
+        if e.label == label:
+            return e
+    return None
+
+
+@operation('factoryArm', weight=2)
+def _factoryArm(h, rng):
+    with O.hold():
+        f = _engine('factory')
+        n = f.numParticles + rng.randint(1, 3)
+        f.maxParticles = n
+        check(f.maxParticles == n, 'factory.maxParticles set to %d reads %d' % (n, f.maxParticles))
+        check(len(f.ids) == f.numParticles, 'factory: %d ids for %d particles' % (len(f.ids), f.numParticles))
+
+
+@operation('factoryView', weight=2)
+def _factoryView(h, rng):
+    with O.hold():
+        f = _engine('factory')
+        ids = f.ids
+        check(len(ids) == f.numParticles, 'factory: %d ids for %d particles' % (len(ids), f.numParticles))
+        check(f.numParticles <= max(0, f.maxParticles), 'factory made %d particles, maxParticles is %d' % (f.numParticles, f.maxParticles))
+        check(math.isfinite(f.totalMass) and f.totalMass >= 0, 'factory.totalMass is %s' % f.totalMass)
+        for i in ids[-3:]:
+            b = bodyAt(i)  # (erased since, or its slot reused: any body or None)
+            check(b is None or b.id == i, 'factory body #%d reads id %s' % (i, b.id if b else None))
+        h.views += 1
+
+
+@operation('limiter', weight=1)
+def _limiter(h, rng):
+    with O.hold():
+        lim = _engine('limiter')
+        z = rng.choice((3, 3, 1.8))  # (1.8: the spheres above are erased inside the next step)
+        lim.hi = (2, 2, z)
+        check(lim.hi[2] == z, 'limiter.hi set to z=%g reads %s' % (z, lim.hi))
+        check(lim.nDeleted >= 0 and lim.mDeleted >= 0 and lim.vDeleted >= 0 and (lim.nDeleted == 0) == (lim.mDeleted == 0),
+              'limiter: %d deleted, mass %g, volume %g' % (lim.nDeleted, lim.mDeleted, lim.vDeleted))
+
+
+@operation('loopFactory', weight=1, inLoop=True)
+def _loopFactory(h, rng):
+    f = _engine('factory')
+    if f is None:
+        return
+    f.maxParticles = f.numParticles + 1  # (the factory runs after this PyRunner, in the same step)
+    check(f.maxParticles == f.numParticles + 1, 'factory.maxParticles set from the loop does not read back')
 
 
 @operation('utils', weight=1)
