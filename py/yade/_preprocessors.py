@@ -69,7 +69,7 @@ def _load(self):
 _CLOUD_POROSITY = 0.7
 
 
-def _triaxialBox(tt):
+def _triaxialBox(tt, porosity=_CLOUD_POROSITY):
     """The cloud's box: the given corners, or, with radiusMean given, scaled (but along fixedBoxDims) so that
     numberOfGrains spheres of that mean radius fill it at the cloud's porosity."""
     from yade.minieigenHP import Vector3
@@ -84,7 +84,7 @@ def _triaxialBox(tt):
         raise ValueError('TriaxialTest.fixedBoxDims=%r: at most two of x, y, z may be fixed.' % tt.fixedBoxDims)
     s = tt.radiusStdDev
     solid = tt.numberOfGrains * 4. / 3 * math.pi * tt.radiusMean ** 3 * (1 + s * s)  # (E[r³] of r uniform in r(1±s))
-    V = solid / (1 - _CLOUD_POROSITY)
+    V = solid / (1 - porosity)
     free = [k for k in range(3) if k not in fixed]
     f = (V / (dim[0] * dim[1] * dim[2])) ** (1. / len(free))
     for k in free:
@@ -107,12 +107,17 @@ def _triaxialTest(tt, O):
             raise ValueError('TriaxialTest.importFilename=%r holds no sphere.' % tt.importFilename)
         lo, hi = sp.aabb()
     else:
-        lo, hi = _triaxialBox(tt)
-        n = sp.makeCloud(lo, hi, rMean=tt.radiusMean, rRelFuzz=tt.radiusStdDev, num=tt.numberOfGrains,
-                         porosity=_CLOUD_POROSITY, seed=tt.seed)
+        # (a cloud of a prescribed radius that does not fit: a looser one, in a box 10 % larger along its free axes)
+        porosity = _CLOUD_POROSITY
+        for attempt in range(10):
+            lo, hi = _triaxialBox(tt, porosity)
+            sp = pack.SpherePack()
+            n = sp.makeCloud(lo, hi, rMean=tt.radiusMean, rRelFuzz=tt.radiusStdDev, num=tt.numberOfGrains, porosity=porosity, seed=tt.seed)
+            if n >= tt.numberOfGrains or tt.radiusMean <= 0:
+                break
+            porosity = 1 - (1 - porosity) / 1.1 ** 3
         if n < tt.numberOfGrains:
-            raise RuntimeError('TriaxialTest: only %d of the %d spheres fit in the box %s...%s: the cloud is too dense for '
-                               'radiusMean=%g (leave radiusMean negative, or give a bigger box).' % (n, tt.numberOfGrains, lo, hi, tt.radiusMean))
+            raise RuntimeError('TriaxialTest: only %d of the %d spheres fit in the box %s...%s (radiusMean=%g).' % (n, tt.numberOfGrains, lo, hi, tt.radiusMean))
     spheresMat = O.materials.append(W.FrictMat(young=tt.sphereYoungModulus, poisson=tt.sphereKsDivKn, density=tt.density,
                                                frictionAngle=math.radians(tt.compactionFrictionDeg), label='spheres'))
     wallsMat = O.materials.append(W.FrictMat(young=tt.boxYoungModulus, poisson=tt.boxKsDivKn, density=tt.density,
