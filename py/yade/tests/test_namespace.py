@@ -311,7 +311,7 @@ class TestScriptNamespace(unittest.TestCase):
         self.assertIn('EXECFILE OK', out)
 
     def testPromptHasTheNamespace(self):
-        rc, out, err = runYade(['-n'], '', stdin='print("P", type(execfile).__name__, defaultEngines[1].label, GranularMat.newName, type(randomDensePack).__name__, pi)\n')
+        rc, out, err = runYade(['-n'], '', stdin='print("P", type(execfile).__name__, defaultEngines[1].label, GranularMat.newName, type(hexaNet).__name__, pi)\n')
         self.assertEqual(rc, 0, err)
         self.assertIn('P function collider FrictMat NotYet %r' % math.pi, out)
 

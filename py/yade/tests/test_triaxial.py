@@ -123,6 +123,14 @@ class TestTriaxialTest(InTmpDir):
         for k in range(3):
             wall = .5 * (triax.stress(2 * k)[k] + triax.stress(2 * k + 1)[k])
             self.assertLess(abs(s[k, k] - wall), .03 * abs(wall), 'axis %d: getStress %g, walls %g' % (k, s[k, k], wall))
+        # utils.voxelPorosityTriaxial: the voxels of the box between the walls (overlaps counted once, voxels of 1/100
+        # of the box: within 0.01 of the porosity); an offset takes a smaller box, whose porosity is lower (the
+        # packing is looser at the walls)
+        v0 = utils.voxelPorosityTriaxial(triax, 100, 0)
+        self.assertLess(abs(v0 - triax.porosity), .01)
+        self.assertLess(utils.voxelPorosityTriaxial(triax, 100, .05), v0)
+        with self.assertRaises(TypeError):
+            utils.voxelPorosityTriaxial(O.engines[0])
         # the walls did not go through the spheres: every sphere is inside the box
         for b in O.bodies:
             if isinstance(b.shape, Sphere):

@@ -730,7 +730,7 @@ class TestNamesAndMissingFeatures(unittest.TestCase):
                  'clumpTemplate': 'clumps', 'distIniClump': 'clumps', 'insideClump': 'clumps', 'polyhedron': 'polyhedra',
                  'tetra': 'Tetra', 'tetraPoly': 'polyhedra', 'levelSetBody': 'LevelSet', 'initMPI': 'MPI',
                  'getCapillaryStress': 'capillary',
-                 'voidratio2D': '2D', 'voxelPorosityTriaxial': 'TriaxialCompressionEngine', 'makeVideo': 'video'}
+                 'voidratio2D': '2D', 'makeVideo': 'video'}
         for name, feature in cases.items():
             with self.assertRaises(NotImplementedError) as cm:
                 getattr(utils, name)()
