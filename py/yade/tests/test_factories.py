@@ -8,6 +8,7 @@ import unittest
 from yade import O, utils
 from yade.minieigenHP import Vector3
 from yade.wrapper import *  # noqa: F401,F403
+from yade.tests._fastpath import Counting
 
 
 def engines(factory, gravity=(0, 0, -9.81), before=True):
@@ -136,6 +137,24 @@ class TestMassFlow(FactoryCase):
                 self.assertLess(b.state.vel.norm(), 1e-2)
                 self.assertTrue(O.interactions.withBody(b.id))
             self.assertGreater(sum(O.interactions.has(0, b.id, True) for b in self.created(f)), 5)
+
+    def testFastPathSeesNewBodies(self):
+        # spheres made while the simulation runs join the contact loop's arrays and fused kernels: the fast path gives
+        # the generic path's numbers to the bit (the factory's random numbers fixed by a saved state)
+        O.bodies.append(utils.wall((0, 0, 0), axis=2))
+        f = BoxFactory(center=(0, 0, .1), extents=(.06, .06, .02), rMin=.008, rMax=.012, massFlowRate=2, maxParticles=80)
+        O.engines = engines(f)
+        O.step()
+        O.saveTmp('start')
+        out = []
+        for fast in (True, False):
+            O.loadTmp('start')
+            O.engines[2].sphereFastPath = fast
+            with Counting(self, fast, 'Ig2_Sphere_Sphere_ScGeom+Law2_ScGeom_FrictPhys_CundallStrack'):
+                O.run(5000, True)
+            out.append([tuple(b.state.pos) for b in O.bodies])
+        self.assertEqual(len(out[0]), 81)
+        self.assertEqual(out[0], out[1])
 
     def testSaveLoadContinues(self):
         # the random numbers are saved with the factory: a run of N steps equals N/2, save, load, N/2

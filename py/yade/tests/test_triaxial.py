@@ -12,6 +12,7 @@ import unittest
 from yade import O, pack, utils
 from yade.minieigenHP import Vector3
 from yade.wrapper import *  # noqa: F401,F403
+from yade.tests._fastpath import Counting
 
 
 def boxEngines(controller, damping=.2, extra=()):
@@ -291,6 +292,33 @@ class TestStressController(unittest.TestCase):
         O.engines = [ForceResetter(), TriaxialCompressionEngine(currentState=9, previousState=9)]
         with self.assertRaisesRegex(ValueError, 'currentState=9'):
             O.step()
+
+
+class TestFastPath(unittest.TestCase):
+    """The controllers move the walls and grow the spheres between the contact loop's steps: the fast path (the spheres'
+    arrays, the fused kernels) sees it, and gives the generic path's numbers to the bit."""
+
+    def tearDown(self):
+        O.reset()
+
+    def run2(self, internal):
+        out = []
+        for fast in (True, False):
+            TriaxialTest(numberOfGrains=80, noFiles=True, internalCompaction=internal, seed=4).load()
+            r0, w0 = O.bodies[10].shape.radius, tuple(O.bodies[0].state.pos)
+            O.engines[2].sphereFastPath = fast
+            with Counting(self, fast, 'Ig2_Sphere_Sphere_ScGeom+Law2_ScGeom_FrictPhys_CundallStrack'):
+                O.run(400, True)
+            out.append([(tuple(b.state.pos), b.shape.radius if isinstance(b.shape, Sphere) else 0) for b in O.bodies])
+        return out, r0, w0
+
+    def testWallsAndGrowth(self):
+        for internal in (False, True):
+            (fast, generic), r0, w0 = self.run2(internal)
+            self.assertEqual(fast, generic, 'internalCompaction=%s' % internal)
+            # (the spheres grew and the walls stood still, or the walls moved)
+            self.assertEqual(fast[10][1] != r0, internal)
+            self.assertEqual(fast[0][0] != w0, not internal)
 
 
 class TestRandomDensePack(unittest.TestCase):
