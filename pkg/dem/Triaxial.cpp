@@ -5,6 +5,7 @@
 #include "pkg/dem/Materials.hpp"
 #include "pkg/dem/TimeStepper.hpp"
 
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 
@@ -140,12 +141,23 @@ void TriaxialStressController::measure(const std::array<Body::id_t, 6>& ids) {
 }
 
 void TriaxialStressController::updateStiffness(const std::array<Body::id_t, 6>& ids) {
+	// one pass over the ids of the interactions (InteractionContainer::hot, contiguous), the objects read only for the
+	// walls' own: cheaper than the walls' adjacency (withBody sorts and copies its lists)
 	wallStiffness.assign(6, Real(0));
-	for (int i = 0; i < 6; i++)
-		for (const auto& I : scene->interactions->withBody(ids[i])) {
-			if (!I->isReal()) continue;
-			if (auto* p = dynamic_cast<const NormPhys*>(I->phys.get())) wallStiffness[i] += p->kn;
+	const InteractionContainer& ic   = *scene->interactions;
+	const auto&                 hot  = ic.hot;
+	const size_t                n    = std::min(hot.size(), ic.interaction.size());
+	const Body::id_t            lo   = *std::min_element(ids.begin(), ids.end()), hi = *std::max_element(ids.begin(), ids.end());
+	for (size_t j = 0; j < n; j++) {
+		const Body::id_t a = hot[j].id1, b = hot[j].id2;
+		if ((a < lo || a > hi) && (b < lo || b > hi)) continue;
+		for (int i = 0; i < 6; i++) {
+			if (a != ids[i] && b != ids[i]) continue;
+			const Interaction& I = *ic.interaction[j];
+			if (I.isReal())
+				if (auto* p = dynamic_cast<const NormPhys*>(I.phys.get())) wallStiffness[i] += p->kn;
 		}
+	}
 }
 
 void TriaxialStressController::controlInternalStress() {
