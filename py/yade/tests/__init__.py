@@ -34,6 +34,8 @@ allTests = [
     'test_fastpaths',
     'test_checks',
     'test_extremes',
+    'test_triaxial',
+    'test_factories',
 ]
 
 
