@@ -209,30 +209,39 @@ namespace {
 			std::vector<const AttrInfo*> attrs;
 		};
 		std::vector<ClassDef> classes;
+		// a class by the name in the file, and one of its attributes by name and type tag (both as they must be)
+		const ClassInfo* classNamed() {
+			const std::string cls = str();
+			const ClassInfo*  ci  = ClassRegistry::find(cls);
+			if (!ci) fail("unknown class '" + cls + "'");
+			if (!ci->factory) fail("class '" + cls + "' is abstract");
+			return ci;
+		}
+		const AttrInfo* attrNamed(const ClassInfo* ci) {
+			const std::string name = str();
+			const uint8_t     tag  = raw<uint8_t>();
+			const AttrInfo*   a    = ci->findAttr(name);
+			if (!a) fail("class " + ci->name + " has no attribute '" + name + "'");
+			if (a->type != tag) fail("attribute " + ci->name + "." + name + " has another type in the file");
+			return a;
+		}
+		void readAttr(Serializable& p, const ClassInfo* ci, const AttrInfo* a, int depth) {
+			AttrValue v = value(a->type, a->ptrBase, depth);
+			try {
+				a->set(p, std::move(v));
+			} catch (std::exception& e) {
+				fail(std::string("bad value of ") + ci->name + "." + a->name + ": " + e.what());
+			}
+		}
 		// the encoding of the first version-1 files (before the classes were described once, encoding 2): every object
 		// gives its class name and, with each value, the attribute's name and type tag
 		bool   perObject = false;
 		SerPtr objPerObject(int depth) {
-			std::string      cls = str();
-			const ClassInfo* ci  = ClassRegistry::find(cls);
-			if (!ci) fail("unknown class '" + cls + "'");
-			if (!ci->factory) fail("class '" + cls + "' is abstract");
-			SerPtr p = ci->factory();
+			const ClassInfo* ci = classNamed();
+			SerPtr           p  = ci->factory();
 			objs.push_back(p);
-			uint32_t n = count(5);
-			for (uint32_t k = 0; k < n; k++) {
-				std::string     name = str();
-				uint8_t         tag  = raw<uint8_t>();
-				const AttrInfo* a    = ci->findAttr(name);
-				if (!a) fail("class " + cls + " has no attribute '" + name + "'");
-				if (a->type != tag) fail("attribute " + cls + "." + name + " has another type in the file");
-				AttrValue v = value(tag, a->ptrBase, depth);
-				try {
-					a->set(*p, std::move(v));
-				} catch (std::exception& e) {
-					fail(std::string("bad value of ") + cls + "." + name + ": " + e.what());
-				}
-			}
+			for (uint32_t k = 0, n = count(5); k < n; k++)
+				readAttr(*p, ci, attrNamed(ci), depth);
 			loaded.push_back(p);
 			return p;
 		}
@@ -245,34 +254,17 @@ namespace {
 			if (perObject) return objPerObject(depth);
 			uint32_t cix = raw<uint32_t>();
 			if (cix == classes.size() + 1) {
-				std::string      cls = str();
-				const ClassInfo* ci  = ClassRegistry::find(cls);
-				if (!ci) fail("unknown class '" + cls + "'");
-				if (!ci->factory) fail("class '" + cls + "' is abstract");
-				ClassDef def { ci, {} };
-				uint32_t n = count(5);
-				for (uint32_t k = 0; k < n; k++) {
-					std::string     name = str();
-					uint8_t         tag  = raw<uint8_t>();
-					const AttrInfo* a    = ci->findAttr(name);
-					if (!a) fail("class " + cls + " has no attribute '" + name + "'");
-					if (a->type != tag) fail("attribute " + cls + "." + name + " has another type in the file");
-					def.attrs.push_back(a);
-				}
+				ClassDef def { classNamed(), {} };
+				for (uint32_t k = 0, n = count(5); k < n; k++)
+					def.attrs.push_back(attrNamed(def.ci));
 				classes.push_back(def);
 			} else if (cix == 0 || cix > classes.size())
 				fail("a class reference points nowhere");
 			const ClassDef& def = classes[cix - 1];
 			SerPtr          p   = def.ci->factory();
 			objs.push_back(p);
-			for (const AttrInfo* a : def.attrs) {
-				AttrValue v = value(a->type, a->ptrBase, depth);
-				try {
-					a->set(*p, std::move(v));
-				} catch (std::exception& e) {
-					fail(std::string("bad value of ") + def.ci->name + "." + a->name + ": " + e.what());
-				}
-			}
+			for (const AttrInfo* a : def.attrs)
+				readAttr(*p, def.ci, a, depth);
 			loaded.push_back(p);
 			return p;
 		}
