@@ -1,4 +1,5 @@
 #include "core/Engine.hpp"
+#include "core/Scene.hpp"
 
 namespace yade {
 
@@ -16,6 +17,15 @@ void TimingDeltas::add(const char* label, long long nsec, long long count) {
 		e->count += count;
 	}
 }
+void PartialEngine::checkIds() const {
+	const auto& bodies = scene->bodies->body;
+	for (const int id : ids)
+		if (id < 0 || size_t(id) >= bodies.size() || !bodies[id])
+			throw IndexError(getClassName() + (label.empty() ? std::string() : " '" + label + "'") + ": ids contains " + std::to_string(id) +
+			                 ", which is no body of the scene (" + std::to_string(bodies.size()) + " body slots" +
+			                 (id >= 0 && size_t(id) < bodies.size() ? "; that one was erased" : "") + ").");
+}
+
 YADE_PLUGIN(TimingDeltas)
 YADE_PLUGIN(Engine)
 YADE_PLUGIN(GlobalEngine)

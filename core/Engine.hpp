@@ -47,6 +47,9 @@ class PartialEngine : public Engine {
 public:
 	YADE_CLASS_BASE_DOC_ATTRS(PartialEngine, Engine, "Engine affecting only particular bodies in the simulation, namely those defined in :yref:`ids attribute<PartialEngine::ids>`. See also :yref:`GlobalEngine`.",
 	        ((std::vector<int>, ids, , 0, ":yref:`Ids<Body::id>` list of bodies affected by this PartialEngine.")));
+	// IndexError naming the engine and the id when an id of `ids` is no body of the scene (negative, past the end,
+	// erased): the engines call it before touching their bodies
+	void checkIds() const;
 };
 
 // (functors can give a shared pointer to themselves: the dispatchers keep raw pointers to them, and Python's

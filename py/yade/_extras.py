@@ -1,5 +1,5 @@
 """Python-level additions to the classes of :mod:`yade.wrapper`: the special constructors the documentation gives
-(positional arguments of InteractionLoop, colliders, dispatchers, PyRunner)."""
+(positional arguments of InteractionLoop, colliders, dispatchers, PyRunner), and the ``+`` of kinematic engines."""
 from . import wrapper
 
 _Serializable_init = wrapper.Serializable.__init__
@@ -47,7 +47,25 @@ def _pyRunnerInit(self, *args, **kw):
             raise TypeError('PyRunner positional arguments are the command (str) and the iterPeriod (int), not %r.' % (a,))
 
 
+def _kinematicAdd(self, other):
+    """``e1 + e2`` of kinematic engines: a :yref:`CombinedKinematicEngine` running them in that order on the ids of
+    the first (copied when combined). A combination plus an engine (or another combination) gives a new combination
+    with the engines of both, in order; the operands are not changed."""
+    def engines(e):
+        if isinstance(e, wrapper.CombinedKinematicEngine):
+            return list(e.comb)
+        if isinstance(e, wrapper.KinematicEngine):
+            return [e]
+        return None
+    a, b = engines(self), engines(other)
+    if a is None or b is None:
+        return NotImplemented
+    return wrapper.CombinedKinematicEngine(comb=a + b, ids=list(self.ids))
+
+
 wrapper.InteractionLoop.__init__ = _interactionLoopInit
+wrapper.KinematicEngine.__add__ = _kinematicAdd
+wrapper.CombinedKinematicEngine.__add__ = _kinematicAdd
 wrapper.Collider.__init__ = _colliderInit
 for _d in ('BoundDispatcher', 'IGeomDispatcher', 'IPhysDispatcher', 'LawDispatcher'):
     getattr(wrapper, _d).__init__ = _dispatcherInit
