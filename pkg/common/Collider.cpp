@@ -31,22 +31,45 @@ bool InsertionSortCollider::isActivated() {
 	// less than twice the smallest margin a sphere had left then: only the other bodies are looked at
 	if (sweepBound && K.approachRestarts == restartsAtCheck && K.approach >= approachAtCheck &&
 	    (K.approach - approachAtCheck) * 0.5 < minSphereMargin * (1 - 1e-9)) {
+		setFunctorsScene();
 		for (const int i : nonSpheres) {
 			const SweepRef& r = refs[i];
 			if (!((bodies[i]->state->pos - r.refPos).squaredNorm() <= r.s2)) return true;
+			if (turnedOut(*bodies[i])) return true;
 		}
 		return false;
 	}
 	// the positions of spheres from the scene's arrays (current: see SphereKinematics), of other bodies from their state
 	bool run = false;
+	setFunctorsScene();
 #pragma omp parallel for schedule(static) reduction(|| : run) if (nb > 5000)
 	for (long i = 0; i < nb; i++) {
 		const SweepRef& r = refs[i];
 		if (r.s2 < 0) continue;
-		const Vector3r& x = K.pr[i].rad >= 0 ? K.pr[i].pos : bodies[i]->state->pos;
+		const bool      sphere = K.pr[i].rad >= 0;
+		const Vector3r& x      = sphere ? K.pr[i].pos : bodies[i]->state->pos;
 		if (!((x - r.refPos).squaredNorm() <= r.s2)) run = true;  // (NaN compares false: a run)
+		else if (!sphere && turnedOut(*bodies[i])) run = true;
 	}
 	return run;
+}
+
+void InsertionSortCollider::setFunctorsScene() {
+	for (auto& f : boundDispatcher->functors)
+		if (f) f->scene = scene;
+}
+
+// A body that is not a sphere can leave its bound without its centre moving, by turning (a box or a facet rotated
+// about itself): while it turns, its extent (the functor's box without sweep) is checked to lie in its bound still.
+bool InsertionSortCollider::turnedOut(const Body& b, bool evenAtRest) {
+	if (!b.shape || !b.bound || !b.state || (!evenAtRest && b.state->angVel == Vector3r::Zero())) return false;
+	const DispatchEntry& e = boundDispatcher->resolve1(b.shape->classInfo());
+	if (!e.f) return false;
+	thread_local std::shared_ptr<Bound> tight;  // (scratch, one per thread)
+	static_cast<BoundFunctor*>(e.f)->go(*b.shape, tight, *b.state, 0);
+	if (!tight) return false;
+	// (NaN compares false: out)
+	return !((tight->min.array() >= b.bound->min.array()).all() && (tight->max.array() <= b.bound->max.array()).all());
 }
 
 bool InsertionSortCollider::checkObjects() {
@@ -56,6 +79,7 @@ bool InsertionSortCollider::checkObjects() {
 	const Real          nan    = std::numeric_limits<Real>::quiet_NaN();
 	bool                run    = false;
 	refs.resize(nb);
+	setFunctorsScene();
 	// (in parallel for many bodies: this runs every step when the arrays are stale)
 #pragma omp parallel for schedule(static) reduction(|| : run) if (nb > 5000)
 	for (long i = 0; i < nb; i++) {
@@ -76,6 +100,7 @@ bool InsertionSortCollider::checkObjects() {
 		r.s2         = s * s;
 		// NaN (never bounded) compares false and triggers a run as well
 		if (!((b->state->pos - r.refPos).squaredNorm() <= r.s2)) run = true;
+		else if (&b->shape->classInfo() != &Sphere::staticClassInfo() && turnedOut(*b, true)) run = true;  // (turned since, e.g. from Python)
 	}
 	refsStamp = stamp, refsScene = scene;
 	// The shortcut's baseline (isActivated), from the positions just read, when the arrays are current: from here on

@@ -78,6 +78,9 @@ private:
 	unsigned long         shapeEditsAtRun = Shape::edits.load();
 	const Scene*          refsScene = nullptr;  // (the same engines may run on two scenes in turn)
 	bool                  checkObjects();  // isActivated on the Body, State and Bound objects; fills refs
+	// whether a body that is not a sphere (turning, unless evenAtRest) has an extent no longer inside its bound
+	bool                  turnedOut(const Body& b, bool evenAtRest = false);
+	void                  setFunctorsScene();
 	// (isActivated's shortcut, valid while sweepBound: the approach at the last check of all bodies, the smallest
 	// margin a sphere in the arrays had left in its sweep then, the other bounded bodies)
 	bool                  sweepBound      = false;
