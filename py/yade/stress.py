@@ -23,9 +23,11 @@ import tempfile
 import time
 
 from yade import O
-from yade.utils import sphere, wall
-from yade.wrapper import (ForceResetter, InsertionSortCollider, Bo1_Sphere_Aabb, Bo1_Wall_Aabb, InteractionLoop,
-                          Ig2_Sphere_Sphere_ScGeom, Ig2_Wall_Sphere_ScGeom, Ip2_FrictMat_FrictMat_FrictPhys,
+from yade.minieigenHP import Quaternion
+from yade.utils import box, sphere, wall
+from yade import wrapper
+from yade.wrapper import (ForceResetter, InsertionSortCollider, Bo1_Sphere_Aabb, Bo1_Wall_Aabb, Bo1_Box_Aabb, InteractionLoop,
+                          Ig2_Sphere_Sphere_ScGeom, Ig2_Wall_Sphere_ScGeom, Ig2_Box_Sphere_ScGeom, Ip2_FrictMat_FrictMat_FrictPhys,
                           Law2_ScGeom_FrictPhys_CundallStrack, NewtonIntegrator, PyRunner)
 
 
@@ -73,8 +75,8 @@ class Harness:
     # ---- the scene ----
     def engines(self):
         return [ForceResetter(),
-                InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()], label='collider'),
-                InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
+                InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb(), Bo1_Box_Aabb()], label='collider'),
+                InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom(), Ig2_Box_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
                                 [Law2_ScGeom_FrictPhys_CundallStrack()]),
                 NewtonIntegrator(gravity=(0, 0, -9.81), damping=0.4, label='newton'),
                 PyRunner(iterPeriod=1, command='import yade.stress; yade.stress._inLoop()', label='stressRunner')]
@@ -85,6 +87,11 @@ class Harness:
     def build(self):
         O.reset()
         O.bodies.append(wall((0, 0, 0), axis=2))
+        # the bodies the kinematic and force engines drive (operation 'kinematic'): never erased, so that an engine's ids
+        # stay valid; a non-dynamic sphere (kept in the contact loop's arrays) and a box, above the heap and in it
+        self.home = [((.5, .5, 2.2), Quaternion.Identity), ((.3, .6, .3), Quaternion((0, 0, 1), .3))]
+        self.kinematicIds = O.bodies.append([sphere(self.home[0][0], .06, fixed=True),
+                                             box(self.home[1][0], (.15, .15, .03), orientation=self.home[1][1], fixed=True)])
         rng = random.Random(self.seed + 1)
         O.bodies.append([self.newSphere(rng) for i in range(self.spheres)])
         O.engines = self.engines()
@@ -92,7 +99,9 @@ class Harness:
         O.stopAtIter = 0
 
     def sphereIds(self):
-        return [b.id for b in O.bodies if b is not None and b.id != 0]
+        """The bodies operations may erase or change: all but the wall and the driven bodies."""
+        keep = set([0] + list(self.kinematicIds))
+        return [b.id for b in O.bodies if b is not None and b.id not in keep]
 
     def randomSphere(self, rng):
         """A sphere of the scene (None if there is none), picked in one consistent view."""
@@ -422,9 +431,106 @@ def _loopErase(h, rng):
 @operation('loopEngine', weight=.5, inLoop=True)
 def _loopEngine(h, rng):
     es = list(O.engines)
-    es[3] = NewtonIntegrator(gravity=(0, 0, -9.81), damping=0.4, label='newton')
+    k = [i for i, e in enumerate(es) if isinstance(e, NewtonIntegrator)][0]  # (a kinematic engine may stand before it)
+    es[k] = NewtonIntegrator(gravity=(0, 0, -9.81), damping=0.4, label='newton')
     O.engines = es  # from inside a step: takes effect at the next one
-    check(O.engines[3] == es[3], 'O.engines assigned from the loop does not read back')
+    check(O.engines[k] == es[k], 'O.engines assigned from the loop does not read back')
+
+
+# ---------------- kinematic and force engines (driving the bodies of Harness.kinematicIds) ----------------
+def _randomAxis(rng):
+    return (rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1) + 2)  # (never zero)
+
+
+def _randomDriver(h, rng):
+    """A random engine driving the kinematic bodies: bounded motions (harmonic, rotations, short-lived translations)."""
+    ids = list(h.kinematicIds)
+    w = wrapper
+    ax = _randomAxis(rng)
+    centre = h.home[0][0]
+    choices = [
+        lambda: w.TranslationEngine(ids=ids, translationAxis=ax, velocity=rng.uniform(-.2, .2)),
+        lambda: w.RotationEngine(ids=ids, rotationAxis=ax, angularVelocity=rng.uniform(-3, 3), rotateAroundZero=rng.random() < .5, zeroPoint=centre),
+        lambda: w.HelixEngine(ids=ids, rotationAxis=(0, 0, 1), angularVelocity=rng.uniform(-3, 3), linearVelocity=rng.uniform(-.1, .1), zeroPoint=centre),
+        lambda: w.InterpolatingHelixEngine(ids=ids, rotationAxis=ax, times=[0, .01, .02], angularVelocities=[0, 2, -2], wrap=True, slope=.01, zeroPoint=centre),
+        lambda: w.HarmonicMotionEngine(ids=ids, A=(.05, 0, .02), f=(5, 0, 3)),
+        lambda: w.HarmonicRotationEngine(ids=ids, rotationAxis=ax, A=.5, f=4.),
+        lambda: w.TranslationEngine(ids=ids, translationAxis=(0, 0, 1), velocity=.1) + w.RotationEngine(rotationAxis=ax, angularVelocity=2.)
+                + w.HarmonicMotionEngine(A=(.02, .02, 0), f=(3, 3, 0)),
+        lambda: w.StepDisplacer(ids=ids, mov=(0, 0, rng.uniform(-1e-5, 1e-5)), rot=Quaternion(ax, 1e-4), setVelocities=rng.random() < .5),
+        lambda: w.ServoPIDController(ids=ids, axis=(0, 0, -1), target=1., kP=1e-4, maxVelocity=.1, iterPeriod=rng.choice([1, 10])),
+        lambda: w.ForceEngine(ids=ids, force=(0, 0, rng.uniform(-1, 1))),
+        lambda: w.TorqueEngine(ids=ids, moment=ax),
+        lambda: w.DragEngine(ids=ids), lambda: w.LinearDragEngine(ids=ids),
+        lambda: w.RadialForceEngine(ids=ids, axisPt=centre, axisDir=ax, fNorm=1.),
+        lambda: w.InterpolatingDirectedForceEngine(ids=ids, times=[0, 1], magnitudes=[0, 1], direction=ax),
+        lambda: w.HarmonicForceEngine(ids=ids, A=(1, 1, 1), f=(2, 2, 2)),
+        lambda: w.AxialGravityEngine(axisPoint=centre, axisDirection=(0, 0, 1), acceleration=.1),
+        lambda: w.CentralConstantAccelerationEngine(centralBody=ids[0], accel=.1, mask=0),
+    ]
+    return rng.choice(choices)()
+
+
+@operation('kinematic', weight=2)
+def _kinematic(h, rng):
+    """Put a random driving engine before NewtonIntegrator (replacing the previous one), the driven bodies back home."""
+    eng = _randomDriver(h, rng)
+    eng.label = 'stressDriver'
+    with O.hold():
+        for i, (pos, ori) in zip(h.kinematicIds, h.home):
+            b = O.bodies[i]
+            b.state.pos, b.state.ori, b.state.vel, b.state.angVel = pos, ori, (0, 0, 0), (0, 0, 0)
+        es = [e for e in O.engines if e.label != 'stressDriver']
+        k = [i for i, e in enumerate(es) if isinstance(e, NewtonIntegrator)][0]
+        es.insert(k, eng)
+        O.engines = es
+        check(O.engines[k] == eng, 'the driving engine is not where it was put')
+
+
+@operation('kinematicAttrs', weight=1)
+def _kinematicAttrs(h, rng):
+    """Change the driving engine while it runs: dead, its speeds; read its outputs."""
+    with O.hold():
+        es = [e for e in O.engines if e.label == 'stressDriver']
+        if not es:
+            return
+        e = es[0]
+        e.dead = rng.random() < .2
+        for a in ('velocity', 'angularVelocity', 'linearVelocity'):
+            if hasattr(e, a):
+                v = rng.uniform(-.2, .2)
+                setattr(e, a, v)
+                check(getattr(e, a) == v, '%s.%s set to %s reads %s' % (e.name, a, v, getattr(e, a)))
+        for a in ('angleTurned', 'current', 'curVel', 'comb', 'ids'):
+            if hasattr(e, a): getattr(e, a)
+        for i in h.kinematicIds:
+            s = O.bodies[i].state
+            check(all(math.isfinite(x) for x in tuple(s.pos) + tuple(s.vel)), 'driven body #%d at %s, velocity %s' % (i, s.pos, s.vel))
+
+
+@operation('kinematicBad', weight=1)
+def _kinematicBad(h, rng):
+    """Bad input to the engines from the prompt: clear errors, the scene untouched."""
+    w = wrapper
+    try:
+        w.RotationEngine(rotationAxis=(0, 0, 0))
+        raise StressFailure('a zero rotationAxis was accepted')
+    except ValueError:
+        pass
+    n = len(O.bodies)
+    for e in (w.TranslationEngine(ids=[n + 5], translationAxis=(1, 0, 0)), w.ForceEngine(ids=[-3])):
+        try:
+            O.runEngine(e)  # (between two steps)
+            raise StressFailure('%s with ids %s ran' % (e.name, list(e.ids)))
+        except IndexError:
+            pass
+
+
+@operation('loopKinematic', weight=.5, inLoop=True)
+def _loopKinematic(h, rng):
+    es = [e for e in O.engines if e.label == 'stressDriver']
+    if es:
+        es[0].dead = rng.random() < .3
 
 
 def main(argv=None):
