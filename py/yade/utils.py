@@ -1775,7 +1775,7 @@ getDepthProfiles = _missing('getDepthProfiles', _PROFILES)
 getDepthProfiles_center = _missing('getDepthProfiles_center', _PROFILES)
 getStressProfile = _missing('getStressProfile', _PROFILES)
 getStressProfile_contact = _missing('getStressProfile_contact', _PROFILES)
-spiralProject = _missing('spiralProject', 'helix engines (HelixEngine)')
+spiralProject = _missing('spiralProject', 'a definition of its result (the reference gives only its signature)')
 makeVideo = _missing('makeVideo', _VIDEO)
 encodeVideoFromFrames = _missing('encodeVideoFromFrames', _VIDEO)
 
