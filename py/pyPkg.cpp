@@ -9,6 +9,7 @@
 #include "pkg/dem/CohFrict.hpp"
 #include "pkg/dem/FrictPhys.hpp"
 #include "pkg/dem/HertzMindlin.hpp"
+#include "pkg/dem/HydroForceEngine.hpp"
 #include "pkg/dem/NewtonIntegrator.hpp"
 #include "pkg/dem/ScGeom.hpp"
 #include "pkg/dem/TimeStepper.hpp"
@@ -137,6 +138,15 @@ namespace {
 	bool   colliderIsActivated(InsertionSortCollider& c) {
                 c.scene = &scene();
                 return c.isActivated();
+	}
+	// HydroForceEngine's helper methods (on the current scene)
+	template <void (HydroForceEngine::*f)()> void hydro(HydroForceEngine& e) {
+		e.scene = &scene();
+		(e.*f)();
+	}
+	void hydroResolution(HydroForceEngine& e, double tfin, double dt) {
+		e.scene = &scene();
+		e.fluidResolution(tfin, dt);
 	}
 	bp::tuple dumpBounds(InsertionSortCollider&) {
 		bp::list ax[3];
@@ -319,6 +329,13 @@ void exposePkg() {
 	addMethod("Law2_ScGeom_MindlinPhys_Mindlin", "ratioSlidingContacts", make_function(YADE_ACCESS(&mindlinSum<&Law2_ScGeom_MindlinPhys_Mindlin::ratioSlidingContacts>)));
 	addMethod("MatchMaker", "__call__", make_function(YADE_ACCESS(&mmCall), bp::default_call_policies(), (arg("self"), arg("id1"), arg("id2"), arg("val1") = std::numeric_limits<double>::quiet_NaN(), arg("val2") = std::numeric_limits<double>::quiet_NaN())));
 	addMethod("MatchMaker", "computeFallback", make_function(YADE_ACCESS(&mmFallback), bp::default_call_policies(), (arg("self"), arg("val1"), arg("val2"))));
+	SerConverters<HydroForceEngine>::reg();
+	addMethod("HydroForceEngine", "initialization", make_function(YADE_ACCESS(&hydro<&HydroForceEngine::initialization>)));
+	addMethod("HydroForceEngine", "averageProfile", make_function(YADE_ACCESS(&hydro<&HydroForceEngine::averageProfile>)));
+	addMethod("HydroForceEngine", "computeRadiusParts", make_function(YADE_ACCESS(&hydro<&HydroForceEngine::computeRadiusParts>)));
+	addMethod("HydroForceEngine", "turbulentFluctuation", make_function(YADE_ACCESS(&hydro<&HydroForceEngine::turbulentFluctuation>)));
+	addMethod("HydroForceEngine", "turbulentFluctuationZDep", make_function(YADE_ACCESS(&hydro<&HydroForceEngine::turbulentFluctuationZDep>)));
+	addMethod("HydroForceEngine", "fluidResolution", make_function(YADE_ACCESS(&hydroResolution), bp::default_call_policies(), (arg("self"), arg("tfin"), arg("dt"))));
 	addMethod("InsertionSortCollider", "isActivated", make_function(YADE_ACCESS(&colliderIsActivated)));
 	addMethod("InsertionSortCollider", "dumpBounds", make_function(YADE_ACCESS(&dumpBounds)));
 
