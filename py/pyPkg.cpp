@@ -10,6 +10,7 @@
 #include "pkg/dem/FrictPhys.hpp"
 #include "pkg/dem/HertzMindlin.hpp"
 #include "pkg/dem/HydroForceEngine.hpp"
+#include "pkg/dem/Integrator.hpp"
 #include "pkg/dem/NewtonIntegrator.hpp"
 #include "pkg/dem/ScGeom.hpp"
 #include "pkg/dem/TimeStepper.hpp"
@@ -147,6 +148,42 @@ namespace {
 	void hydroResolution(HydroForceEngine& e, double tfin, double dt) {
 		e.scene = &scene();
 		e.fluidResolution(tfin, dt);
+	}
+	// Integrator.slaves: a list of groups (lists) of engines, kept as one list and the groups' sizes
+	bp::list integratorSlaves(const Integrator& I) {
+		bp::list r;
+		size_t   at = 0;
+		for (const int n : I.slaveGroups) {
+			bp::list g;
+			for (int j = 0; j < n && at < I.slaveEngines.size(); j++, at++)
+				g.append(toObject(I.slaveEngines[at]));
+			r.append(g);
+		}
+		return r;
+	}
+	void integratorSetSlaves(Integrator& I, bp::object l) {
+		std::vector<std::shared_ptr<Engine>> es;
+		std::vector<int>                     groups;
+		auto one = [&](PyObject* o) {
+			auto e = std::dynamic_pointer_cast<Engine>(fromPython(o, &Engine::staticClassInfo(), I.getClassName() + ".slaves item"));
+			if (!e) throw TypeError(I.getClassName() + ".slaves: an item is None, not an Engine.");
+			es.push_back(e);
+		};
+		const long n = bp::len(l);
+		for (long i = 0; i < n; i++) {
+			bp::object item = l[i];
+			if (PySequence_Check(item.ptr()) && !PyUnicode_Check(item.ptr())) {
+				const long m = bp::len(item);
+				for (long j = 0; j < m; j++)
+					one(bp::object(item[j]).ptr());
+				groups.push_back(int(m));
+			} else {
+				one(item.ptr());
+				groups.push_back(1);
+			}
+		}
+		I.slaveEngines = es;
+		I.slaveGroups  = groups;
 	}
 	bp::tuple dumpBounds(InsertionSortCollider&) {
 		bp::list ax[3];
@@ -329,6 +366,9 @@ void exposePkg() {
 	addMethod("Law2_ScGeom_MindlinPhys_Mindlin", "ratioSlidingContacts", make_function(YADE_ACCESS(&mindlinSum<&Law2_ScGeom_MindlinPhys_Mindlin::ratioSlidingContacts>)));
 	addMethod("MatchMaker", "__call__", make_function(YADE_ACCESS(&mmCall), bp::default_call_policies(), (arg("self"), arg("id1"), arg("id2"), arg("val1") = std::numeric_limits<double>::quiet_NaN(), arg("val2") = std::numeric_limits<double>::quiet_NaN())));
 	addMethod("MatchMaker", "computeFallback", make_function(YADE_ACCESS(&mmFallback), bp::default_call_policies(), (arg("self"), arg("val1"), arg("val2"))));
+	SerConverters<Integrator>::reg();
+	addProperty("Integrator", "slaves", make_function(YADE_ACCESS(&integratorSlaves)), make_function(YADE_ACCESS(&integratorSetSlaves)),
+	            "List of lists of Engines to calculate the force acting on the particles; to obtain the derivatives of the states, engines inside will be run sequentially.");
 	SerConverters<HydroForceEngine>::reg();
 	addMethod("HydroForceEngine", "initialization", make_function(YADE_ACCESS(&hydro<&HydroForceEngine::initialization>)));
 	addMethod("HydroForceEngine", "averageProfile", make_function(YADE_ACCESS(&hydro<&HydroForceEngine::averageProfile>)));

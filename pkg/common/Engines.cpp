@@ -95,6 +95,7 @@ void InteractionLoop::action() {
 	for (auto& f : lawDispatcher->functors)
 		f->scene = scene;
 	sc.forces.resize(sc.bodies->size());
+	const auto cbs = callbacks.empty() ? decltype(callbacksInit())() : callbacksInit();
 
 	auto&        intrs  = sc.interactions->interaction;
 	const long   n      = long(intrs.size());
@@ -544,6 +545,7 @@ void InteractionLoop::action() {
 	}
 	if (thrown) std::rethrow_exception(thrown);
 	if (!error.empty()) throw std::runtime_error(error);
+	if (!cbs.empty()) callbacksRun(cbs);
 }
 
 }  // namespace yade

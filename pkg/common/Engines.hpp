@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/Dispatching.hpp"
+#include "pkg/common/Callbacks.hpp"
 #include "core/Scene.hpp"
 #include "lib/base/SleepWheel.hpp"
 
@@ -56,11 +57,14 @@ public:
 	        ((std::shared_ptr<IGeomDispatcher>, geomDispatcher, (std::make_shared<IGeomDispatcher>()), Attr::readonly, ":yref:`IGeomDispatcher` object that is used for dispatch."))
 	        ((std::shared_ptr<IPhysDispatcher>, physDispatcher, (std::make_shared<IPhysDispatcher>()), Attr::readonly, ":yref:`IPhysDispatcher` object used for dispatch."))
 	        ((std::shared_ptr<LawDispatcher>, lawDispatcher, (std::make_shared<LawDispatcher>()), Attr::readonly, ":yref:`LawDispatcher` object used for dispatch."))
-	        ((std::vector<std::shared_ptr<Serializable>>, callbacks, , 0, ":yref:`Callbacks<IntrCallback>` which will be called for every :yref:`Interaction`, if activated."))
+	        ((std::vector<std::shared_ptr<IntrCallback>>, callbacks, , 0, ":yref:`Callbacks<IntrCallback>` which will be called for every :yref:`Interaction`, if activated."))
 	        ((bool, sphereFastPath, true, 0, "Process established sphere-sphere contacts from contiguous arrays of positions and velocities, without touching the bodies (the results are identical; switching it off is for testing)."))
 	        ((bool, loopOnSortedInteractions, false, 0, "If true, the main interaction loop will occur on a sorted list of interactions. This is SLOW but useful to workaround floating point force addition non-reproducibility when debugging parallel programs.")));
 	void action() override;
 	bool keepsKinematics() const override { return true; }
+	// the callbacks' functions for this step (their stepInit), and their calls on every real interaction after the walk
+	std::vector<std::pair<IntrCallback*, IntrCallback::FuncPtr>> callbacksInit();
+	void                                                          callbacksRun(const std::vector<std::pair<IntrCallback*, IntrCallback::FuncPtr>>& cbs);
 	long   hotSerial = 0;                   // the loop's number of its last filling of InteractionContainer::hot
 	// what InteractionContainer::hot entries mean (kind)
 	enum { HOT_UNKNOWN = 0, HOT_POTENTIAL = 1, HOT_REAL = 2, HOT_WALL_POTENTIAL = 3 };

@@ -11,11 +11,13 @@ def _noPositional(cls, args, n):
 
 
 def _interactionLoopInit(self, *args, **kw):
-    """InteractionLoop([Ig2...], [Ip2...], [Law2...], **attrs)."""
-    _noPositional(type(self), args, 3)
+    """InteractionLoop([Ig2...], [Ip2...], [Law2...], [callbacks...], **attrs)."""
+    _noPositional(type(self), args, 4)
     _Serializable_init(self, **kw)
     for disp, lst in zip((self.geomDispatcher, self.physDispatcher, self.lawDispatcher), args):
         disp.functors = list(lst)
+    if len(args) > 3:
+        self.callbacks = list(args[3])
 
 
 def _colliderInit(self, *args, **kw):
@@ -32,6 +34,14 @@ def _dispatcherInit(self, *args, **kw):
     _Serializable_init(self, **kw)
     if args:
         self.functors = list(args[0])
+
+
+def _integratorInit(self, *args, **kw):
+    """Integrator([slaves...], **attrs): construct from (possibly nested) list of slaves."""
+    _noPositional(type(self), args, 1)
+    _Serializable_init(self, **kw)
+    if args:
+        self.slaves = list(args[0])
 
 
 def _pyRunnerInit(self, *args, **kw):
@@ -70,6 +80,7 @@ wrapper.Collider.__init__ = _colliderInit
 for _d in ('BoundDispatcher', 'IGeomDispatcher', 'IPhysDispatcher', 'LawDispatcher'):
     getattr(wrapper, _d).__init__ = _dispatcherInit
 wrapper.PyRunner.__init__ = _pyRunnerInit
+wrapper.Integrator.__init__ = _integratorInit
 del _d
 
 # the package's Python warnings go through the per-class log levels (yade.log) from the start, so that `yade -f N`
