@@ -526,6 +526,24 @@ def _kinematicBad(h, rng):
             pass
 
 
+@operation('callbacks', weight=1)
+def _callbacks(h, rng):
+    """A SumIntrForcesCb put into (or taken out of) the running InteractionLoop; its sums read while it runs."""
+    with O.hold():
+        loops = [e for e in O.engines if isinstance(e, InteractionLoop)]
+        if not loops:
+            return
+        loop = loops[0]
+        if loop.callbacks and rng.random() < .3:
+            loop.callbacks = []
+            check(loop.callbacks == [], 'InteractionLoop.callbacks cleared reads %s' % loop.callbacks)
+            return
+        if not loop.callbacks:
+            loop.callbacks = [wrapper.SumIntrForcesCb()]
+        cb = loop.callbacks[0]
+        check(math.isfinite(cb.force) and cb.force >= 0 and cb.numIntr >= 0, 'SumIntrForcesCb reads force %s, numIntr %s' % (cb.force, cb.numIntr))
+
+
 @operation('loopKinematic', weight=.5, inLoop=True)
 def _loopKinematic(h, rng):
     es = [e for e in O.engines if e.label == 'stressDriver']
