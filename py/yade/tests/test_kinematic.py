@@ -354,6 +354,28 @@ class TestFrictionCarries(unittest.TestCase):
         self._checkFinal(hist, self.V)
 
 
+class TestContactSeesMotion(unittest.TestCase):
+    def testRotatingFacet(self):
+        # a sphere at rest on a facet turned about the vertical axis through zeroPoint: the contact's incident velocity
+        # (the sphere's against the facet's at the contact point) is -w x (c - zeroPoint), the rigid rotation's velocity
+        # there, up to the facet's velocity being the chord of its step (the tangent's at mid-step: w dt/2 = 5e-5 relative;
+        # tolerance 1e-4, while a facet whose motion the contact did not see would be off by 100 %)
+        O.reset()
+        O.bodies.append([utils.facet([(-3, -3, 0), (3, -3, 0), (0, 4, 0)]), utils.sphere((.5, .2, .0999), .1, fixed=True)])
+        w, z = 1.5, Vector3(2, -1, 0)
+        O.engines = contactEngines([RotationEngine(ids=[0], rotationAxis=(0, 0, 1), angularVelocity=w, rotateAroundZero=True, zeroPoint=z)])
+        O.dt = 1e-4 / w
+        O.step()
+        O.step()
+        i = O.interactions[0, 1]
+        c = i.geom.contactPoint
+        want = -Vector3(0, 0, w).cross(c - z)
+        got = i.geom.incidentVel(i, avoidGranularRatcheting=False)
+        n = i.geom.normal
+        tang = lambda v: v - n * n.dot(v)
+        self.assertLess((tang(got) - tang(want)).norm(), 1e-4 * want.norm(), (got, want))
+
+
 class TestFastPath(unittest.TestCase):
     def _push(self, fast):
         # a non-dynamic sphere under a TranslationEngine pushes a row of spheres: the contact loop's arrays see its
