@@ -1,5 +1,5 @@
 """Python-level additions to the classes of :mod:`yade.wrapper`: the special constructors the documentation gives
-(positional arguments of InteractionLoop, colliders, dispatchers, PyRunner)."""
+(positional arguments of InteractionLoop, colliders, dispatchers, PyRunner), and the ``+`` of kinematic engines."""
 from . import wrapper
 
 _Serializable_init = wrapper.Serializable.__init__
@@ -11,11 +11,13 @@ def _noPositional(cls, args, n):
 
 
 def _interactionLoopInit(self, *args, **kw):
-    """InteractionLoop([Ig2...], [Ip2...], [Law2...], **attrs)."""
-    _noPositional(type(self), args, 3)
+    """InteractionLoop([Ig2...], [Ip2...], [Law2...], [callbacks...], **attrs)."""
+    _noPositional(type(self), args, 4)
     _Serializable_init(self, **kw)
     for disp, lst in zip((self.geomDispatcher, self.physDispatcher, self.lawDispatcher), args):
         disp.functors = list(lst)
+    if len(args) > 3:
+        self.callbacks = list(args[3])
 
 
 def _colliderInit(self, *args, **kw):
@@ -34,6 +36,14 @@ def _dispatcherInit(self, *args, **kw):
         self.functors = list(args[0])
 
 
+def _integratorInit(self, *args, **kw):
+    """Integrator([slaves...], **attrs): construct from (possibly nested) list of slaves."""
+    _noPositional(type(self), args, 1)
+    _Serializable_init(self, **kw)
+    if args:
+        self.slaves = list(args[0])
+
+
 def _pyRunnerInit(self, *args, **kw):
     """PyRunner('command', iterPeriod=...) or PyRunner(iterPeriod, 'command') as in the original's tutorials."""
     _noPositional(type(self), args, 2)
@@ -47,11 +57,30 @@ def _pyRunnerInit(self, *args, **kw):
             raise TypeError('PyRunner positional arguments are the command (str) and the iterPeriod (int), not %r.' % (a,))
 
 
+def _kinematicAdd(self, other):
+    """``e1 + e2`` of kinematic engines: a :yref:`CombinedKinematicEngine` running them in that order on the ids of
+    the first (copied when combined). A combination plus an engine (or another combination) gives a new combination
+    with the engines of both, in order; the operands are not changed."""
+    def engines(e):
+        if isinstance(e, wrapper.CombinedKinematicEngine):
+            return list(e.comb)
+        if isinstance(e, wrapper.KinematicEngine):
+            return [e]
+        return None
+    a, b = engines(self), engines(other)
+    if a is None or b is None:
+        return NotImplemented
+    return wrapper.CombinedKinematicEngine(comb=a + b, ids=list(self.ids))
+
+
 wrapper.InteractionLoop.__init__ = _interactionLoopInit
+wrapper.KinematicEngine.__add__ = _kinematicAdd
+wrapper.CombinedKinematicEngine.__add__ = _kinematicAdd
 wrapper.Collider.__init__ = _colliderInit
 for _d in ('BoundDispatcher', 'IGeomDispatcher', 'IPhysDispatcher', 'LawDispatcher'):
     getattr(wrapper, _d).__init__ = _dispatcherInit
 wrapper.PyRunner.__init__ = _pyRunnerInit
+wrapper.Integrator.__init__ = _integratorInit
 del _d
 
 # the package's Python warnings go through the per-class log levels (yade.log) from the start, so that `yade -f N`

@@ -36,6 +36,9 @@ allTests = [
     'test_extremes',
     'test_triaxial',
     'test_factories',
+    'test_kinematic',
+    'test_hydroforce',
+    'test_integrator',
 ]
 
 
