@@ -1,10 +1,8 @@
 # A rotating drum: a cylinder of facets about the horizontal y axis, filled with a few thousand spheres by a
 # CircularFactory (a region coaxial with the drum), then turned by a RotationEngine. Run with:
 #   yade -n -x -j1 examples/drum.py [--spheres N] [--fill N] [--steps N] [--omega RAD_PER_S]
-# It prints the filling (spheres made, their mass against massFlowRate·t) and the steps/s of the rotating drum.
-#
-# The rotation needs RotationEngine (issue 19's partial engines, built apart from the factories): while it is not in
-# this build, the drum stands still and the script says so.
+# It prints the filling (spheres made, their mass against massFlowRate·t) and the steps/s of the rotating drum
+# (doc/performance.md, "A rotating drum").
 import argparse
 import sys
 import time
@@ -44,12 +42,9 @@ for chunk in range(args.fill // 1000):
 print('filled: %d spheres, %.3f kg made (massFlowRate×t = %.3f kg, the factory stopped at maxParticles), %d steps, %.1f s'
       % (factory.numParticles, factory.totalMass, factory.massFlowRate * O.time, O.iter, time.time() - t0))
 
-if 'RotationEngine' in globals():
-    O.engines = O.engines[:3] + [RotationEngine(ids=drum, rotationAxis=(0, 1, 0), angularVelocity=args.omega, rotateAroundZero=True,
-                                                zeroPoint=(0, 0, 0), label='rotation')] + O.engines[3:]
-    what = 'rotating at %g rad/s' % args.omega
-else:
-    what = 'standing still (RotationEngine is not in this build)'
+O.engines = O.engines[:3] + [RotationEngine(ids=drum, rotationAxis=(0, 1, 0), angularVelocity=args.omega, rotateAroundZero=True,
+                                            zeroPoint=(0, 0, 0), label='rotation')] + O.engines[3:]
+what = 'rotating at %g rad/s' % args.omega
 t0 = time.time()
 O.run(args.steps, True)
 dt = time.time() - t0
