@@ -110,19 +110,37 @@ void Scene::moveToNextTimeStep() {
 			e->action();
 	};
 	if (!subStepping) {
+		// the prologue: the periodic cell's integration, undone if an engine of the step throws (the step did not
+		// happen: iter and time stay, and so does the cell)
+		const std::shared_ptr<Cell> c = isPeriodic ? cell : nullptr;  // (alive even if a PyRunner drops it)
+		Matrix3r    cellBefore[4];
+		if (c) {
+			cellBefore[0] = c->hSize, cellBefore[1] = c->trsf, cellBefore[2] = c->prevHSize, cellBefore[3] = c->shiftVelGrad;
+			c->integrateAndUpdate(dt);
+		}
 		subStep = 0;
-		// by index: a PyRunner may assign O.engines, which then lands in nextEngines, not here
-		for (size_t i = 0; i < engines.size(); i++) {
-			subStep = int(i);
-			std::shared_ptr<Engine> e = engines[i];  // keep alive even if erased meanwhile
-			runEngine(e);
+		try {
+			// by index: a PyRunner may assign O.engines, which then lands in nextEngines, not here
+			for (size_t i = 0; i < engines.size(); i++) {
+				subStep = int(i);
+				std::shared_ptr<Engine> e = engines[i];  // keep alive even if erased meanwhile
+				runEngine(e);
+			}
+		} catch (...) {
+			if (c) {
+				c->hSize = cellBefore[0], c->trsf = cellBefore[1], c->prevHSize = cellBefore[2], c->shiftVelGrad = cellBefore[3];
+				c->update();
+			}
+			throw;
 		}
 		subStep = -1;
 		iter++;
 		time += dt;
 	} else {
-		if (subStep < 0) subStep = 0;  // (prologue: cell integration comes with periodicity)
-		else if (size_t(subStep) < engines.size()) {
+		if (subStep < 0) {
+			if (isPeriodic && cell) cell->integrateAndUpdate(dt);  // (the prologue)
+			subStep = 0;
+		} else if (size_t(subStep) < engines.size()) {
 			std::shared_ptr<Engine> e = engines[subStep];
 			runEngine(e);
 			subStep++;
@@ -132,6 +150,12 @@ void Scene::moveToNextTimeStep() {
 			subStep = -1;
 		}
 	}
+}
+
+void Scene::setPeriodic(bool p) {
+	if (p && !(isPeriodic && cell)) cell = std::make_shared<Cell>();
+	if (!p) cell.reset();
+	isPeriodic = p;
 }
 
 std::string Scene::getTag(const std::string& key, bool& found) const {

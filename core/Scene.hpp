@@ -1,6 +1,7 @@
 // The scene: all data of one simulation plus its engines.
 #pragma once
 
+#include "core/Cell.hpp"
 #include "core/Containers.hpp"
 #include "core/Engine.hpp"
 #include "core/Kinematics.hpp"
@@ -99,6 +100,7 @@ public:
 	        ((std::shared_ptr<BodyContainer>, bodies, (std::make_shared<BodyContainer>()), Attr::hidden, "Bodies"))
 	        ((std::shared_ptr<InteractionContainer>, interactions, (std::make_shared<InteractionContainer>()), Attr::hidden, "Interactions"))
 	        ((std::shared_ptr<EnergyTracker>, energy, (std::make_shared<EnergyTracker>()), Attr::hidden, "Energy values, if energy tracking is enabled."))
+	        ((std::shared_ptr<Cell>, cell, , Attr::hidden, "Information on periodicity; only should be used if Scene::isPeriodic (null otherwise: O.periodic=True makes it)."))
 	        ((std::vector<std::shared_ptr<Serializable>>, miscParams, , Attr::hidden, "Store for arbitrary Serializable objects; will set static parameters during deserialization (primarily for GLDraw functors which otherwise have no attribute access)"))
 	        ((std::vector<Vector3r>, permForces, , Attr::hidden, "Permanent forces (saved copy of the force container's)."))
 	        ((std::vector<Vector3r>, permTorques, , Attr::hidden, "Permanent torques (saved copy of the force container's).")));
@@ -113,8 +115,11 @@ public:
 	bool                                 dtSetByUser = false;
 	long                                 runLimit    = 0;  // the stopAtIter that O.run(N) set (0: none)
 
-	// runs the engines once and advances iter and time (or one engine with subStepping)
+	// runs the engines once and advances iter and time (or one engine with subStepping); a periodic scene's cell is
+	// integrated first (the prologue, subStep -1), and put back as it was if an engine of the step throws
 	void moveToNextTimeStep();
+	// O.periodic: true makes a default cell (unless periodic already), false removes the cell
+	void setPeriodic(bool p);
 	// tags as key/value
 	std::string getTag(const std::string& key, bool& found) const;
 	void        setTag(const std::string& key, const std::string& value);

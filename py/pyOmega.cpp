@@ -355,11 +355,12 @@ namespace {
 		bool   trackEnergy() { return scene().trackEnergy; }
 		void   setTrackEnergy(bool e) { scene().trackEnergy = e; }
 		bool   periodic() { return scene().isPeriodic; }
-		void   setPeriodic(bool p) {
-                        if (p) throw std::runtime_error("Periodic boundary conditions are not implemented yet.");
-                        scene().isPeriodic = false;
+		void   setPeriodic(bool p) { scene().setPeriodic(p); }
+		std::shared_ptr<Cell> cell() {
+			if (!scene().isPeriodic || !scene().cell)
+				throw std::runtime_error("O.cell: the scene is not periodic (set O.periodic=True first, which makes a default cell of 1x1x1).");
+			return scene().cell;
 		}
-		bp::object cell() { return bp::object(); }
 		int        subStep() { return scene().subStep; }
 		bool       subStepping() { return scene().subStepping; }
 		void       setSubStepping(bool s) { scene().subStepping = s; }
@@ -672,8 +673,80 @@ namespace {
 	long       energyLen(const EnergyTracker& e) { return long(e.names.size()); }
 	bp::object energyIter(const EnergyTracker& e) { return energyKeys(e).attr("__iter__")(); }
 
+	// Cell: velGrad's assignment deferred through nextVelGrad (Cell.velGrad), setBox's two forms, the methods
+	Matrix3r cellVelGrad(const Cell& c) { return c.velGrad; }
+	void     cellSetVelGrad(Cell& c, const Matrix3r& m) {
+                if (!m.allFinite()) throw ValueError("Cell.velGrad must be finite.");
+                c.setVelGrad(m);
+	}
+	void cellSetBox(Cell& c, bp::object a, bp::object b, bp::object d) {
+		Vector3r s;
+		if (b.is_none() && d.is_none()) {
+			bp::extract<Vector3r> v(a);
+			if (!v.check()) throw TypeError("Cell.setBox takes a Vector3 or three numbers.");
+			s = v();
+		} else {
+			bp::extract<double> x(a), y(b), z(d);
+			if (!x.check() || !y.check() || !z.check()) throw TypeError("Cell.setBox takes a Vector3 or three numbers.");
+			s = Vector3r(x(), y(), z());
+		}
+		for (int i = 0; i < 3; i++)
+			if (!(s[i] > 0) || !math::isfinite(s[i]))
+				throw ValueError("Cell.setBox: the sizes must be positive and finite (got " + std::to_string(static_cast<double>(s[i])) + " along axis " +
+				                 std::to_string(i) + ").");
+		c.setBox(s);
+	}
+	Vector3r   cellShearPt(const Cell& c, const Vector3r& p) { return c.shearPt(p); }
+	Vector3r   cellUnshearPt(const Cell& c, const Vector3r& p) { return c.unshearPt(p); }
+	Vector3r   cellWrap(const Cell& c, const Vector3r& p) { return c.wrap(p); }
+	Vector3r   cellWrapPt(const Cell& c, const Vector3r& p) { return c.wrapPt(p); }
+	Matrix3r   cellDefGrad(const Cell& c) { return c.getDefGrad(); }
+	Matrix3r   cellSmallStrain(const Cell& c) { return c.getSmallStrain(); }
+	Matrix3r   cellRotation(const Cell& c) { return c.getRotation(); }
+	Matrix3r   cellLeftStretch(const Cell& c) { return c.getLeftStretch(); }
+	Matrix3r   cellRightStretch(const Cell& c) { return c.getRightStretch(); }
+	Matrix3r   cellLCauchyGreen(const Cell& c) { return c.getLCauchyGreenDef(); }
+	Matrix3r   cellRCauchyGreen(const Cell& c) { return c.getRCauchyGreenDef(); }
+	Matrix3r   cellEulerianAlmansi(const Cell& c) { return c.getEulerianAlmansiStrain(); }
+	Matrix3r   cellLagrangian(const Cell& c) { return c.getLagrangianStrain(); }
+	Vector3r   cellSpin(const Cell& c) { return c.getSpin(); }
+	bp::tuple  cellPolarDec(const Cell& c) {
+                Matrix3r R, U;
+                c.getPolarDecOfDefGrad(R, U);
+                return bp::make_tuple(R, U);
+	}
+
+	void addCellMethods() {
+		using bp::make_function;
+		addProperty("Cell", "velGrad", make_function(YADE_ACCESS(&cellVelGrad)), make_function(YADE_ACCESS(&cellSetVelGrad)),
+		            ClassRegistry::get("Cell").findAttr("velGrad")->doc.c_str());
+		bp::object cls = pyClass("Cell");
+		auto method = [&cls](const char* name, bp::object f, const char* doc) {
+			addMethod("Cell", name, f);
+			bp::setattr(bp::object(cls.attr(name)), "__doc__", bp::str(doc));
+		};
+		method("setBox", make_function(YADE_ACCESS(&cellSetBox), bp::default_call_policies(), (bp::arg("self"), bp::arg("size"), bp::arg("y") = bp::object(), bp::arg("z") = bp::object())),
+		       "setBox((Vector3)size) or setBox((float)x, (float)y, (float)z): set :yref:`Cell` shape to be rectangular, with dimensions along axes specified by the argument(s). Shorthand for assigning diagonal matrix with the respective entries to :yref:`hSize<Cell.hSize>`.");
+		method("shearPt", make_function(YADE_ACCESS(&cellShearPt)), "Apply shear (cell skew+rot) on the point");
+		method("unshearPt", make_function(YADE_ACCESS(&cellUnshearPt)), "Apply inverse shear on the point (removes skew+rot of the cell)");
+		method("wrap", make_function(YADE_ACCESS(&cellWrap)), "Transform an arbitrary point into a point in the reference cell");
+		method("wrapPt", make_function(YADE_ACCESS(&cellWrapPt)), "Wrap point inside the reference cell, assuming the cell has no skew+rot.");
+		method("getDefGrad", make_function(YADE_ACCESS(&cellDefGrad)), "Returns deformation gradient tensor $\\mathbf{F}$ of the cell deformation (http://en.wikipedia.org/wiki/Finite_strain_theory)");
+		method("getSmallStrain", make_function(YADE_ACCESS(&cellSmallStrain)), "Returns small strain tensor $\\boldsymbol{\\varepsilon}=\\frac{1}{2}(\\mathbf{F}+\\mathbf{F}^T)-\\mathbf{I}$ of the cell (http://en.wikipedia.org/wiki/Finite_strain_theory)");
+		method("getRotation", make_function(YADE_ACCESS(&cellRotation)), "Returns rotation of the cell (orthogonal matrix $\\mathbf{R}$ from polar decomposition $\\mathbf{F}=\\mathbf{RU}$ )");
+		method("getLeftStretch", make_function(YADE_ACCESS(&cellLeftStretch)), "Returns left (spatial) stretch tensor of the cell (matrix $\\mathbf{U}$ from polar decomposition $\\mathbf{F}=\\mathbf{RU}$ )");
+		method("getRightStretch", make_function(YADE_ACCESS(&cellRightStretch)), "Returns right (material) stretch tensor of the cell (matrix $\\mathbf{V}$ from polar decomposition $\\mathbf{F}=\\mathbf{RU}=\\mathbf{VR}\\ \\rightarrow\\ \\mathbf{V}=\\mathbf{FR}^T$ )");
+		method("getLCauchyGreenDef", make_function(YADE_ACCESS(&cellLCauchyGreen)), "Returns left Cauchy-Green deformation tensor $\\mathbf{b}=\\mathbf{FF}^T$ of the cell (http://en.wikipedia.org/wiki/Finite_strain_theory)");
+		method("getRCauchyGreenDef", make_function(YADE_ACCESS(&cellRCauchyGreen)), "Returns right Cauchy-Green deformation tensor $\\mathbf{C}=\\mathbf{F}^T\\mathbf{F}$ of the cell (http://en.wikipedia.org/wiki/Finite_strain_theory)");
+		method("getEulerianAlmansiStrain", make_function(YADE_ACCESS(&cellEulerianAlmansi)), "Returns Eulerian-Almansi strain tensor $\\mathbf{e}=\\frac{1}{2}(\\mathbf{I}-\\mathbf{b}^{-1})=\\frac{1}{2}(\\mathbf{I}-(\\mathbf{FF}^T)^{-1})$ of the cell (http://en.wikipedia.org/wiki/Finite_strain_theory)");
+		method("getLagrangianStrain", make_function(YADE_ACCESS(&cellLagrangian)), "Returns Lagrangian strain tensor $\\mathbf{E}=\\frac{1}{2}(\\mathbf{C}-\\mathbf{I})=\\frac{1}{2}(\\mathbf{F}^T\\mathbf{F}-\\mathbf{I})=\\frac{1}{2}(\\mathbf{U}^2-\\mathbf{I})$ of the cell (http://en.wikipedia.org/wiki/Finite_strain_theory)");
+		method("getPolarDecOfDefGrad", make_function(YADE_ACCESS(&cellPolarDec)), "Returns orthogonal matrix $\\mathbf{R}$ and symmetric positive semi-definite matrix $\\mathbf{U}$ as polar decomposition of deformation gradient $\\mathbf{F}$ of the cell ( $\\mathbf{F}=\\mathbf{RU}$ )");
+		method("getSpin", make_function(YADE_ACCESS(&cellSpin)), "Returns the spin defined by the skew symmetric part of :yref:`velGrad<Cell.velGrad>`");
+	}
+
 	void addCoreMethods() {
 		using bp::make_function;
+		addCellMethods();
 		addProperty("Body", "dynamic", make_function(YADE_ACCESS(&bodyDynamic)), make_function(YADE_ACCESS(&bodySetDynamic)), "Whether this body will be moved by forces. (In c++, use ``Body::isDynamic``/``Body::setDynamic``) :ydefault:`true`");
 		addProperty("Body", "bounded", make_function(YADE_ACCESS(&bodyBounded)), make_function(YADE_ACCESS(&bodySetBounded)), "Whether this body should have :yref:`Body.bound` created. Note that bodies without a :yref:`bound <Body.bound>` do not participate in collision detection. (In c++, use ``Body::isBounded``/``Body::setBounded``) :ydefault:`true`");
 		addProperty("Body", "aspherical", make_function(YADE_ACCESS(&bodyAspherical)), make_function(YADE_ACCESS(&bodySetAspherical)), "Whether this body has different inertia along principal axes; :yref:`NewtonIntegrator` makes use of this flag to call rotation integration routine for aspherical bodies, which is more expensive. :ydefault:`false`");
@@ -770,6 +843,7 @@ void exposeOmega() {
 	SerConverters<Functor>::reg();
 	SerConverters<Facet>::reg();
 	SerConverters<EnergyTracker>::reg();
+	SerConverters<Cell>::reg();
 
 	exposeSerializables(scope());
 	addCoreMethods();
@@ -849,7 +923,7 @@ void exposeOmega() {
 	        .add_property("speed", YADE_ACCESS(&pyOmega::speed), "Return current calculation speed [iter/sec].")
 	        .add_property("trackEnergy", YADE_ACCESS(&pyOmega::trackEnergy), YADE_ACCESS(&pyOmega::setTrackEnergy), "When energy tracking is enabled or disabled in this simulation.")
 	        .add_property("periodic", YADE_ACCESS(&pyOmega::periodic), YADE_ACCESS(&pyOmega::setPeriodic), "Get/set whether the scene is periodic or not (True/False).")
-	        .add_property("cell", YADE_ACCESS(&pyOmega::cell), "Periodic cell of the current scene (None if the scene is aperiodic).")
+	        .add_property("cell", YADE_ACCESS(&pyOmega::cell), "Periodic cell of the current scene (a RuntimeError if the scene is aperiodic: set O.periodic=True first).")
 	        .add_property("subStep", YADE_ACCESS(&pyOmega::subStep), "Get the current subStep number (only meaningful if O.subStepping==True); -1 when outside the loop, otherwise either 0 (O.subStepping==False) or number of engine to be run (O.subStepping==True)")
 	        .add_property("subStepping", YADE_ACCESS(&pyOmega::subStepping), YADE_ACCESS(&pyOmega::setSubStepping), "Get/set whether subStepping is active.")
 	        .add_property("numThreads", YADE_ACCESS(&pyOmega::numThreads), "Get maximum number of threads openMP can use.")

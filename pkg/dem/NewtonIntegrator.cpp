@@ -1,4 +1,5 @@
 #include "pkg/dem/NewtonIntegrator.hpp"
+#include "core/Cell.hpp"
 #include "lib/base/Lanes.hpp"
 
 #include <atomic>
@@ -98,8 +99,8 @@ namespace {
 	};
 	// (the general code and the common case add the same terms with these)
 	// a body's kinetic energies at the start of the step, with the mid-step velocities of the previous step
-	YADE_ALWAYS_INLINE void addKinetic(const State& s, bool aspherical, bool kinSplit, StepEnergies& E) {
-		const Real et = Real(0.5) * s.mass * s.vel.squaredNorm();
+	YADE_ALWAYS_INLINE void addKinetic(const State& s, const Vector3r& vel, bool aspherical, bool kinSplit, StepEnergies& E) {
+		const Real et = Real(0.5) * s.mass * vel.squaredNorm();
 		Real       er;
 		if (aspherical) {
 			const Vector3r wl = s.ori.conjugate() * s.angVel;
@@ -109,6 +110,23 @@ namespace {
 		if (kinSplit) E.kinT += et, E.kinR += er;
 		else E.kin += et + er;
 	}
+	YADE_ALWAYS_INLINE void addKinetic(const State& s, bool aspherical, bool kinSplit, StepEnergies& E) { addKinetic(s, s.vel, aspherical, kinSplit, E); }
+	// A periodic scene's homothetic deformation (Cell.homoDeform > 0): bodies follow the mean velocity field v = L x of
+	// the cell's velocity gradient L. A body's velocity changes by ΔL x when L changes (ΔL from the previous step's L₀
+	// to this step's L, x the position at the start of the step), and with homoDeform 2 by the convective term
+	// L₀ v dt (v the velocity of the previous step: L₀ v dt = L₀ (x - x₀), the change of L₀ x over the last motion).
+	// Damping and the kinetic energy see the fluctuating velocity v - L₀ x.
+	struct Homothety {
+		bool     on   = false;
+		bool     conv = false;  // (homoDeform 2)
+		Matrix3r dL = Matrix3r::Zero(), L0 = Matrix3r::Zero();
+		Real     dt = 0;
+		Vector3r kick(const Vector3r& x, const Vector3r& v) const {
+			if (conv) return dL * x + L0 * v * dt;
+			return dL * x;
+		}
+		Vector3r fluct(const Vector3r& x, const Vector3r& v) const { return Cell::fluctuationVel(x, v, L0); }
+	};
 	// what Cundall's damping took from an acceleration in this step (cut: undamped - damped; m: the mass or the
 	// inertia, per component; v: the velocity before the step)
 	YADE_ALWAYS_INLINE Real dampingWork(const Vector3r& cut, const Vector3r& m, const Vector3r& v, Real dt) {
@@ -401,6 +419,19 @@ void NewtonIntegrator::action() {
 	double            maxDisp = 0;      // the largest displacement of a sphere in the arrays
 	bool              badDisp = false;  // a non-finite one: the arrays are left stale (the loop then starts again)
 
+	// the periodic cell: the velocity gradient assigned since the last step takes effect now (Cell.velGrad: deferred to
+	// here, after the contact laws), and the bodies follow the change of its mean field (Homothety)
+	Homothety homo;
+	if (sc.isPeriodic && sc.cell) {
+		Cell& cell = *sc.cell;
+		cell.applyNextVelGrad();
+		if (cell.homoDeform > 0) {
+			homo.on = true, homo.conv = cell.homoDeform == 2, homo.dt = dt;
+			homo.L0 = prevVelGrad, homo.dL = cell.velGrad - prevVelGrad;
+		}
+		prevVelGrad = cell.velGrad;
+	}
+
 	auto integrate = [&](long i, Real& mv2, StepEnergies& E, double& md, bool& bad) {
 		const auto& bp = bodies[i];
 		if (!bp || bp->isClumpMember()) return;  // (clump members, when clumps come, must keep the SphereKinematics too)
@@ -408,8 +439,9 @@ void NewtonIntegrator::action() {
 		State&   s = *b.state;
 		Vector3r f = sc.forces.getForce(b.id), m = sc.forces.getTorque(b.id);
 		if (usePerm) f += sc.forces.getPermForce(b.id), m += sc.forces.getPermTorque(b.id);
+		const Vector3r vf = homo.on ? homo.fluct(s.pos, s.vel) : s.vel;  // (what damping sees)
 		if (energy) {
-			addKinetic(s, b.isAspherical(), kinSplit, E);
+			addKinetic(s, vf, b.isAspherical(), kinSplit, E);
 			if (gravity != Vector3r::Zero() && s.blockedDOFs != State::DOF_ALL) E.grav += -gravity.dot(s.vel) * s.mass * dt;
 		}
 		if (s.blockedDOFs != State::DOF_ALL && s.mass > 0) {
@@ -418,11 +450,13 @@ void NewtonIntegrator::action() {
 			if (dampGravity) linAccel += gravity;
 			if (damping != 0 && s.isDamped) {
 				Vector3r undamped = linAccel;
-				cundallDamp(dt, damping, s.vel, linAccel);
-				if (energy) E.damp += dampingWork(undamped - linAccel, Vector3r::Constant(s.mass), s.vel, dt);
+				cundallDamp(dt, damping, vf, linAccel);
+				if (energy) E.damp += dampingWork(undamped - linAccel, Vector3r::Constant(s.mass), vf, dt);
 			}
 			if (!dampGravity) linAccel += gravity;
+			const Vector3r v0 = s.vel;
 			s.vel += dt * blockedZero(linAccel, s.blockedDOFs, 0);
+			if (homo.on) s.vel += blockedZero(homo.kick(s.pos, v0), s.blockedDOFs, 0);
 			// rotation
 			if (!b.isAspherical() || !exactAsphericalRot) {
 				Vector3r angAccel = m.cwiseQuotient(s.inertia);
@@ -455,7 +489,7 @@ void NewtonIntegrator::action() {
 	};
 
 	// the common case (see integratePlain): all bodies of a step without permanent forces or a group mask
-	const bool      plain = !usePerm && mask <= 0;
+	const bool      plain = !usePerm && mask <= 0 && !homo.on;
 	const PlainStep P { dt,     1 - damping, 1 + damping,  gravity,     dampGravity, exactAsphericalRot, energy, kinSplit, damping != 0,
                             writeK ? K.pr.data() : nullptr, writeK ? K.va.data() : nullptr };
 	const Vector3r* F = sc.forces.forceData(0);

@@ -108,10 +108,13 @@ namespace shop {
 
 	Real kineticEnergy(const Scene& s, int* maxId) {
 		Real e = 0, maxE = -1;
+		// (in a periodic cell whose bodies follow its deformation, the fluctuating velocity: without the mean field)
+		const Cell* cell = s.isPeriodic && s.cell && s.cell->homoDeform > 0 ? s.cell.get() : nullptr;
 		for (auto& b : *s.bodies) {
 			if (!b || !b->isDynamic() || b->isClumpMember()) continue;
-			const State& st = *b->state;
-			Real         E  = Real(0.5) * st.mass * st.vel.squaredNorm();
+			const State&   st = *b->state;
+			const Vector3r v  = cell ? Cell::fluctuationVel(st.pos, st.vel, cell->velGrad) : st.vel;
+			Real           E  = Real(0.5) * st.mass * v.squaredNorm();
 			Vector3r     w  = b->isAspherical() ? Vector3r(st.ori.conjugate() * st.angVel) : st.angVel;
 			E += Real(0.5) * w.dot(st.inertia.cwiseProduct(w));
 			if (maxId && E > maxE) {

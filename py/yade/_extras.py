@@ -54,6 +54,41 @@ for _d in ('BoundDispatcher', 'IGeomDispatcher', 'IPhysDispatcher', 'LawDispatch
 wrapper.PyRunner.__init__ = _pyRunnerInit
 del _d
 
+# Cell.nextVelGrad: per-component writes take effect (O.cell.nextVelGrad[0,1]=.1, as the documentation of Cell.velGrad
+# says), through a Matrix3 that writes itself back to the cell; velGrad's own getter gives a copy (writing a component
+# of it has no effect, as documented)
+_nextVelGradDescr = wrapper.Cell.__dict__['nextVelGrad']
+
+
+def _cellMatrixClass():
+    from .minieigenHP import Matrix3
+
+    class CellNextVelGrad(Matrix3):
+        """Cell.nextVelGrad as a Matrix3 whose item assignments write it back to the cell."""
+
+        def __init__(self, cell, m):
+            Matrix3.__init__(self, m)
+            self._cell = cell
+
+        def __setitem__(self, ij, v):
+            Matrix3.__setitem__(self, ij, v)
+            _nextVelGradDescr.__set__(self._cell, Matrix3(self))
+
+        def __repr__(self):
+            return repr(Matrix3(self))
+
+        __str__ = __repr__
+
+        def __reduce__(self):
+            return Matrix3(self).__reduce__()
+
+    return CellNextVelGrad
+
+
+_CellNextVelGrad = _cellMatrixClass()
+wrapper.Cell.nextVelGrad = property(lambda self: _CellNextVelGrad(self, _nextVelGradDescr.__get__(self)),
+                                    lambda self, m: _nextVelGradDescr.__set__(self, m), None, _nextVelGradDescr.__doc__)
+
 # the package's Python warnings go through the per-class log levels (yade.log) from the start, so that `yade -f N`
 # and yade.log.setLevel govern them
 from . import _log  # noqa: E402,F401

@@ -336,16 +336,17 @@ class TestToSimulation(unittest.TestCase):
         self.assertEqual(len(sp3), 1)
         self.assertEqual(sp3[0][1], .1)
 
-    def testPeriodicCloudWithoutCell(self):
-        # what exists today of the documentation's periodic example: the cloud itself (its periodic placement)
+    def testPeriodicCloudAndDefaultCell(self):
+        # the cloud's periodic placement; a scene made periodic by hand gets the default cell (unit cube, undeformed)
         sp = pack.SpherePack()
         self.assertEqual(sp.makeCloud((0, 0, 0), (5, 5, 5), rMean=.5, rRelFuzz=.5, periodic=True, num=20), 20)
         self.assertEqual(sp.cellSize, Vector3(5, 5, 5))
         O.reset()
-        with self.assertRaisesRegex(RuntimeError, 'Periodic boundary conditions are not implemented yet'):
-            O.periodic = True
+        O.periodic = True
+        self.assertTrue(O.periodic)
+        self.assertEqual(O.cell.hSize, Matrix3.Identity)
+        self.assertEqual(O.cell.trsf, Matrix3.Identity)
 
-    @unittest.expectedFailure  # the periodic cell comes with its own issue: then this passes, and the suite says so
     def testPeriodicDocExample(self):
         sp = pack.SpherePack()
         self.assertEqual(sp.makeCloud((0, 0, 0), (5, 5, 5), rMean=.5, rRelFuzz=.5, periodic=True, num=20), 20)
