@@ -168,10 +168,11 @@ bool IGeomDispatcher::explicitAction(Scene& sc, const std::shared_ptr<Body>& b1,
 		throw std::runtime_error("No IGeomFunctor for " + b1->shape->getClassName() + "+" + b2->shape->getClassName() +
 		                         " (add one to the InteractionLoop).");
 	e.f->scene = &sc;
-	if (e.swap) std::swap(I.id1, I.id2);
-	const Body& B1 = e.swap ? *b2 : *b1;
-	const Body& B2 = e.swap ? *b1 : *b2;
-	return static_cast<IGeomFunctor*>(e.f)->go(*B1.shape, *B2.shape, *B1.state, *B2.state, Vector3r::Zero(), force, I);
+	if (e.swap) std::swap(I.id1, I.id2), I.cellDist = -I.cellDist;
+	const Body&    B1     = e.swap ? *b2 : *b1;
+	const Body&    B2     = e.swap ? *b1 : *b2;
+	const Vector3r shift2 = sc.isPeriodic && sc.cell && I.cellDist != Vector3i::Zero() ? sc.cell->intrShiftPos(I.cellDist) : Vector3r::Zero();
+	return static_cast<IGeomFunctor*>(e.f)->go(*B1.shape, *B2.shape, *B1.state, *B2.state, shift2, force, I);
 }
 
 void IPhysDispatcher::explicitAction(const std::shared_ptr<Material>& m1, const std::shared_ptr<Material>& m2, Interaction& I) {

@@ -79,6 +79,12 @@ struct FusedKernel {
 	// one contact after the other: Kernel's results on each; returns a bit (1 << k) for each contact gone
 	using BatchKernel = unsigned (*)(IGeomFunctor& ig2, LawFunctor& law, const SphereArrays& a, InteractionContainer::Hot* const* c);
 	static constexpr int batchSize = 4;
+	// a contact crossing the periodic cell: the second body's image at x2 + dx, moving at v2 + dv (Cell::intrShiftPos,
+	// Cell::intrShiftVel of the interaction's cellDist), and Kernel's results with it
+	struct Shift {
+		Vector3r dx, dv;
+	};
+	using ShiftedKernel = bool (*)(IGeomFunctor& ig2, LawFunctor& law, const SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& g, IPhys& p, const Shift& s);
 
 	const ClassInfo *ig2, *geom, *phys, *law;
 	// the kernel for this step's settings of the two functors and the scene's energy tracking, or nullptr: the
@@ -86,12 +92,16 @@ struct FusedKernel {
 	Kernel (*step)(const IGeomFunctor& ig2, const LawFunctor& law, bool trackEnergy) = nullptr;
 	// step's batch kernel, or nullptr
 	BatchKernel (*batch)(Kernel step) = nullptr;
+	// step's kernel for contacts crossing the periodic cell, or nullptr (they take the generic path)
+	ShiftedKernel (*shifted)(Kernel step) = nullptr;
 	// may move I's geometry and physics into one allocation (when nothing else refers to them), so that the kernel
 	// finds them next to each other in memory
 	void (*pack)(Interaction& I) = nullptr;
 	// contacts served so far by the kernels of this row, one at a time and four at a time (the per-path counters
 	// of the tests: a fast path silently switched off cannot pass)
 	mutable std::atomic<long> servedOne { 0 }, servedFour { 0 };
+	// (of servedOne, the contacts crossing the periodic cell)
+	mutable std::atomic<long> servedShifted { 0 };
 
 	std::string               name() const;  // "Ig2+Law2" (the per-path counters' key)
 	static void               add(FusedKernel* row);

@@ -153,9 +153,11 @@ void Scene::moveToNextTimeStep() {
 }
 
 void Scene::setPeriodic(bool p) {
-	if (p && !(isPeriodic && cell)) cell = std::make_shared<Cell>();
-	if (!p) cell.reset();
+	if (p == isPeriodic && (!p || cell)) return;
+	if (p) cell = std::make_shared<Cell>();
+	else cell.reset();
 	isPeriodic = p;
+	Interaction::edits++;  // (what the contact loop knew of the interactions: whether they cross the cell)
 }
 
 std::string Scene::getTag(const std::string& key, bool& found) const {

@@ -990,6 +990,13 @@ void exposeOmega() {
 			d[r->name()] = bp::make_tuple(r->servedOne.load(), r->servedFour.load());
 		return d;
 	});
+	// of those served one at a time, the contacts crossing the periodic cell: {"Ig2+Law2": count}
+	def("_fusedKernelsShifted", +[]() {
+		bp::dict d;
+		for (const FusedKernel* r : FusedKernel::rows())
+			d[r->name()] = r->servedShifted.load();
+		return d;
+	});
 	// whether the AVX2 copies of the per-step loops run (and with them the four-at-a-time kernels)
 	def("_avx2", +[]() { return useAvx2(); });
 	def("_setNumThreads", &setNumThreads);

@@ -89,6 +89,7 @@ namespace {
 				b->state->refPos = b->state->pos;
 				b->state->refOri = b->state->ori;
 			}
+		if (scene().isPeriodic && scene().cell) scene().cell->refHSize = scene().cell->hSize, scene().cell->update();
 	}
 
 	bp::list functorBases(const Functor& f) {
@@ -160,6 +161,7 @@ namespace {
 		if (findMaxId) return bp::make_tuple(static_cast<double>(e), id);
 		return bp::object(static_cast<double>(e));
 	}
+	Matrix3r flipCell(const Matrix3r& flip) { return shop::flipCell(scene(), flip); }
 	std::shared_ptr<Interaction> createInteraction(long id1, long id2, bool virtualI) {
 		Scene& s  = scene();
 		auto&  b1 = s.bodies->at(id1);
@@ -172,6 +174,12 @@ namespace {
 		if (!il) throw std::runtime_error("createInteraction needs an InteractionLoop in O.engines (its functors make the interaction).");
 		auto I      = std::make_shared<Interaction>(Body::id_t(id1), Body::id_t(id2));
 		I->iterBorn = s.iter;
+		if (s.isPeriodic && s.cell) {
+			// (the image of #2 nearest to #1: its cell in the unsheared coordinates, where the cells are boxes)
+			const Vector3r d = s.cell->unshearPt(b1->state->pos - b2->state->pos);
+			for (int k = 0; k < 3; k++)
+				I->cellDist[k] = int(math::floor(d[k] / s.cell->size[k] + Real(0.5)));
+		}
 		for (auto& f : il->geomDispatcher->functors)
 			f->scene = &s;
 		for (auto& f : il->physDispatcher->functors)
@@ -334,6 +342,7 @@ void exposePkg() {
 	bp::def("PWaveTimeStep", YADE_ACCESS(&PWaveTimeStep), "Get timestep accoring to the velocity of P-Wave propagation; computed from sphere radii, rigidities and masses.");
 	bp::def("unbalancedForce", YADE_ACCESS(&unbalancedForce), (arg("useMaxForce") = false), "Compute the ratio of mean (or maximum, if *useMaxForce*) summary force on bodies and mean force magnitude on interactions. For perfectly static equilibrium, summary force on all bodies is zero (since forces from interactions cancel out and induce no acceleration of particles); this ratio will tend to zero as simulation stabilizes, though zero is never reached because of finite precision computation. Sufficiently small value can be e.g. 1e-2 or smaller, depending on how much equilibrium it should be.");
 	bp::def("kineticEnergy", YADE_ACCESS(&kineticEnergy), (arg("findMaxId") = false), "Compute overall kinetic energy of the simulation as\n\n.. math:: \\sum\\frac{1}{2}\\left(m_i\\vec{v}_i^2+\\vec{\\omega}(\\mat{I}\\vec{\\omega}^T)\\right).\n\nFor :yref:`aspherical<Body.aspherical>` bodies, the inertia tensor $\\mat{I}$ is transformed to global frame, before multiplied by $\\vec{\\omega}$, therefore the value should be accurate.");
+	bp::def("flipCell", YADE_ACCESS(&flipCell), (arg("flip") = Matrix3r(Matrix3r::Zero())), "Flip periodic cell so that angles between $R^3$ axes and transformed axes are as small as possible, using the two following facts:1. repeating in $R^3$ space the corners of a periodic cell defines a regular grid; 2. two cells leading through this process to a unique grid are equivalent and can be flipped one over another. Flipping necessitates adjustment of :yref:`Interaction.cellDist` for interactions that cross the boundary and didn't before (or vice versa), and re-initialization of collider. The *flip* argument can be used to specify desired flip: integers, each column for one axis; if zero matrix, best fit (minimizing the angles) is computed automatically.\n\nIn c++, this function is accessible as ``Shop::flipCell``.");
 	bp::def("createInteraction", YADE_ACCESS(&createInteraction), (arg("id1"), arg("id2"), arg("virtualI") = false), "Create interaction between given bodies by hand.\n\nIf virtualI=False, current engines are searched for :yref:`IGeomDispatcher` and :yref:`IPhysDispatcher` (might be both hidden in :yref:`InteractionLoop`). Geometry is created using ``force`` parameter of the :yref:`geometry dispatcher<IGeomDispatcher>`, wherefore the interaction will exist even if bodies do not spatially overlap and the functor would return ``false`` under normal circumstances.\n\nIf virtualI=True the interaction is left in a virtual state.\n\n.. warning:: This function will very likely behave incorrectly for periodic simulations (though it could be extended it to handle it farily easily).");
 	bp::def("getSpheresVolume", YADE_ACCESS(&getSpheresVolume), (arg("mask") = -1), "Compute the total volume of spheres in the simulation, mask parameter is considered");
 	bp::def("getSpheresMass", YADE_ACCESS(&getSpheresMass), (arg("mask") = -1), "Compute the total mass of spheres in the simulation, mask parameter is considered");

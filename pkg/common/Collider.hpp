@@ -41,7 +41,10 @@ public:
 	        ((bool, allowBiggerThanPeriod, false, 0, "If true, tests on bodies sizes will be disabled, and the simulation will run normaly even if bodies larger than period are found. It can be useful when the periodic problem include e.g. a floor modelized with wall/box/facet.\nBe sure you know what you are doing if you touch this flag. The result is undefined if one large body moves out of the (0,0,0) period."))
 	        ((long, lastBodyCount, -1, Attr::hidden, "Number of body slots at the last run (a change triggers a run)."))
 	        ((Real, effectiveVerletDist, -1, Attr::hidden, "The Verlet distance actually used (after the automatic computation)."))
-	        ((Real, overlapTolerance, 1e-7, 0, "Tolerance on determining overlap. In rare cases different parts of the code can inconsistently lead to different results in terms of overlap, with false negative by spheres.containsPoint(...) resulting in infinite loop and/or floating point exceptions.")));
+	        ((Real, overlapTolerance, 1e-7, 0, "Tolerance on determining overlap. In rare cases different parts of the code can inconsistently lead to different results in terms of overlap, with false negative by spheres.containsPoint(...) resulting in infinite loop and/or floating point exceptions."))
+	        ((bool, periodic, false, Attr::readonly, "Whether the collider is in periodic mode (read-only; for debugging) |yupdate|"))
+	        ((Matrix3r, hSizeAtRun, (Matrix3r::Zero()), Attr::hidden, "The periodic cell's hSize at the last run (its change since then may bring images of bodies nearer: isActivated)."))
+	        ((Vector3r, cellSpan, (Vector3r::Ones()), Attr::hidden, "At the last run, per axis: 1 plus the spread of the bodies' periods (an interaction's cellDist is at most this in absolute value).")));
 	bool isActivated() override;
 	void action() override;
 	bool keepsKinematics() const override { return true; }
@@ -77,7 +80,21 @@ private:
 	// only for having been loaded: restarts stay bit-exact)
 	unsigned long         shapeEditsAtRun = Shape::edits.load();
 	const Scene*          refsScene = nullptr;  // (the same engines may run on two scenes in turn)
-	bool                  checkObjects();  // isActivated on the Body, State and Bound objects; fills refs
+	bool                  checkObjects(Real cellMargin = 0);  // isActivated on the Body, State and Bound objects; fills refs
+	// The periodic cell (doc/DESIGN.md): the pairs over the bounds wrapped into the cell, with their cellDist
+	// (pairCells, parallel to pairs); isActivated's margin for the cell's change since the last run (half the largest
+	// motion it can have given an image of a body relative to another: a run when a body moved more than its sweep
+	// less this; NaN: run)
+	void                  detectPairsPeri();
+	Real                  cellMargin() const;
+	std::vector<Vector3i> pairCells;
+	struct PeriBox {
+		Vector3r   min, max;  // (wrapped into the cell, unsheared coordinates; a big body's as they are)
+		Vector3i   period;
+		int        id;
+		Membership m;
+	};
+	std::vector<PeriBox> periSmall, periMid, periBig;
 	// (isActivated's shortcut, valid while sweepBound: the approach at the last check of all bodies, the smallest
 	// margin a sphere in the arrays had left in its sweep then, the other bounded bodies)
 	bool                  sweepBound      = false;

@@ -81,6 +81,29 @@ namespace {
 		h.until = approach + gap * (1 - 1e-9) - 1e-14 * approach;
 		return true;
 	}
+	// A pair crossing the periodic cell keeps its cellDist in its entry: 8 bits per component in `law`'s upper 24 bits
+	// (false if a component does not fit: the pair then takes the generic path)
+	YADE_ALWAYS_INLINE bool packCells(const Vector3i& c, int& packed) {
+		for (int k = 0; k < 3; k++)
+			if (c[k] < -128 || c[k] > 127) return false;
+		packed = int((unsigned(c[0]) & 0xffu) << 8 | (unsigned(c[1]) & 0xffu) << 16 | (unsigned(c[2]) & 0xffu) << 24);
+		return true;
+	}
+	YADE_ALWAYS_INLINE Vector3i unpackCells(int law) {
+		const unsigned u = unsigned(law);
+		return Vector3i(int(int8_t(u >> 8)), int(int8_t(u >> 16)), int(int8_t(u >> 24)));
+	}
+	// the shift of such a pair's second body (as the generic path's, Cell::intrShiftPos and intrShiftVel)
+	YADE_ALWAYS_INLINE FusedKernel::Shift shiftOf(const Cell& cell, int law) {
+		const Vector3i c = unpackCells(law);
+		return { cell.intrShiftPos(c), cell.intrShiftVel(c) };
+	}
+	// a potential pair of spheres crossing the cell still apart, by the Ig2's own test (Ig2_Sphere_Sphere_ScGeom::goImpl)
+	YADE_ALWAYS_INLINE bool stillApartShifted(const InteractionContainer::Hot& h, const FusedKernel::PosRad* PR, Real factor, const Cell& cell) {
+		const FusedKernel::PosRad &p1 = PR[h.id1], &p2 = PR[h.id2];
+		const Real                d2 = ((p2.pos + cell.intrShiftPos(unpackCells(h.law))) - p1.pos).squaredNorm();
+		return d2 > math::pow2(factor * (p1.rad + p2.rad));
+	}
 }
 
 void InteractionLoop::action() {
@@ -201,6 +224,7 @@ void InteractionLoop::action() {
 		v.push_back(FunctorTime { f, ns, 1 });
 	};
 
+	const Cell* const cell = sc.isPeriodic && sc.cell ? sc.cell.get() : nullptr;
 	auto processGeneric = [&](Interaction& I) {
 		if (!I.isActive) return;
 		if (size_t(I.id1) >= nb || size_t(I.id2) >= nb || !bodies[I.id1] || !bodies[I.id2]) {
@@ -220,17 +244,20 @@ void InteractionLoop::action() {
 			if (e.swap) {
 				std::swap(I.id1, I.id2);
 				std::swap(b1, b2);
+				I.cellDist = -I.cellDist;  // (the shift is of the second body)
 			}
 			I.geomF = e.f;
 		}
-		const bool wasReal = I.isReal();
-		bool       contact;
+		const bool     wasReal = I.isReal();
+		bool           contact;
+		// (a periodic scene: the shift of #2's image, Cell::intrShiftPos)
+		const Vector3r shift2 = cell && I.cellDist != Vector3i::Zero() ? cell->intrShiftPos(I.cellDist) : Vector3r::Zero();
 		if (timing) {
 			auto t0 = std::chrono::steady_clock::now();
-			contact = static_cast<IGeomFunctor*>(I.geomF)->go(*b1->shape, *b2->shape, *b1->state, *b2->state, Vector3r::Zero(), false, I);
+			contact = static_cast<IGeomFunctor*>(I.geomF)->go(*b1->shape, *b2->shape, *b1->state, *b2->state, shift2, false, I);
 			addTime(I.geomF, t0);
 		} else
-			contact = static_cast<IGeomFunctor*>(I.geomF)->go(*b1->shape, *b2->shape, *b1->state, *b2->state, Vector3r::Zero(), false, I);
+			contact = static_cast<IGeomFunctor*>(I.geomF)->go(*b1->shape, *b2->shape, *b1->state, *b2->state, shift2, false, I);
 		if (!contact) {
 			if (wasReal) I.reset();  // the law's contact is gone; the pair stays potential for the collider to judge
 			return;
@@ -299,8 +326,14 @@ void InteractionLoop::action() {
 			return;
 		const bool spheres = I.geomF == sphereFunctor;
 		if (spheres && quickPR[I.id1].rad < 0) return;
+		// (a pair crossing the periodic cell: its own kinds, its cellDist in the entry)
+		int        cells   = 0;
+		const bool shifted = cell && I.cellDist != Vector3i::Zero();
+		if (shifted && !packCells(I.cellDist, cells)) return;
 		if (!I.geom) {
-			if (spheres) h.kind = HOT_POTENTIAL, h.until = approach;  // (checked again in the next step)
+			if (shifted) {
+				if (spheres) h.kind = HOT_POTENTIAL_SHIFTED, h.law = cells;
+			} else if (spheres) h.kind = HOT_POTENTIAL, h.until = approach;  // (checked again in the next step)
 			else if (static_cast<IGeomFunctor*>(I.geomF)->wallSphereTest() && bodies[I.id1]->shape &&
 			         &bodies[I.id1]->shape->classInfo() == &Wall::staticClassInfo())
 				h.setKind(HOT_WALL_POTENTIAL);
@@ -318,17 +351,19 @@ void InteractionLoop::action() {
 				if (kernels[j].ig2 == ig2 && kernels[j].law == law && kernels[j].row == row) ix = j;
 			if (ix < 0 && nKernels < int(kernels.size())) {
 				const auto step   = row->step(*ig2, *law, sc.trackEnergy);
-				kernels[nKernels] = { ig2, law, row, step, step ? row->batch(step) : nullptr };
+				kernels[nKernels] = { ig2, law, row, step, step ? row->batch(step) : nullptr, step ? row->shifted(step) : nullptr };
 				ix                = nKernels++;
 			}
 		}
 		if (ix < 0) return;  // (more laws with kernels than slots: the others take the generic path)
+		if (shifted && !kernels[ix].shifted) return;
 		row->pack(I);
-		h.kind = HOT_REAL, h.law = ix, h.geom = I.geom.get(), h.phys = I.phys.get();
+		h.kind = shifted ? HOT_REAL_SHIFTED : HOT_REAL, h.law = ix | cells, h.geom = I.geom.get(), h.phys = I.phys.get();
 	};
 	for (int j = 0; j < nKernels; j++) {
-		kernels[j].step  = kernels[j].row->step(*kernels[j].ig2, *kernels[j].law, sc.trackEnergy);
-		kernels[j].batch = kernels[j].step ? kernels[j].row->batch(kernels[j].step) : nullptr;
+		kernels[j].step    = kernels[j].row->step(*kernels[j].ig2, *kernels[j].law, sc.trackEnergy);
+		kernels[j].batch   = kernels[j].step ? kernels[j].row->batch(kernels[j].step) : nullptr;
+		kernels[j].shifted = kernels[j].step ? kernels[j].row->shifted(kernels[j].step) : nullptr;
 	}
 	sc.forces.resize(nb, nThreads);
 	// one interaction: from the arrays when its entry says how, else on the objects
@@ -397,12 +432,16 @@ void InteractionLoop::action() {
 		long       kept = 0;
 		// the contacts each slot's kernels served (FusedKernel's per-path counters, added after the walk)
 		long servedOne[std::tuple_size_v<decltype(kernels)>] = {}, servedFour[std::tuple_size_v<decltype(kernels)>] = {};
+		long servedShifted[std::tuple_size_v<decltype(kernels)>] = {};
 		// a real contact whose kernel returned false: reset (a pair of spheres is tested from the arrays from the next
 		// step on, other pairs go by the objects)
 		auto ended = [&](long i, const KernelSlot& ks) {
 			InteractionContainer::Hot& h = H[i];
 			intrs[i]->reset();
-			if (ks.ig2 == sphereFunctor) h.kind = HOT_POTENTIAL, h.geom = nullptr, h.until = appr;
+			if (h.kind == HOT_REAL_SHIFTED) {
+				if (ks.ig2 == sphereFunctor) h.kind = HOT_POTENTIAL_SHIFTED, h.geom = nullptr, h.phys = nullptr;  // (its cellDist kept in law)
+				else h.setKind(HOT_UNKNOWN);
+			} else if (ks.ig2 == sphereFunctor) h.kind = HOT_POTENTIAL, h.geom = nullptr, h.until = appr;
 			else h.setKind(HOT_UNKNOWN);
 		};
 		// Real contacts of a slot with a batch kernel wait here until there are four, which it then runs at once; any
@@ -460,6 +499,17 @@ void InteractionLoop::action() {
 				servedOne[h.law]++;
 				if (!ks.step(*ks.ig2, *ks.law, a, h.id1, h.id2, *h.geom, *h.phys)) ended(i, ks);
 				return false;
+			} else if (h.kind == HOT_POTENTIAL_SHIFTED) {
+				if (stillApartShifted(h, PR, factor, *cell)) return false;
+			} else if (h.kind == HOT_REAL_SHIFTED) {
+				const int         slot = h.law & 0xff;
+				const KernelSlot& ks   = kernels[slot];
+				if (ks.shifted) {
+					if (queued && (energyOrder || inQueue(h.id1, h.id2))) flush();
+					servedOne[slot]++, servedShifted[slot]++;
+					if (!ks.shifted(*ks.ig2, *ks.law, a, h.id1, h.id2, *h.geom, *h.phys, shiftOf(*cell, h.law))) ended(i, ks);
+					return false;
+				}
 			}
 			if (queued) flush();
 			process(*intrs[i], h);
@@ -506,6 +556,7 @@ void InteractionLoop::action() {
 		for (size_t j = 0; j < kernels.size(); j++) {
 			if (servedOne[j]) kernels[j].row->servedOne.fetch_add(servedOne[j], std::memory_order_relaxed);
 			if (servedFour[j]) kernels[j].row->servedFour.fetch_add(servedFour[j], std::memory_order_relaxed);
+			if (servedShifted[j]) kernels[j].row->servedShifted.fetch_add(servedShifted[j], std::memory_order_relaxed);
 		}
 	};
 	S.ic = nullptr;  // (until the walk is done: anything escaping it makes the next step rebuild the lanes)

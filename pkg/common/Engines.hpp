@@ -63,7 +63,8 @@ public:
 	bool keepsKinematics() const override { return true; }
 	long   hotSerial = 0;                   // the loop's number of its last filling of InteractionContainer::hot
 	// what InteractionContainer::hot entries mean (kind)
-	enum { HOT_UNKNOWN = 0, HOT_POTENTIAL = 1, HOT_REAL = 2, HOT_WALL_POTENTIAL = 3 };
+	// (the last two: pairs crossing the periodic cell, their cellDist in `law`'s upper 24 bits, see packCells)
+	enum { HOT_UNKNOWN = 0, HOT_POTENTIAL = 1, HOT_REAL = 2, HOT_WALL_POTENTIAL = 3, HOT_REAL_SHIFTED = 4, HOT_POTENTIAL_SHIFTED = 5 };
 	// the laws with fused sphere kernels of the real contacts (InteractionContainer::Hot::law indexes this)
 	struct KernelSlot {
 		IGeomFunctor*              ig2   = nullptr;
@@ -71,6 +72,7 @@ public:
 		const FusedKernel*         row   = nullptr;  // the table's row for ig2, law and the contacts' classes
 		FusedKernel::Kernel        step  = nullptr;  // row's kernel for this step's settings, or nullptr: the generic path
 		FusedKernel::BatchKernel   batch = nullptr;  // step's for four contacts at once, or nullptr
+		FusedKernel::ShiftedKernel shifted = nullptr;  // step's for contacts crossing the periodic cell, or nullptr
 	};
 	std::array<KernelSlot, 8> kernels;
 	int                       nKernels = 0;

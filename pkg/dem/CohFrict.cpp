@@ -178,8 +178,9 @@ bool Law2_ScGeom6D_CohFrictPhys_CohesionMoment::go(IGeom& ig, IPhys& ip, Interac
 	F.grow(I.id1), F.grow(I.id2);
 	const int t = omp_get_thread_num();
 	if (t) F.markUnsynced();
-	return apply(static_cast<ScGeom6D&>(ig), static_cast<CohFrictPhys&>(ip), I.id1, I.id2, *(*sc.bodies)[I.id1]->state, *(*sc.bodies)[I.id2]->state,
-	             F.forceData(t), F.torqueData(t));
+	const ImageState image2(sc, I, *(*sc.bodies)[I.id2]->state);  // (#2's image in a periodic cell)
+	return apply(static_cast<ScGeom6D&>(ig), static_cast<CohFrictPhys&>(ip), I.id1, I.id2, *(*sc.bodies)[I.id1]->state, image2.get(), F.forceData(t),
+	             F.torqueData(t));
 }
 
 // The law's kernel description (pkg/dem/FusedContact.hpp): the formulas of namespace cohfrict composed for the common

@@ -29,6 +29,9 @@ template <class T> YADE_ALWAYS_INLINE V3<T> shiftedPos(const V3<T>& x, NoShift) 
 template <class T> YADE_ALWAYS_INLINE V3<T> shiftedVel(const V3<T>& v, NoShift) { return v; }
 template <class T> YADE_ALWAYS_INLINE V3<T> shiftedPos(const V3<T>& x, const CellShift<T>& s) { return x + s.dx; }
 template <class T> YADE_ALWAYS_INLINE V3<T> shiftedVel(const V3<T>& v, const CellShift<T>& s) { return v + s.dv; }
+// one coordinate of #2's position (ax: 0, 1, 2)
+YADE_ALWAYS_INLINE Real shiftedCoord(Real x, int, NoShift) { return x; }
+YADE_ALWAYS_INLINE Real shiftedCoord(Real x, int ax, const CellShift<Real>& s) { return x + (ax == 0 ? s.dx.x : ax == 1 ? s.dx.y : s.dx.z); }
 
 // the kinematics of the two bodies, #2 shifted (positions, velocities, angular velocities)
 template <class T, class Shift>

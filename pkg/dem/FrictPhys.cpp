@@ -165,6 +165,8 @@ YADE_ALWAYS_INLINE bool Law2_ScGeom_FrictPhys_CundallStrack::apply(ScGeom& geom,
 bool Law2_ScGeom_FrictPhys_CundallStrack::go(IGeom& ig, IPhys& ip, Interaction& I) {
 	const Vector3r *pos1 = nullptr, *pos2 = nullptr;
 	if (!sphericalBodies) pos1 = &(*scene->bodies)[I.id1]->state->pos, pos2 = &(*scene->bodies)[I.id2]->state->pos;
+	const ImageState image2(*scene, I, *(*scene->bodies)[I.id2]->state);  // (#2's image in a periodic cell)
+	if (pos2) pos2 = &image2.get().pos;
 	auto& F = scene->forces;
 	F.grow(I.id1), F.grow(I.id2);
 	const int t = omp_get_thread_num();

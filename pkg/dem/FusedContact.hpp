@@ -176,10 +176,16 @@ namespace fused {
 		using Geom                   = ScGeom;
 		static constexpr bool batch  = true;  // (four at a time below)
 		static bool           fusable(const Ig2& f) { return f.avoidGranularRatcheting; }
-		static YADE_ALWAYS_INLINE void update(ContactGeom<Real>& c, const Ig2&, const SphereArrays& a, Body::id_t id1, Body::id_t id2, const ScGeom& g) {
+		static YADE_ALWAYS_INLINE void update(ContactGeom<Real>& c, const Ig2& f, const SphereArrays& a, Body::id_t id1, Body::id_t id2, const ScGeom& g) {
+			updateShifted(c, f, a, id1, id2, g, NoShift {});
+		}
+		// (#2 at its image s: a contact crossing the periodic cell)
+		template <class Shift>
+		static YADE_ALWAYS_INLINE void updateShifted(ContactGeom<Real>& c, const Ig2&, const SphereArrays& a, Body::id_t id1, Body::id_t id2, const ScGeom& g,
+		                                             const Shift& s) {
 			const FusedKernel::PosRad &p1 = a.pr[id1], &p2 = a.pr[id2];
 			const FusedKernel::VelAng &v1 = a.va[id1], &v2 = a.va[id2];
-			setBodies(c, S3(p1.pos), S3(v1.vel), S3(v1.angVel), S3(p2.pos), S3(v2.vel), S3(v2.angVel), NoShift {});
+			setBodies(c, S3(p1.pos), S3(v1.vel), S3(v1.angVel), S3(p2.pos), S3(v2.vel), S3(v2.angVel), s);
 			c.dt = a.dt;
 			sphereSphereGeom(c, p1.rad, p2.rad);
 			contactIncrements(c, S3(g.normal), true);
@@ -194,6 +200,11 @@ namespace fused {
 		static constexpr bool batch = false;
 		static bool           fusable(const Ig2& f) { return f.noRatch; }
 		static YADE_ALWAYS_INLINE void update(ContactGeom<Real>& c, const Ig2& f, const SphereArrays& a, Body::id_t id1, Body::id_t id2, const ScGeom& g) {
+			updateShifted(c, f, a, id1, id2, g, NoShift {});
+		}
+		template <class Shift>
+		static YADE_ALWAYS_INLINE void updateShifted(ContactGeom<Real>& c, const Ig2& f, const SphereArrays& a, Body::id_t id1, Body::id_t id2, const ScGeom& g,
+		                                             const Shift& s) {
 			const Body&                 wb = *a.bodies[id1];
 			const Wall&                 w  = static_cast<const Wall&>(*wb.shape);
 			const State&                s1 = *wb.state;
@@ -201,9 +212,9 @@ namespace fused {
 			const FusedKernel::VelAng&  v2 = a.va[id2];
 			const int                   ax = w.axis;
 			const Real                  r  = p2.rad;
-			const Real dist = p2.pos[ax] - s1.pos[ax];
+			const Real dist = shiftedCoord(p2.pos[ax], ax, s) - s1.pos[ax];
 			const Real side = w.sense == 0 ? (g.normal[ax] >= 0 ? Real(1) : Real(-1)) : Real(w.sense);  // (an existing contact)
-			setBodies(c, S3(s1.pos), S3(s1.vel), S3(s1.angVel), S3(p2.pos), S3(v2.vel), S3(v2.angVel), NoShift {});
+			setBodies(c, S3(s1.pos), S3(s1.vel), S3(s1.angVel), S3(p2.pos), S3(v2.vel), S3(v2.angVel), s);
 			c.dt = a.dt;
 			wallSphereGeom(c, ax, side, dist, r, f.hertzian ? Real(1e8) * r : r);
 			contactIncrements(c, S3(g.normal), true);
@@ -272,13 +283,21 @@ namespace fused {
 		else return K::template compute<T, M>(L, in, c);
 	}
 
-	template <class Geo, class K, bool energy>
-	YADE_ALWAYS_INLINE bool runOne(IGeomFunctor& ig2, LawFunctor& law, const SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip) {
+	// (a geometry kind that can take #2 at its periodic image: updateShifted; a law whose rare contacts go to its own
+	// code, which reads the bodies' states, cannot)
+	template <class Geo, class = void> struct Shiftable : std::false_type { };
+	template <class Geo>
+	struct Shiftable<Geo, std::void_t<decltype(&Geo::template updateShifted<CellShift<Real>>)>> : std::true_type { };
+
+	template <class Geo, class K, bool energy, class Shift = NoShift>
+	YADE_ALWAYS_INLINE bool runOne(IGeomFunctor& ig2, LawFunctor& law, const SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& ig, IPhys& ip,
+	                               const Shift& s = {}) {
 		using Geom            = typename Geo::Geom;
 		Geom&                  g  = static_cast<Geom&>(ig);
 		const auto&            f2 = static_cast<const typename Geo::Ig2&>(ig2);
 		ContactGeom<Real>      c;
-		Geo::update(c, f2, a, id1, id2, g);
+		if constexpr (std::is_same_v<Shift, NoShift>) Geo::update(c, f2, a, id1, id2, g);
+		else Geo::updateShifted(c, f2, a, id1, id2, g, s);
 		g.store(c);
 		Geo::finish(g, f2, a, id1, id2);
 		const typename K::Law& L = static_cast<const typename K::Law&>(law);
@@ -451,6 +470,31 @@ namespace fused {
 			return runFour<Geo, K, energy>(ig2, law, a, c);
 		}
 #endif
+		// a contact crossing the periodic cell (the shift made a CellShift; what one() does, with #2 at its image)
+		template <bool energy>
+		static bool oneShifted(IGeomFunctor& ig2, LawFunctor& law, const SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& g, IPhys& p,
+		                       const FusedKernel::Shift& s) {
+			return runOne<Geo, K, energy>(ig2, law, a, id1, id2, g, p, CellShift<Real> { S3(s.dx), S3(s.dv) });
+		}
+#if defined(YADE_AVX2_CLONES)
+		template <bool energy>
+		YADE_TARGET_AVX2 static bool oneShiftedAvx2(IGeomFunctor& ig2, LawFunctor& law, const SphereArrays& a, Body::id_t id1, Body::id_t id2, IGeom& g, IPhys& p,
+		                                            const FusedKernel::Shift& s) {
+			return runOne<Geo, K, energy>(ig2, law, a, id1, id2, g, p, CellShift<Real> { S3(s.dx), S3(s.dv) });
+		}
+#endif
+		static FusedKernel::ShiftedKernel shifted(FusedKernel::Kernel s) {
+			if constexpr (Shiftable<Geo>::value && !HasRare<K>::value) {
+#if defined(YADE_AVX2_CLONES)
+				if (s == &oneAvx2<false>) return &oneShiftedAvx2<false>;
+				if (s == &oneAvx2<true>) return &oneShiftedAvx2<true>;
+#endif
+				if (s == &one<false>) return &oneShifted<false>;
+				if (s == &one<true>) return &oneShifted<true>;
+			}
+			(void)s;
+			return nullptr;
+		}
 		static FusedKernel::Kernel step(const IGeomFunctor& ig2, const LawFunctor& law, bool energy) {
 			if (!Geo::fusable(static_cast<const typename Geo::Ig2&>(ig2)) || !K::fusable(static_cast<const typename K::Law&>(law))) return nullptr;
 #if defined(YADE_AVX2_CLONES)
@@ -486,7 +530,7 @@ namespace fused {
 			static FusedKernel r;
 			r.ig2 = &Geo::Ig2::staticClassInfo(), r.geom = &Geo::Geom::staticClassInfo(), r.phys = &K::Phys::staticClassInfo();
 			r.law = &K::Law::staticClassInfo();
-			r.step = &step, r.batch = &batch, r.pack = &pack;
+			r.step = &step, r.batch = &batch, r.pack = &pack, r.shifted = &shifted;
 			return &r;
 		}
 	};

@@ -315,14 +315,16 @@ YADE_FUSED_KERNEL(fused::SphereSphere, MindlinKernel)
 YADE_FUSED_KERNEL(fused::WallSphere, MindlinKernel)
 
 bool Law2_ScGeom_MindlinPhys_Mindlin::go(IGeom& ig, IPhys& ip, Interaction& I) {
-	const Buffers B = buffers(*scene, I);
-	return apply(static_cast<ScGeom&>(ig), static_cast<MindlinPhys&>(ip), I.id1, I.id2, *(*scene->bodies)[I.id1], *(*scene->bodies)[I.id2], B.force, B.torque);
+	const Buffers    B = buffers(*scene, I);
+	const ImageState image2(*scene, I, *(*scene->bodies)[I.id2]->state);  // (#2's image in a periodic cell)
+	return apply(static_cast<ScGeom&>(ig), static_cast<MindlinPhys&>(ip), I.id1, I.id2, *(*scene->bodies)[I.id1], *(*scene->bodies)[I.id2], B.force, B.torque,
+	             &image2.get());
 }
 
 // The law on one contact: the kernel's load/compute/store/energies on the objects, and what the kernels leave to it
 // (a contact kept apart with neverErase, calcEnergy's sums)
 bool Law2_ScGeom_MindlinPhys_Mindlin::apply(ScGeom& g, MindlinPhys& p, Body::id_t id1, Body::id_t id2, const Body& b1, const Body& b2, Vector3r* force,
-                                            Vector3r* torque) {
+                                            Vector3r* torque, const State* state2) {
 	using K       = MindlinKernel;
 	const Real un = g.penetrationDepth;
 	if (un < 0) {
@@ -333,7 +335,7 @@ bool Law2_ScGeom_MindlinPhys_Mindlin::apply(ScGeom& g, MindlinPhys& p, Body::id_
 		return true;
 	}
 	Scene&                  sc = *scene;
-	const ContactGeom<Real> c  = contactGeomOf(g, KinRef(*b1.state), KinRef(*b2.state), Vector3r::Zero(), sc.dt);
+	const ContactGeom<Real> c  = contactGeomOf(g, KinRef(*b1.state), KinRef(state2 ? *state2 : *b2.state), Vector3r::Zero(), sc.dt);
 	const Rows<Real>        rows { K::base(p) };
 	K::In<Real>             in = K::load(rows);
 	in.mbar                    = K::mass(in, b1, b2);
@@ -411,8 +413,9 @@ bool Law2_ScGeom_MindlinPhys_HertzWithLinearShear::go(IGeom& ig, IPhys& ip, Inte
 		p.isSliding = false;
 		return true;
 	}
-	Scene&       sc = *scene;
-	const State &s1 = *(*sc.bodies)[I.id1]->state, &s2 = *(*sc.bodies)[I.id2]->state;
+	Scene&           sc = *scene;
+	const ImageState image2(sc, I, *(*sc.bodies)[I.id2]->state);  // (#2's image in a periodic cell)
+	const State &    s1 = *(*sc.bodies)[I.id1]->state, &s2 = image2.get();
 	// nonLin 3: the shear increment from McNamara's relative velocity, whatever the Ig2 used
 	const S3 shearInc = nonLin > 2 ? tangential(g.getIncidentVel(KinRef(s1), KinRef(s2), Vector3r::Zero(), true), g.normal) * sc.dt : S3(g.shearInc);
 	const hm::LinearShearOut<Real, bool> o = hm::hertzLinearShear(p.kno, p.kso, p.tangensOfFrictionAngle, un, S3(g.normal), S3(g.orthonormal_axis),
@@ -445,7 +448,8 @@ bool Law2_ScGeom_MindlinPhys_MindlinDeresiewitz::go(IGeom& ig, IPhys& ip, Intera
 		return true;
 	}
 	Scene&                  sc  = *scene;
-	const State &           s1 = *(*sc.bodies)[I.id1]->state, &s2 = *(*sc.bodies)[I.id2]->state;
+	const ImageState        image2(sc, I, *(*sc.bodies)[I.id2]->state);  // (#2's image in a periodic cell)
+	const State &           s1 = *(*sc.bodies)[I.id1]->state, &s2 = image2.get();
 	const hm::Normal<Real>  nrm = hm::hertzNormal(p.kno, un, Real(0));
 	const S3                n(g.normal), orth(g.orthonormal_axis), twist(g.twist_axis), du(g.shearInc);
 	// (dN: the normal force's change since the previous step; none at the contact's first step, where the force

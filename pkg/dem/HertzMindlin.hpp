@@ -308,7 +308,9 @@ public:
 	std::vector<std::string> argTypes() const override { return { "ScGeom", "MindlinPhys" }; }
 	bool                     go(IGeom& g, IPhys& p, Interaction& I) override;
 	// the law on one contact (go() and the fused kernel), the forces into these buffers
-	bool apply(ScGeom& g, MindlinPhys& p, Body::id_t id1, Body::id_t id2, const Body& b1, const Body& b2, Vector3r* force, Vector3r* torque);
+	// (state2: #2's image in a periodic cell, if not b2's state)
+	bool apply(ScGeom& g, MindlinPhys& p, Body::id_t id1, Body::id_t id2, const Body& b1, const Body& b2, Vector3r* force, Vector3r* torque,
+	           const State* state2 = nullptr);
 	// the Python methods
 	Real normElastEnergy() const;
 	Real contactsAdhesive() const;

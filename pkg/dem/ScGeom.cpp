@@ -23,9 +23,10 @@ bool Ig2_Sphere_Sphere_ScGeom::go(const Shape& sh1, const Shape& sh2, const Stat
 bool Ig2_Sphere_Sphere_ScGeom::goImpl(Real r1, Real r2, const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool force, Interaction& I) {
 	Real d2 = ((st2.pos + shift2) - st1.pos).squaredNorm();
 	if (!force && !I.isReal() && d2 > math::pow2(interactionDetectionFactor * (r1 + r2))) return false;
-	bool    isNew;
-	ScGeom& g = scGeomOf(I, isNew);
-	update(g, r1, r2, st1, st2, shift2, isNew);
+	bool            isNew;
+	ScGeom&         g = scGeomOf(I, isNew);
+	CellShift<Real> cs;
+	update(g, r1, r2, st1, st2, shift2, isNew, periodicShift(scene, I, shift2, cs));
 	return true;
 }
 
@@ -79,7 +80,8 @@ bool Ig2_Facet_Sphere_ScGeom::go(const Shape& sh1, const Shape& sh2, const State
 	g.contactPoint     = st2.pos + shift2 - (r - Real(0.5) * g.penetrationDepth) * n;
 	g.refR1            = hertzian ? Real(1e8) * r : 2 * r;
 	g.refR2            = r;
-	g.precompute(st1, st2, scene->dt, n, isNew, shift2, false);
+	CellShift<Real> cs;
+	g.precompute(st1, st2, scene->dt, n, isNew, shift2, false, periodicShift(scene, I, shift2, cs));
 	return true;
 }
 
@@ -88,9 +90,10 @@ bool Ig2_Wall_Sphere_ScGeom::go(const Shape& sh1, const Shape& sh2, const State&
 	const Real  r    = static_cast<const Sphere&>(sh2).radius;
 	Real        dist = st2.pos[w.axis] + shift2[w.axis] - st1.pos[w.axis];
 	if (!force && !I.isReal() && math::abs(dist) > r) return false;
-	bool    isNew;
-	ScGeom& g = scGeomOf(I, isNew);
-	update(g, w, r, dist, st1, st2, shift2, isNew, scene->dt);
+	bool            isNew;
+	ScGeom&         g = scGeomOf(I, isNew);
+	CellShift<Real> cs;
+	update(g, w, r, dist, st1, st2, shift2, isNew, scene->dt, periodicShift(scene, I, shift2, cs));
 	return true;
 }
 
@@ -123,7 +126,8 @@ bool Ig2_Box_Sphere_ScGeom::go(const Shape& sh1, const Shape& sh2, const State& 
 	g.contactPoint     = st2.pos + shift2 - (rs - Real(0.5) * g.penetrationDepth) * n;
 	g.refR1            = rs;
 	g.refR2            = rs;
-	g.precompute(st1, st2, scene->dt, n, isNew, shift2, false);
+	CellShift<Real> cs;
+	g.precompute(st1, st2, scene->dt, n, isNew, shift2, false, periodicShift(scene, I, shift2, cs));
 	return true;
 }
 

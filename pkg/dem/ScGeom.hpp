@@ -6,6 +6,8 @@
 #include "pkg/common/Shapes.hpp"
 #include "pkg/dem/ContactGeometry.hpp"
 
+#include <optional>
+
 namespace yade {
 
 class Scene;
@@ -18,6 +20,37 @@ struct KinRef {
 	KinRef(const Vector3r& p, const Vector3r& v, const Vector3r& w) : pos(p), vel(v), angVel(w) { }
 	KinRef(const State& s) : pos(s.pos), vel(s.vel), angVel(s.angVel) { }
 };
+
+// The periodic cell's shift of an interaction's second body for the contact's kinematics (CellShift: its image at
+// x2 + shift2, moving at v2 + the cell's shift velocity), or null: an aperiodic scene, or an interaction within the cell
+// (cellDist zero), which the functions then compute exactly as without periodicity. cs is where it is made.
+inline const CellShift<Real>* periodicShift(const Scene* sc, const Interaction& I, const Vector3r& shift2, CellShift<Real>& cs) {
+	if (!sc || !sc->isPeriodic || !sc->cell || I.cellDist == Vector3i::Zero()) return nullptr;
+	cs.dx = S3(shift2), cs.dv = S3(sc->cell->intrShiftVel(I.cellDist));
+	return &cs;
+}
+// Body #2 of an interaction as a contact law sees it: in a periodic cell its image (position and velocity shifted as
+// periodicShift gives them: the fused kernels' values), the state itself otherwise. For the laws' go(), which read the
+// bodies' states (branch vectors, relative velocities).
+class ImageState {
+	std::optional<State> image;
+	const State*         s;
+
+public:
+	ImageState(const Scene& sc, const Interaction& I, const State& s2) : s(&s2) {
+		if (!sc.isPeriodic || !sc.cell || I.cellDist == Vector3i::Zero()) return;
+		image.emplace(s2);
+		image->pos = s2.pos + sc.cell->intrShiftPos(I.cellDist), image->vel = s2.vel + sc.cell->intrShiftVel(I.cellDist);
+		s = &*image;
+	}
+	const State& get() const { return *s; }
+};
+
+// the kinematics of the two bodies into c, #2 shifted by sh (or, without it, by shift2 as it always was: zero)
+YADE_ALWAYS_INLINE void setShiftedBodies(ContactGeom<Real>& c, const KinRef& st1, const KinRef& st2, const Vector3r& shift2, const CellShift<Real>* sh) {
+	if (sh) setBodies(c, S3(st1.pos), S3(st1.vel), S3(st1.angVel), S3(st2.pos), S3(st2.vel), S3(st2.angVel), *sh);
+	else setBodies(c, S3(st1.pos), S3(st1.vel), S3(st1.angVel), S3(st2.pos + shift2), S3(st2.vel), S3(st2.angVel), NoShift {});
+}
 
 class GenericSpheresContact : public IGeom {
 public:
@@ -37,11 +70,12 @@ public:
 	        ((Vector3r, orthonormal_axis, (Vector3r::Zero()), Attr::hidden, "Rotation of the normal during the last step (for rotate).")));
 	// updates normal, and the quantities of the shear-increment algorithm (documentation §2.1.3)
 	inline void precompute(const KinRef& st1, const KinRef& st2, Real dt, const Vector3r& currentNormal, bool isNew, const Vector3r& shift2,
-	                       bool avoidGranularRatcheting);
+	                       bool avoidGranularRatcheting, const CellShift<Real>* sh = nullptr);
 	// brings a vector of the contact plane of the previous step into the current one: (Δu)1 and (Δu)2 of §2.1.3
 	Vector3r rotate(const Vector3r& u) const { return rotateToPlane(S3(u), S3(orthonormal_axis), S3(twist_axis)).vec(); }
 	// relative velocity at the contact (of #2 with respect to #1)
-	inline Vector3r getIncidentVel(const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool avoidGranularRatcheting) const;
+	inline Vector3r getIncidentVel(const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool avoidGranularRatcheting,
+	                               const CellShift<Real>* sh = nullptr) const;
 	Vector3r getRelAngVel(const State& st1, const State& st2) const { return st2.angVel - st1.angVel; }
 	// the updated geometry (ContactGeom's ScGeom part) into this object
 	void store(const ContactGeom<Real>& c) {
@@ -59,9 +93,10 @@ public:
 	Real                     sphereDetectionFactor() const override { return interactionDetectionFactor; }
 	bool goImpl(Real r1, Real r2, const KinRef& k1, const KinRef& k2, const Vector3r& shift2, bool force, Interaction& I);
 	// the geometry of two spheres in contact (or of a real contact that may have just ended), in g
-	inline void update(ScGeom& g, Real r1, Real r2, const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool isNew) const;
+	inline void update(ScGeom& g, Real r1, Real r2, const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool isNew,
+	                   const CellShift<Real>* sh = nullptr) const;
 	static inline void updateSpheres(ScGeom& g, Real r1, Real r2, const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool isNew, Real dt,
-	                                 bool avoidGranularRatcheting);
+	                                 bool avoidGranularRatcheting, const CellShift<Real>* sh = nullptr);
 	bool go(const Shape& s1, const Shape& s2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) override;
 };
 
@@ -84,7 +119,8 @@ public:
 	bool go(const Shape& s1, const Shape& s2, const State& st1, const State& st2, const Vector3r& shift2, bool force, Interaction& I) override;
 	// the geometry of a wall and a sphere of radius r whose centre is `dist` from the wall along its axis (existing
 	// contact when !isNew: its side is kept)
-	inline void update(ScGeom& g, const Wall& w, Real r, Real dist, const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool isNew, Real dt) const;
+	inline void update(ScGeom& g, const Wall& w, Real r, Real dist, const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool isNew, Real dt,
+	                   const CellShift<Real>* sh = nullptr) const;
 };
 
 class Ig2_Box_Sphere_ScGeom : public IGeomFunctor {
@@ -97,21 +133,23 @@ public:
 
 // ---------- inline: the shared functions of pkg/dem/ContactGeometry.hpp on the objects ----------
 // the contact's values as the laws' formulas read them (ContactGeom), from g and the bodies (#2 shifted by shift2)
-YADE_ALWAYS_INLINE ContactGeom<Real> contactGeomOf(const ScGeom& g, const KinRef& st1, const KinRef& st2, const Vector3r& shift2, Real dt) {
+YADE_ALWAYS_INLINE ContactGeom<Real> contactGeomOf(const ScGeom& g, const KinRef& st1, const KinRef& st2, const Vector3r& shift2, Real dt,
+                                                   const CellShift<Real>* sh = nullptr) {
 	ContactGeom<Real> c;
-	setBodies(c, S3(st1.pos), S3(st1.vel), S3(st1.angVel), S3(st2.pos + shift2), S3(st2.vel), S3(st2.angVel), NoShift {});
+	setShiftedBodies(c, st1, st2, shift2, sh);
 	c.n = S3(g.normal), c.contactPoint = S3(g.contactPoint), c.un = g.penetrationDepth, c.r1 = g.refR1, c.r2 = g.refR2;
 	c.orth = S3(g.orthonormal_axis), c.twist = S3(g.twist_axis), c.shearInc = S3(g.shearInc), c.dt = dt;
 	return c;
 }
 
-YADE_ALWAYS_INLINE Vector3r ScGeom::getIncidentVel(const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool avoidGranularRatcheting) const {
-	return incidentVel(contactGeomOf(*this, st1, st2, shift2, 0), avoidGranularRatcheting).vec();
+YADE_ALWAYS_INLINE Vector3r ScGeom::getIncidentVel(const KinRef& st1, const KinRef& st2, const Vector3r& shift2, bool avoidGranularRatcheting,
+                                                   const CellShift<Real>* sh) const {
+	return incidentVel(contactGeomOf(*this, st1, st2, shift2, 0, sh), avoidGranularRatcheting).vec();
 }
 
 YADE_ALWAYS_INLINE void ScGeom::precompute(const KinRef& st1, const KinRef& st2, Real dt, const Vector3r& currentNormal, bool isNew, const Vector3r& shift2,
-                               bool avoidGranularRatcheting) {
-	ContactGeom<Real> c = contactGeomOf(*this, st1, st2, shift2, dt);
+                               bool avoidGranularRatcheting, const CellShift<Real>* sh) {
+	ContactGeom<Real> c = contactGeomOf(*this, st1, st2, shift2, dt, sh);
 	c.n                 = S3(currentNormal);
 	if (!isNew) contactIncrements(c, S3(normal), avoidGranularRatcheting);
 	else c.orth = c.twist = S3::zero(), c.shearInc = shearIncOf(c.n, incidentVel(c, avoidGranularRatcheting), dt);
@@ -119,14 +157,14 @@ YADE_ALWAYS_INLINE void ScGeom::precompute(const KinRef& st1, const KinRef& st2,
 }
 
 YADE_ALWAYS_INLINE void Ig2_Sphere_Sphere_ScGeom::update(ScGeom& g, Real r1, Real r2, const KinRef& st1, const KinRef& st2, const Vector3r& shift2,
-                                                         bool isNew) const {
-	updateSpheres(g, r1, r2, st1, st2, shift2, isNew, scene->dt, avoidGranularRatcheting);
+                                                         bool isNew, const CellShift<Real>* sh) const {
+	updateSpheres(g, r1, r2, st1, st2, shift2, isNew, scene->dt, avoidGranularRatcheting, sh);
 }
 
 YADE_ALWAYS_INLINE void Ig2_Sphere_Sphere_ScGeom::updateSpheres(ScGeom& g, Real r1, Real r2, const KinRef& st1, const KinRef& st2, const Vector3r& shift2,
-                                                                bool isNew, Real dt, bool avoidGranularRatcheting) {
+                                                                bool isNew, Real dt, bool avoidGranularRatcheting, const CellShift<Real>* sh) {
 	ContactGeom<Real> c;
-	setBodies(c, S3(st1.pos), S3(st1.vel), S3(st1.angVel), S3(st2.pos + shift2), S3(st2.vel), S3(st2.angVel), NoShift {});
+	setShiftedBodies(c, st1, st2, shift2, sh);
 	c.dt = dt;
 	sphereSphereGeom(c, r1, r2);
 	if (!isNew) contactIncrements(c, S3(g.normal), avoidGranularRatcheting);
@@ -135,7 +173,7 @@ YADE_ALWAYS_INLINE void Ig2_Sphere_Sphere_ScGeom::updateSpheres(ScGeom& g, Real 
 }
 
 YADE_ALWAYS_INLINE void Ig2_Wall_Sphere_ScGeom::update(ScGeom& g, const Wall& w, Real r, Real dist, const KinRef& st1, const KinRef& st2, const Vector3r& shift2,
-                                                       bool isNew, Real dt) const {
+                                                       bool isNew, Real dt, const CellShift<Real>* sh) const {
 	// which side: by the wall's sense, or by where the sphere is
 	Real side;
 	if (w.sense == 0) {
@@ -143,7 +181,7 @@ YADE_ALWAYS_INLINE void Ig2_Wall_Sphere_ScGeom::update(ScGeom& g, const Wall& w,
 		else side = dist >= 0 ? 1 : -1;
 	} else side = w.sense;
 	ContactGeom<Real> c;
-	setBodies(c, S3(st1.pos), S3(st1.vel), S3(st1.angVel), S3(st2.pos + shift2), S3(st2.vel), S3(st2.angVel), NoShift {});
+	setShiftedBodies(c, st1, st2, shift2, sh);
 	c.dt = dt;
 	wallSphereGeom(c, w.axis, side, dist, r, hertzian ? Real(1e8) * r : r);
 	if (!isNew) contactIncrements(c, S3(g.normal), noRatch);

@@ -106,6 +106,64 @@ namespace shop {
 		return (useMaxForce ? maxF : meanF) / meanC;
 	}
 
+	Matrix3r flipCell(Scene& s, const Matrix3r& flip) {
+		if (!s.isPeriodic || !s.cell) throw std::runtime_error("utils.flipCell: the scene is not periodic (O.periodic is False).");
+		Cell&           c = *s.cell;
+		Eigen::Matrix3i M = Eigen::Matrix3i::Identity();  // new base vectors: hSize · M
+		if (flip == Matrix3r::Zero()) {
+			// column operations h_j += k h_i, each taken only if it brings h_j nearer to axis j (so it ends): the
+			// sine² of the angle between h_j and axis j, (|h_j|² - h_jj²)/|h_j|², decreases
+			Matrix3r H   = c.hSize;
+			auto     sin2 = [](const Vector3r& h, int j) { return (h.squaredNorm() - h[j] * h[j]) / h.squaredNorm(); };
+			for (int pass = 0; pass < 64; pass++) {
+				bool changed = false;
+				for (int j = 0; j < 3; j++)
+					for (int i = 0; i < 3; i++) {
+						if (i == j || !(math::abs(H(i, i)) > 0)) continue;
+						const Real k = -math::floor(H(i, j) / H(i, i) + Real(0.5));
+						if (k == 0 || math::abs(k) > 1e6) continue;
+						const Vector3r h = H.col(j) + k * H.col(i);
+						if (!(sin2(h, j) < sin2(H.col(j), j) * (1 - 1e-12))) continue;
+						H.col(j) = h;
+						M.col(j) += int(k) * M.col(i);
+						changed = true;
+					}
+				if (!changed) break;
+			}
+		} else {
+			for (int i = 0; i < 3; i++)
+				for (int j = 0; j < 3; j++) {
+					if (i == j) {
+						if (flip(i, j) != 0) throw ValueError("utils.flipCell: the flip's diagonal must be zero (each column j adds multiples of the other base vectors to base vector j).");
+						continue;
+					}
+					if (!(math::abs(flip(i, j)) < 1e6) || flip(i, j) != math::floor(flip(i, j)))
+						throw ValueError("utils.flipCell: the flip's entries must be integers (got " + std::to_string(static_cast<double>(flip(i, j))) + " at [" +
+						                 std::to_string(i) + "," + std::to_string(j) + "]).");
+					M(i, j) = int(flip(i, j));
+				}
+			if (M.determinant() != 1)
+				throw ValueError("utils.flipCell: I + flip must have determinant 1 (the same lattice of cells, the same orientation); it has " +
+				                 std::to_string(M.determinant()) + ".");
+		}
+		if (M == Eigen::Matrix3i::Identity()) return Matrix3r::Zero();
+		const Matrix3r Mr = M.cast<Real>();
+		// (the cell's motion in the last step too: the shift velocities stay those of the same images)
+		c.hSize = c.hSize * Mr, c.prevHSize = c.prevHSize * Mr, c.shiftVelGrad = c.shiftVelGrad * Mr;
+		c.update();
+		// an interaction's image hSize·c is hSize' · M⁻¹c (M⁻¹ is an integer matrix: det M = 1, the adjugate)
+		Eigen::Matrix3i Mi;
+		for (int i = 0; i < 3; i++)
+			for (int j = 0; j < 3; j++) {
+				const int a = (j + 1) % 3, b = (j + 2) % 3, d = (i + 1) % 3, e = (i + 2) % 3;
+				Mi(i, j) = M(a, d) * M(b, e) - M(a, e) * M(b, d);
+			}
+		for (auto& I : *s.interactions)
+			I->cellDist = Mi * I->cellDist;
+		Interaction::edits++;  // (what the contact loop cached of them)
+		return Mr - Matrix3r::Identity();
+	}
+
 	Real kineticEnergy(const Scene& s, int* maxId) {
 		Real e = 0, maxE = -1;
 		// (in a periodic cell whose bodies follow its deformation, the fluctuating velocity: without the mean field)

@@ -34,6 +34,10 @@ namespace shop {
 	Real PWaveTimeStep(const Scene& s);
 	Real unbalancedForce(Scene& s, bool useMaxForce);
 	Real kineticEnergy(const Scene& s, int* maxId = nullptr);
+	// utils.flipCell: the periodic cell's base vectors replaced by integer combinations of them (hSize := hSize (I +
+	// flip), the same lattice: nothing moves), the interactions' cellDist adjusted so that each keeps its image; flip
+	// zero: the combination nearest to the axes; returns the flip done (zero: none)
+	Matrix3r flipCell(Scene& s, const Matrix3r& flip);
 }
 
 }  // namespace yade

@@ -233,8 +233,9 @@ namespace viscel {
 	void addViscous(Scene& sc, Real e) { sc.energy->addDeferrable("viscDissip", e, false, viscSlot); }
 
 	Contact contactOf(Scene& sc, const Interaction& I, const ScGeom& g) {
-		const State& s1 = *(*sc.bodies)[I.id1]->state;
-		const State& s2 = *(*sc.bodies)[I.id2]->state;
+		const State&     s1 = *(*sc.bodies)[I.id1]->state;
+		const ImageState image2(sc, I, *(*sc.bodies)[I.id2]->state);  // (#2's image in a periodic cell)
+		const State&     s2 = image2.get();
 		Contact      c;
 		c.n   = S3(g.normal);
 		c.c1x = S3(g.contactPoint) - S3(s1.pos);
@@ -258,7 +259,8 @@ namespace viscel {
 
 	void contactLaw(Scene& sc, ScGeom& g, ViscElPhys& p, const Interaction& I, Real fAttract) {
 		using K                   = ViscElKernel;
-		const ContactGeom<Real> c = contactGeomOf(g, KinRef(*(*sc.bodies)[I.id1]->state), KinRef(*(*sc.bodies)[I.id2]->state), Vector3r::Zero(), sc.dt);
+		const ImageState        image2(sc, I, *(*sc.bodies)[I.id2]->state);  // (#2's image in a periodic cell)
+		const ContactGeom<Real> c = contactGeomOf(g, KinRef(*(*sc.bodies)[I.id1]->state), KinRef(image2.get()), Vector3r::Zero(), sc.dt);
 		const Rows<Real>        rows { K::base(p) };
 		const auto              in = K::load(rows);
 		const auto              o  = K::computeWith<Real, bool>(in, c, fAttract);

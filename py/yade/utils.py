@@ -16,7 +16,7 @@ from yade import _utils as _cxx
 
 from yade.tables import TableParamReader
 
-from yade._utils import (PWaveTimeStep, calm, createInteraction, getSpheresMass, getSpheresVolume, kineticEnergy, momentum,
+from yade._utils import (PWaveTimeStep, calm, createInteraction, flipCell, getSpheresMass, getSpheresVolume, kineticEnergy, momentum,
                          scalarOnColorScale, unbalancedForce)
 
 # the names a script finds (the documented yade.utils and yade._utils functions)
@@ -1175,6 +1175,8 @@ def setRefSe3():
     for b in list(_O.bodies):
         if b is not None:
             b.state.refPos, b.state.refOri = b.state.pos, b.state.ori
+    if _O.periodic:
+        _O.cell.refHSize = _O.cell.hSize
 
 
 @_held
@@ -1746,7 +1748,6 @@ _LEVELSET = 'level-set bodies (LevelSet)'
 _2D = '2D simulations (discs)'
 _PROFILES = 'depth profiles (the fluid coupling)'
 _VIDEO = 'video encoding (snapshots and an encoder)'
-flipCell = _missing('flipCell', _PERIODIC)
 stressTensorOfPeriodicCell = _missing('stressTensorOfPeriodicCell', _PERIODIC)
 getStressAndTangent = _missing('getStressAndTangent', _PERIODIC)
 getDynamicStress = _missing('getDynamicStress', _PERIODIC)
