@@ -82,8 +82,10 @@ public:
 	}
 	Vector3r intrShiftPos(const Vector3i& c) const { return timesCells(hSize, c); }
 	Vector3r intrShiftVel(const Vector3i& c) const { return timesCells(shiftVelGrad, c); }
-	// a body's velocity without the mean field of the velocity gradient L (the fluctuating velocity)
-	static Vector3r fluctuationVel(const Vector3r& pos, const Vector3r& vel, const Matrix3r& L) { return vel - L * pos; }
+	// A body's velocity without the mean field of the velocity gradient L (the fluctuating velocity): vel - L x₀, x₀ =
+	// pos - vel dt the position where the motion at vel started (a body following the field exactly, vel = L x₀ after
+	// NewtonIntegrator's homothetic correction, has none)
+	static Vector3r fluctuationVel(const Vector3r& pos, const Vector3r& vel, const Matrix3r& L, Real dt) { return vel - L * (pos - vel * dt); }
 
 	// ---- the deformation (documentation: finite strain theory; F = trsf) ----
 	Matrix3r getDefGrad() const { return trsf; }

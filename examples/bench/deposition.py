@@ -1,6 +1,8 @@
 # Benchmark: 10,000 spheres deposited in a box of five walls, settled, then timed over 1,000 steps.
 # Uses only the documented Python API. Run with:
-#   yade -n -x -j1 examples/bench/deposition.py [--spheres N] [--steps N] [--settle N] [--cache FILE]
+#   yade -n -x -j1 examples/bench/deposition.py [--spheres N] [--steps N] [--settle N] [--cache FILE] [--periodic]
+# (--periodic: the four side walls replaced by a periodic cell of the same 0.4 x 0.4 section, the floor kept; the same
+# packing from --cache gives the same bed, whose contacts with the side walls are then contacts across the cell)
 # It prints steps/s, the number of contacts and ns per contact-step (figures in doc/performance.md).
 import argparse
 import os
@@ -21,6 +23,7 @@ ap.add_argument('--law', default='cs', choices=('cs', 'viscel', 'mindlin', 'cohf
 ap.add_argument('--generic', action='store_true', help='the generic path only (InteractionLoop.sphereFastPath=False)')
 ap.add_argument('--energy', action='store_true', help='track energies (O.trackEnergy) during the timed steps')
 ap.add_argument('--no-timing', action='store_true', help='time only the whole run, with O.timingEnabled off')
+ap.add_argument('--periodic', action='store_true', help='a periodic cell of 0.4 x 0.4 (and 1.5 times the height of the cloud) instead of the side walls (the floor wall kept)')
 args = ap.parse_args(sys.argv[1:])
 
 r = .01
@@ -34,9 +37,14 @@ elif args.law == 'cohfrict':
 else:
     mat = FrictMat(young=1e7, poisson=.25, density=2600, frictionAngle=atan(.5))
 O.materials.append(mat)
-# box 0.4 x 0.4, open at the top: five walls
-O.bodies.append([wall(0, axis=0), wall(.4, axis=0), wall(0, axis=1), wall(.4, axis=1), wall(0, axis=2)])
+# box 0.4 x 0.4, open at the top: five walls (or a periodic cell and the floor)
 height = args.spheres * (4 / 3. * pi * r ** 3) / .2 / (.4 * .4) + 2 * r  # a loose cloud (solid fraction 0.2, so that all spheres fit)
+if args.periodic:
+    O.periodic = True
+    O.cell.setBox(.4, .4, 1.5 * height)  # (higher than the cloud: the spheres do not meet their images above)
+    O.bodies.append(wall(0, axis=2))
+else:
+    O.bodies.append([wall(0, axis=0), wall(.4, axis=0), wall(0, axis=1), wall(.4, axis=1), wall(0, axis=2)])
 sp = pack.SpherePack()
 settled = bool(args.cache and os.path.exists(args.cache))
 if settled:
@@ -59,12 +67,12 @@ elif args.law == 'cohfrict':
     ip2s, law2s = [Ip2_CohFrictMat_CohFrictMat_CohFrictPhys()], [Law2_ScGeom6D_CohFrictPhys_CohesionMoment(always_use_moment_law=True), Law2_ScGeom_FrictPhys_CundallStrack()]
 O.engines = [
     ForceResetter(),
-    InsertionSortCollider(bo1s),
+    InsertionSortCollider(bo1s, allowBiggerThanPeriod=args.periodic),
     InteractionLoop(ig2s, ip2s, law2s, sphereFastPath=not args.generic),
     NewtonIntegrator(gravity=(0, 0, -9.81), damping=0.4),
 ]
 O.dt = .5 * PWaveTimeStep()
-print('%d spheres, dt=%.3g s, %d threads, law %s' % (len(O.bodies) - 5, O.dt, O.numThreads, args.law))
+print('%d spheres, dt=%.3g s, %d threads, law %s%s' % (len(O.bodies) - (1 if args.periodic else 5), O.dt, O.numThreads, args.law, ', periodic' if args.periodic else ''))
 
 t0 = time.time()
 if not settled:

@@ -392,14 +392,14 @@ void InsertionSortCollider::detectPairsPeri() {
 		else out.emplace_back(y.id, x.id), outC.push_back(-m + y.period - x.period);
 	};
 	// a big body (not wrapped) and another: per axis, the images of y overlapping x; of several (x spans more than
-	// half the cell there), the one nearest x's centre (x infinite along the axis: y's wrapped position)
+	// half the cell there), the one nearest x's centre (x infinite along the axis: y itself)
 	auto withBig = [&](const PeriBox& x, const PeriBox& y) {
 		Vector3i m;
 		for (int a = 0; a < 3; a++) {
 			const Real t = tol * S[a];
 			if (!math::isfinite(x.min[a]) || !math::isfinite(x.max[a])) {
 				if (!(x.min[a] <= y.max[a] + t && y.min[a] <= x.max[a] + t)) return;  // (infinite on one side only)
-				m[a] = 0;
+				m[a] = y.period[a];  // (any image touches: y itself, cellDist 0 along this axis)
 				continue;
 			}
 			const Real lo = -math::floor(-(x.min[a] - t - y.max[a]) / S[a]), hi = math::floor((x.max[a] + t - y.min[a]) / S[a]);

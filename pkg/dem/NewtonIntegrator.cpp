@@ -115,7 +115,7 @@ namespace {
 	// the cell's velocity gradient L. A body's velocity changes by ΔL x when L changes (ΔL from the previous step's L₀
 	// to this step's L, x the position at the start of the step), and with homoDeform 2 by the convective term
 	// L₀ v dt (v the velocity of the previous step: L₀ v dt = L₀ (x - x₀), the change of L₀ x over the last motion).
-	// Damping and the kinetic energy see the fluctuating velocity v - L₀ x.
+	// Damping and the kinetic energy see the fluctuating velocity v - L₀ x₀ (x₀ = x - v dt: Cell::fluctuationVel).
 	struct Homothety {
 		bool     on   = false;
 		bool     conv = false;  // (homoDeform 2)
@@ -125,7 +125,7 @@ namespace {
 			if (conv) return dL * x + L0 * v * dt;
 			return dL * x;
 		}
-		Vector3r fluct(const Vector3r& x, const Vector3r& v) const { return Cell::fluctuationVel(x, v, L0); }
+		Vector3r fluct(const Vector3r& x, const Vector3r& v) const { return Cell::fluctuationVel(x, v, L0, dt); }
 	};
 	// what Cundall's damping took from an acceleration in this step (cut: undamped - damped; m: the mass or the
 	// inertia, per component; v: the velocity before the step)

@@ -171,7 +171,7 @@ namespace shop {
 		for (auto& b : *s.bodies) {
 			if (!b || !b->isDynamic() || b->isClumpMember()) continue;
 			const State&   st = *b->state;
-			const Vector3r v  = cell ? Cell::fluctuationVel(st.pos, st.vel, cell->velGrad) : st.vel;
+			const Vector3r v  = cell ? Cell::fluctuationVel(st.pos, st.vel, cell->velGrad, s.dt) : st.vel;
 			Real           E  = Real(0.5) * st.mass * v.squaredNorm();
 			Vector3r     w  = b->isAspherical() ? Vector3r(st.ori.conjugate() * st.angVel) : st.angVel;
 			E += Real(0.5) * w.dot(st.inertia.cwiseProduct(w));
