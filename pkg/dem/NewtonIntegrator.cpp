@@ -425,7 +425,9 @@ void NewtonIntegrator::action() {
 	if (sc.isPeriodic && sc.cell) {
 		Cell& cell = *sc.cell;
 		cell.applyNextVelGrad();
-		if (cell.homoDeform > 0) {
+		// (a cell that does not deform, now and in the previous step: nothing to add, the common case's code as in an
+		// aperiodic scene)
+		if (cell.homoDeform > 0 && !(prevVelGrad == Matrix3r::Zero() && cell.velGrad == Matrix3r::Zero())) {
 			homo.on = true, homo.conv = cell.homoDeform == 2, homo.dt = dt;
 			homo.L0 = prevVelGrad, homo.dL = cell.velGrad - prevVelGrad;
 		}
