@@ -1,4 +1,5 @@
 #include "core/Cell.hpp"
+#include "core/Interaction.hpp"
 
 #include <Eigen/SVD>
 #include <sstream>
@@ -49,6 +50,7 @@ void Cell::setHSize(const Matrix3r& m) {
 	checkCellMatrix(m, "Cell.hSize");
 	hSize = refHSize = prevHSize = m;
 	update();
+	Interaction::edits++;  // (the contact loop's pairs across the cell: their images jumped)
 }
 
 void Cell::postLoad(const std::string& attr) {

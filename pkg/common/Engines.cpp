@@ -98,11 +98,16 @@ namespace {
 		const Vector3i c = unpackCells(law);
 		return { cell.intrShiftPos(c), cell.intrShiftVel(c) };
 	}
-	// a potential pair of spheres crossing the cell still apart, by the Ig2's own test (Ig2_Sphere_Sphere_ScGeom::goImpl)
-	YADE_ALWAYS_INLINE bool stillApartShifted(const InteractionContainer::Hot& h, const FusedKernel::PosRad* PR, Real factor, const Cell& cell) {
+	// a potential pair of spheres crossing the cell still apart, by the Ig2's own test (Ig2_Sphere_Sphere_ScGeom::goImpl),
+	// and, as stillApart, the approach it may sleep until (while the cell does not change: then an image moves with its
+	// body only)
+	YADE_ALWAYS_INLINE bool stillApartShifted(InteractionContainer::Hot& h, const FusedKernel::PosRad* PR, Real factor, const Cell& cell, double approach) {
 		const FusedKernel::PosRad &p1 = PR[h.id1], &p2 = PR[h.id2];
-		const Real                d2 = ((p2.pos + cell.intrShiftPos(unpackCells(h.law))) - p1.pos).squaredNorm();
-		return d2 > math::pow2(factor * (p1.rad + p2.rad));
+		const Real                d2 = ((p2.pos + cell.intrShiftPos(unpackCells(h.law))) - p1.pos).squaredNorm(), reach = factor * (p1.rad + p2.rad);
+		if (!(d2 > math::pow2(reach))) return false;
+		const double gap = double(math::sqrt(d2) - reach);
+		h.until = approach + gap * (1 - 1e-9) - 1e-14 * approach;
+		return true;
 	}
 }
 
@@ -332,7 +337,7 @@ void InteractionLoop::action() {
 		if (shifted && !packCells(I.cellDist, cells)) return;
 		if (!I.geom) {
 			if (shifted) {
-				if (spheres) h.kind = HOT_POTENTIAL_SHIFTED, h.law = cells;
+				if (spheres) h.kind = HOT_POTENTIAL_SHIFTED, h.law = cells, h.until = approach;
 			} else if (spheres) h.kind = HOT_POTENTIAL, h.until = approach;  // (checked again in the next step)
 			else if (static_cast<IGeomFunctor*>(I.geomF)->wallSphereTest() && bodies[I.id1]->shape &&
 			         &bodies[I.id1]->shape->classInfo() == &Wall::staticClassInfo())
@@ -378,7 +383,12 @@ void InteractionLoop::action() {
 	Schedule& S      = sched;
 	const int nLanes = nThreads > 1 && n > 1000 ? nThreads : 1;
 	if (n > long(std::numeric_limits<int>::max())) throw std::runtime_error("InteractionLoop: more than 2^31 interactions.");
-	const bool rebuild = S.ic != &ic || S.serial != ic.hotKey.serial || S.layout != ic.layout || int(S.lanes.size()) != nLanes;
+	// (pairs across a periodic cell that changed in this step cannot sleep: their images moved with it)
+	const bool cellMoving = cell && cell->hSize != cell->prevHSize;
+	const bool rebuild    = S.ic != &ic || S.serial != ic.hotKey.serial || S.layout != ic.layout || int(S.lanes.size()) != nLanes || S.cellMoving != cellMoving;
+	S.cellMoving          = cellMoving;
+	// the kinds that sleep in the wheels
+	auto sleeps = [cellMoving](int kind) { return kind == HOT_POTENTIAL || (kind == HOT_POTENTIAL_SHIFTED && !cellMoving); };
 	if (rebuild) {
 		S.lanes.resize(nLanes);
 		for (int l = 0; l < nLanes; l++)
@@ -401,7 +411,7 @@ void InteractionLoop::action() {
 			L.active.clear();
 			L.sleepers.clear();
 			for (long i = L.lo; i < L.hi; i++)
-				if (H[i].kind == HOT_POTENTIAL) L.sleepers.push_back({ H[i].until, int(i) });
+				if (sleeps(H[i].kind)) L.sleepers.push_back({ H[i].until, int(i) });
 				else L.active.push_back(int(i));
 			L.wheel.refill(appr, L.sleepers);
 		}
@@ -419,6 +429,7 @@ void InteractionLoop::action() {
 				}
 				InteractionContainer::Hot& h = H[D[k]];
 				if (h.kind == HOT_POTENTIAL && stillApart(h, PR, factor, appr)) L.wheel.push(D[k], h.until);
+				else if (h.kind == HOT_POTENTIAL_SHIFTED && stillApartShifted(h, PR, factor, *cell, appr)) L.wheel.push(D[k], h.until);
 				else D[w++] = D[k];
 			}
 			if (w) {
@@ -439,7 +450,7 @@ void InteractionLoop::action() {
 			InteractionContainer::Hot& h = H[i];
 			intrs[i]->reset();
 			if (h.kind == HOT_REAL_SHIFTED) {
-				if (ks.ig2 == sphereFunctor) h.kind = HOT_POTENTIAL_SHIFTED, h.geom = nullptr, h.phys = nullptr;  // (its cellDist kept in law)
+				if (ks.ig2 == sphereFunctor) h.kind = HOT_POTENTIAL_SHIFTED, h.geom = nullptr, h.until = appr;  // (its cellDist kept in law)
 				else h.setKind(HOT_UNKNOWN);
 			} else if (ks.ig2 == sphereFunctor) h.kind = HOT_POTENTIAL, h.geom = nullptr, h.until = appr;
 			else h.setKind(HOT_UNKNOWN);
@@ -463,7 +474,7 @@ void InteractionLoop::action() {
 					const long p = queuePos[q];
 					const int  i = A[p];
 					ended(i, ks);
-					if (H[i].kind == HOT_POTENTIAL) L.wheel.push(i, H[i].until), std::copy(A + p + 1, A + kept, A + p), kept--;
+					if (sleeps(H[i].kind)) L.wheel.push(i, H[i].until), std::copy(A + p + 1, A + kept, A + p), kept--;
 				}
 			queued = 0;
 		};
@@ -500,7 +511,7 @@ void InteractionLoop::action() {
 				if (!ks.step(*ks.ig2, *ks.law, a, h.id1, h.id2, *h.geom, *h.phys)) ended(i, ks);
 				return false;
 			} else if (h.kind == HOT_POTENTIAL_SHIFTED) {
-				if (stillApartShifted(h, PR, factor, *cell)) return false;
+				if (stillApartShifted(h, PR, factor, *cell, appr)) return false;
 			} else if (h.kind == HOT_REAL_SHIFTED) {
 				const int         slot = h.law & 0xff;
 				const KernelSlot& ks   = kernels[slot];
@@ -525,7 +536,7 @@ void InteractionLoop::action() {
 				if (queued == FusedKernel::batchSize) flush();
 				return;
 			}
-			if (H[i].kind == HOT_POTENTIAL) L.wheel.push(i, H[i].until);
+			if (sleeps(H[i].kind)) L.wheel.push(i, H[i].until);
 			else A[kept++] = i;
 		};
 		// The entries `2 ahead` positions further are fetched, and for real contacts `ahead` further their geometry

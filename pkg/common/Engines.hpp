@@ -90,6 +90,7 @@ public:
 		const InteractionContainer* ic     = nullptr;
 		long                        serial = -1;
 		unsigned long               layout = 0;
+		bool                        cellMoving = false;  // (the periodic cell changed in this step: pairs across it do not sleep)
 		std::vector<Lane>           lanes;
 	};
 	Schedule sched;

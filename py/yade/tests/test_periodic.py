@@ -249,9 +249,9 @@ class TestFlipCell(unittest.TestCase):
             utils.flipCell()
 
 
-def shearedBox(fast, threads=1, energy=False, law='cs'):
-    """Spheres overlapping in a sheared periodic cell that shears further and compresses: contacts across every face,
-    forming and ending."""
+def shearedBox(fast, threads=1, energy=False, law='cs', stopAt=None):
+    """Spheres overlapping in a sheared periodic cell that shears further and compresses (until step stopAt: then the
+    cell stays as it is): contacts across every face, forming and ending."""
     O.reset()
     O.periodic = True
     O.trackEnergy = energy
@@ -272,28 +272,28 @@ def shearedBox(fast, threads=1, energy=False, law='cs'):
         O.bodies.append(b)
     O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
                  InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [ip2], [law2], sphereFastPath=fast, ompThreads=threads), NewtonIntegrator(damping=.1)]
+    if stopAt: O.engines += [PyRunner(iterPeriod=stopAt, nDo=2, command='O.cell.velGrad=Matrix3.Zero')]
     O.dt = 2e-3 / 40 if law == 'viscel' else .3 * utils.PWaveTimeStep()
     O.cell.velGrad = Matrix3(-.5, 0, 2, 0, -.5, 0, 0, 0, -.5)
 
 
 class TestPeriodicFastPath(unittest.TestCase):
-    def _compare(self, law, row, steps=120):
-        for threads in (1, 2):
-            for energy in (False, True):
-                runs = []
-                for fast in (True, False):
-                    shearedBox(fast, threads, energy, law)
-                    before = wrapper._fusedKernelsShifted()[row]
-                    with Counting(self, fast, row):
-                        O.run(steps, True)
-                    shifted = wrapper._fusedKernelsShifted()[row] - before
-                    if fast: self.assertGreater(shifted, 1000, 'the fast path did not serve contacts across the cell')
-                    else: self.assertEqual(shifted, 0)
-                    self.assertGreater(sum(1 for i in O.interactions if i.cellDist != Vector3i(0, 0, 0)), 20)
-                    runs.append(([(tuple(b.state.pos), tuple(b.state.vel), tuple(b.state.angVel)) for b in O.bodies],
-                                 sorted((i.id1, i.id2, tuple(i.cellDist), tuple(i.phys.normalForce), tuple(i.phys.shearForce)) for i in O.interactions),
-                                 sorted(O.energy.items())))
-                self.assertEqual(runs[0], runs[1], '%s: the fast path differs from the generic one in a periodic cell (%d threads, energies %s)' % (law, threads, energy))
+    def _compare(self, law, row, steps=120, stopAt=None, cases=((1, False), (1, True), (2, False), (2, True))):
+        for threads, energy in cases:
+            runs = []
+            for fast in (True, False):
+                shearedBox(fast, threads, energy, law, stopAt)
+                before = wrapper._fusedKernelsShifted()[row]
+                with Counting(self, fast, row):
+                    O.run(steps, True)
+                shifted = wrapper._fusedKernelsShifted()[row] - before
+                if fast: self.assertGreater(shifted, 1000, 'the fast path did not serve contacts across the cell')
+                else: self.assertEqual(shifted, 0)
+                self.assertGreater(sum(1 for i in O.interactions if i.cellDist != Vector3i(0, 0, 0)), 20)
+                runs.append(([(tuple(b.state.pos), tuple(b.state.vel), tuple(b.state.angVel)) for b in O.bodies],
+                             sorted((i.id1, i.id2, tuple(i.cellDist), tuple(i.phys.normalForce), tuple(i.phys.shearForce)) for i in O.interactions),
+                             sorted(O.energy.items())))
+            self.assertEqual(runs[0], runs[1], '%s: the fast path differs from the generic one in a periodic cell (%d threads, energies %s)' % (law, threads, energy))
 
     def testCundallStrack(self):
         self._compare('cs', 'Ig2_Sphere_Sphere_ScGeom+Law2_ScGeom_FrictPhys_CundallStrack')
@@ -303,6 +303,10 @@ class TestPeriodicFastPath(unittest.TestCase):
 
     def testViscEl(self):
         self._compare('viscel', 'Ig2_Sphere_Sphere_ScGeom+Law2_ScGeom_ViscElPhys_Basic')
+
+    def testCellStopping(self):
+        # the cell deforms, then stays: pairs across it sleep as the others once it does not move
+        self._compare('cs', 'Ig2_Sphere_Sphere_ScGeom+Law2_ScGeom_FrictPhys_CundallStrack', steps=200, stopAt=50, cases=((1, False), (2, True)))
 
 
 if __name__ == '__main__':
