@@ -8,8 +8,9 @@ of the scene taken on the way is consistent (doc/DESIGN.md, "Python against the 
 Operations are registered by name with :func:`operation`; each gets the :class:`Harness` and a ``random.Random``,
 does one thing, checks that it took effect and returns, or raises one of the exceptions it declares as documented
 (a refusal, counted apart); any other exception, or a failed check (:class:`StressFailure`), fails the run. Features
-that come later register their own operations in the same way (periodic cell changes, clumps, factories, the 3D view
-reading the running scene). Operations run from inside the loop by a ``PyRunner`` (``iterPeriod=1``) are registered
+that come later register their own operations in the same way (clumps, factories, the 3D view reading the running
+scene). The scene is periodic along x and y (a cell of 1 x 1 x 3 over the floor wall), and the periodic cell has its
+operations: velGrad (whole and per component of nextVelGrad), hSize, utils.flipCell, from the prompt and from the loop. Operations run from inside the loop by a ``PyRunner`` (``iterPeriod=1``) are registered
 with ``inLoop=True``.
 
 Run it with ``yade -n -x -jN examples/stress/prompt-safety.py --ops 100000`` (the soak), or from a test with
@@ -23,6 +24,7 @@ import tempfile
 import time
 
 from yade import O
+from yade.minieigenHP import Matrix3, Vector3, Vector3i
 from yade.utils import sphere, wall
 from yade.wrapper import (ForceResetter, InsertionSortCollider, Bo1_Sphere_Aabb, Bo1_Wall_Aabb, InteractionLoop,
                           Ig2_Sphere_Sphere_ScGeom, Ig2_Wall_Sphere_ScGeom, Ip2_FrictMat_FrictMat_FrictPhys,
@@ -56,7 +58,8 @@ def check(cond, what):
 
 
 class Harness:
-    """A deposition of ~*spheres* spheres on a wall with the usual engines, and the bookkeeping of a run."""
+    """A deposition of ~*spheres* spheres on a wall in a periodic cell with the usual engines, and the bookkeeping of a
+    run."""
 
     def __init__(self, seed=1, spheres=900):
         self.seed = seed
@@ -73,7 +76,7 @@ class Harness:
     # ---- the scene ----
     def engines(self):
         return [ForceResetter(),
-                InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()], label='collider'),
+                InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()], allowBiggerThanPeriod=True, label='collider'),
                 InteractionLoop([Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()],
                                 [Law2_ScGeom_FrictPhys_CundallStrack()]),
                 NewtonIntegrator(gravity=(0, 0, -9.81), damping=0.4, label='newton'),
@@ -84,6 +87,8 @@ class Harness:
 
     def build(self):
         O.reset()
+        O.periodic = True
+        O.cell.setBox(1, 1, 3)
         O.bodies.append(wall((0, 0, 0), axis=2))
         rng = random.Random(self.seed + 1)
         O.bodies.append([self.newSphere(rng) for i in range(self.spheres)])
@@ -396,6 +401,91 @@ def _utils(h, rng):
     utils.unbalancedForce(), utils.kineticEnergy(), utils.momentum(), utils.getSpheresVolume()
 
 
+# the periodic cell: a velocity gradient of small shear and stretch (its trace not positive: the cell does not grow
+# without bounds), a cell near the unit box
+def randomVelGrad(rng):
+    m = Matrix3(*[rng.uniform(-.05, .05) for k in range(9)])
+    t = m.trace()
+    if t > 0:
+        for k in range(3):
+            m[k, k] -= t / 3
+    return m
+
+
+def randomHSize(rng):
+    """Near the unit box, or sheared enough for utils.flipCell to flip it."""
+    if rng.random() < .3:
+        return Matrix3(1, rng.choice((-.8, .8)), rng.choice((-.7, .7)), 0, 1, rng.choice((-.6, .6)), 0, 0, 3)
+    return Matrix3(rng.uniform(.95, 1.05), rng.uniform(-.1, .1), rng.uniform(-.1, .1), 0, rng.uniform(.95, 1.05), rng.uniform(-.1, .1), 0, 0, 3)
+
+
+def images():
+    """Where each interaction puts the second body's image relative to the first (x2 + hSize·cellDist - x1)."""
+    H = O.cell.hSize
+    return {(I.id1, I.id2): O.bodies[I.id2].state.pos + H * Vector3(*[float(c) for c in I.cellDist]) - O.bodies[I.id1].state.pos for I in O.interactions}
+
+
+def flipChecked(where):
+    """utils.flipCell, checked: hSize becomes hSize (I + flip), and every interaction keeps its image."""
+    from yade import utils
+    H, before = Matrix3(O.cell.hSize), images()
+    f = utils.flipCell()
+    check((O.cell.hSize - H * (Matrix3.Identity + f)).norm() < 1e-12, '%s: flipCell: hSize %s is not %s (I + %s)' % (where, O.cell.hSize, H, f))
+    after = images()
+    check(set(after) == set(before), '%s: flipCell changed the interactions' % where)
+    for k, d in before.items():
+        check((after[k] - d).norm() < 1e-9, '%s: flipCell moved the image of interaction %s from %s to %s' % (where, k, d, after[k]))
+    return f
+
+
+@operation('velGrad', weight=2)
+def _velGrad(h, rng):
+    m = randomVelGrad(rng)
+    O.cell.velGrad = m  # (deferred: nextVelGrad, applied by NewtonIntegrator)
+    with O.hold():
+        O.cell.velGrad = m
+        check(O.cell.nextVelGrad == m and O.cell.velGradChanged, 'velGrad set to %s: nextVelGrad %s' % (m, O.cell.nextVelGrad))
+        O.cell.nextVelGrad[0, 1] = .01  # (per component: takes effect)
+        check(O.cell.nextVelGrad[0, 1] == .01, 'nextVelGrad[0,1] set to .01 reads %s' % O.cell.nextVelGrad[0, 1])
+    if rng.random() < .3:
+        O.cell.velGrad = Matrix3.Zero
+
+
+@operation('hSize', errors=(ValueError,), weight=1)
+def _hSize(h, rng):
+    m = randomHSize(rng)
+    with O.hold():
+        O.cell.hSize = m
+        check(O.cell.hSize == m and O.cell.refHSize == m, 'hSize set to %s reads %s' % (m, O.cell.hSize))
+        before = O.cell.dict()
+        try:
+            O.cell.hSize = Matrix3(1, 0, 0, 0, 1, 0, 0, 0, 0)  # (degenerate: refused, nothing changed)
+        except ValueError:
+            check(O.cell.dict() == before, 'a refused hSize changed the cell')
+        else:
+            raise StressFailure('a degenerate hSize was accepted')
+    O.cell.hSize = randomHSize(rng)  # between two steps
+
+
+@operation('flipCell', weight=1)
+def _flipCell(h, rng):
+    from yade import utils
+    with O.hold():
+        flipChecked('flipCell')
+        h.checkScene('after flipCell')
+    utils.flipCell()  # between two steps (often nothing to flip)
+
+
+@operation('cellViews', weight=1)
+def _cellViews(h, rng):
+    c = O.cell
+    c.size, c.volume, c.trsf, c.hSize0, c.getDefGrad(), c.getSmallStrain(), c.getPolarDecOfDefGrad(), c.getSpin(), c.wrap(Vector3(3.3, -2, 7))
+    with O.hold():
+        check(abs(O.cell.volume - O.cell.hSize.determinant()) < 1e-9, 'Cell.volume %s, det(hSize) %s' % (O.cell.volume, O.cell.hSize.determinant()))
+        check(all(abs(c) < 1000 for I in O.interactions for c in I.cellDist), 'an interaction with a cellDist out of any range')
+        h.views += 1
+
+
 # ---------------- the operations from inside the loop (a PyRunner, iterPeriod=1) ----------------
 @operation('loopNothing', weight=6, inLoop=True)
 def _loopNothing(h, rng):
@@ -425,6 +515,18 @@ def _loopEngine(h, rng):
     es[3] = NewtonIntegrator(gravity=(0, 0, -9.81), damping=0.4, label='newton')
     O.engines = es  # from inside a step: takes effect at the next one
     check(O.engines[3] == es[3], 'O.engines assigned from the loop does not read back')
+
+
+@operation('loopVelGrad', weight=.5, inLoop=True)
+def _loopVelGrad(h, rng):
+    m = randomVelGrad(rng)
+    O.cell.velGrad = m  # (from inside a step: NewtonIntegrator of this step or the next applies it)
+    check(O.cell.nextVelGrad == m, 'velGrad set from the loop: nextVelGrad %s' % O.cell.nextVelGrad)
+
+
+@operation('loopFlip', weight=.5, inLoop=True)
+def _loopFlip(h, rng):
+    flipChecked('flipCell from the loop')
 
 
 def main(argv=None):
