@@ -191,6 +191,7 @@ class TestOmega(unittest.TestCase):
     def testPluginsAndThreads(self):
         self.assertIn('Sphere', O.plugins())
         self.assertGreaterEqual(O.numThreads, 1)
-        self.assertIsNone(O.cell)
         self.assertFalse(O.periodic)
+        with self.assertRaisesRegex(RuntimeError, 'not periodic'):  # (doc/decisions.md: not None, a clear error)
+            O.cell
         self.assertIsNone(O.filename)
