@@ -362,14 +362,13 @@ void InsertionSortCollider::detectPairsPeri() {
 	if (!ext.empty()) {
 		sortedExt.assign(ext.begin(), ext.end());
 		std::nth_element(sortedExt.begin(), sortedExt.begin() + sortedExt.size() / 2, sortedExt.end());
-		const Real           limit = 4 * sortedExt[sortedExt.size() / 2];
-		std::vector<PeriBox> keepP;
-		keepExt.clear();
+		const Real limit = 4 * sortedExt[sortedExt.size() / 2];
+		periKeep.clear(), keepExt.clear();
 		for (size_t k = 0; k < periSmall.size(); k++) {
 			if (ext[k] > limit) periMid.push_back(periSmall[k]);
-			else keepP.push_back(periSmall[k]), keepExt.push_back(ext[k]);
+			else periKeep.push_back(periSmall[k]), keepExt.push_back(ext[k]);
 		}
-		periSmall.swap(keepP);
+		periSmall.swap(periKeep);
 		ext.swap(keepExt);
 	}
 	const Real tol = overlapTolerance;
@@ -456,7 +455,8 @@ void InsertionSortCollider::detectPairsPeri() {
 		const long ns = long(periSmall.size());
 		const int  nt = (ns > 5000 && !omp_in_parallel()) ? omp_get_max_threads() : 1;
 		emptyLists(part, nt);
-		std::vector<std::vector<Vector3i>> partC(nt);
+		emptyLists(partCells, nt);
+		auto& partC = partCells;
 #pragma omp parallel num_threads(nt) if (nt > 1)
 		{
 			const auto [lo, hi] = threadPart(ns);

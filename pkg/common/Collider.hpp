@@ -94,7 +94,8 @@ private:
 		int        id;
 		Membership m;
 	};
-	std::vector<PeriBox> periSmall, periMid, periBig;
+	std::vector<PeriBox>               periSmall, periMid, periBig, periKeep;  // (scratch kept from run to run, as above)
+	std::vector<std::vector<Vector3i>> partCells;
 	// (isActivated's shortcut, valid while sweepBound: the approach at the last check of all bodies, the smallest
 	// margin a sphere in the arrays had left in its sweep then, the other bounded bodies)
 	bool                  sweepBound      = false;

@@ -85,6 +85,7 @@ namespace {
 	}
 	// What one step of the common case needs: a free body (no blocked DOFs) with positive mass and inertia, damped,
 	// rotating as a sphere, without permanent forces or a group mask.
+	struct Homothety;
 	struct PlainStep {
 		Real     dt, dm, dp;  // dm, dp: Cundall's factor 1 - λ sgn(x) for x > 0 and x < 0
 		Vector3r gravity;
@@ -92,6 +93,7 @@ namespace {
 		bool     energy, kinSplit, damped;  // (damped: damping != 0)
 		SphereKinematics::PosRad* pr;  // the scene's arrays to write (null: they are stale)
 		SphereKinematics::VelAng* va;
+		const Homothety*          homo;  // a deforming periodic cell's corrections, or null (then the aperiodic code)
 	};
 	// the energies of a step's bodies, summed in the order of the bodies
 	struct StepEnergies {
@@ -159,8 +161,8 @@ namespace {
 		return s.blockedDOFs == 0 && s.isDamped && s.mass > 0 && s.inertia[0] > 0 && s.inertia[1] > 0 && s.inertia[2] > 0 && b->id == i &&
 		       !b->isClumpMember() && !(exact && b->isAspherical());
 	}
-	// one body i of the loop: by the general code if it is not of the common case
-	template <bool energy>
+	// one body i of the loop: by the general code if it is not of the common case (peri: with P.homo's terms)
+	template <bool energy, bool peri = false>
 	YADE_ALWAYS_INLINE void plainStepOne(const PlainStep& P, const std::shared_ptr<Body>* bodies, long i, const Vector3r* F, const Vector3r* T,
 	                                     const General& general, StepEnergies& E, PlainSums& S) {
 		const Real     dt = P.dt, hdt = Real(0.5) * P.dt, dm = P.dm, dp = P.dp;
@@ -178,17 +180,21 @@ namespace {
 			if (energy) e = E;
 			return;
 		}
+		Vector3r fluct;  // (peri: the fluctuating velocity, which damping sees)
+		if constexpr (peri) fluct = P.homo->fluct(s.pos, s.vel);
+		const Vector3r& vd = peri ? fluct : s.vel;
 		if (energy) {
-			addKinetic(s, b->isAspherical(), kinSplit, e);
+			addKinetic(s, vd, b->isAspherical(), kinSplit, e);
 			if (gravity) e.grav += -g.dot(s.vel) * s.mass * dt;
 		}
 		Vector3r la = F[i] / s.mass;
 		if (dampG) la += g;
 		const Vector3r undampedL = la;
-		la = Vector3r(damped(la[0], s.vel[0]), damped(la[1], s.vel[1]), damped(la[2], s.vel[2]));
-		if (energy && damping) e.damp += dampingWork(undampedL - la, Vector3r::Constant(s.mass), s.vel, dt);
+		la = Vector3r(damped(la[0], vd[0]), damped(la[1], vd[1]), damped(la[2], vd[2]));
+		if (energy && damping) e.damp += dampingWork(undampedL - la, Vector3r::Constant(s.mass), vd, dt);
 		if (!dampG) la += g;
 		Vector3r       vel       = s.vel + dt * la;
+		if constexpr (peri) vel += P.homo->kick(s.pos, s.vel);
 		Vector3r       aa        = T[i].cwiseQuotient(s.inertia);
 		const Vector3r undampedA = aa;
 		aa                       = Vector3r(damped(aa[0], s.angVel[0]), damped(aa[1], s.angVel[1]), damped(aa[2], s.angVel[2]));
@@ -200,14 +206,14 @@ namespace {
 		S.maxV2 = std::max(S.maxV2, vel.squaredNorm());
 		if (P.pr) keepKinematics(P.pr[i], P.va[i], pos, vel, angVel, S.maxDisp, S.bad);
 	}
-	template <bool energy>
+	template <bool energy, bool peri = false>
 	YADE_ALWAYS_INLINE PlainResult integratePlainBody(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end, const Vector3r* F,
 	                                                  const Vector3r* T, const General& general, StepEnergies& E) {
 		PlainSums S;
 		S.e = E;
 		for (long i = begin; i < end; i++) {
 			prefetchBodies(bodies, i, end);
-			plainStepOne<energy>(P, bodies, i, F, T, general, E, S);
+			plainStepOne<energy, peri>(P, bodies, i, F, T, general, E, S);
 		}
 		if (energy) E = S.e;
 		return { S.maxV2, S.maxDisp, S.bad };
@@ -355,6 +361,9 @@ namespace {
 #endif
 	PlainResult integratePlain(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end, const Vector3r* F, const Vector3r* T,
 	                           const General& general, StepEnergies& E) {
+		if (P.homo)  // (a deforming periodic cell: one at a time, with its terms)
+			return P.energy ? integratePlainBody<true, true>(P, bodies, begin, end, F, T, general, E)
+			                : integratePlainBody<false, true>(P, bodies, begin, end, F, T, general, E);
 		return P.energy ? integratePlainBody<true>(P, bodies, begin, end, F, T, general, E)
 		                : integratePlainBody<false>(P, bodies, begin, end, F, T, general, E);
 	}
@@ -363,6 +372,9 @@ namespace {
 	YADE_TARGET_AVX2 PlainResult integratePlainAvx2(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end,
 	                                                               const Vector3r* F, const Vector3r* T, const General& general, StepEnergies& E) {
 		static const bool four = fourLayoutHolds();
+		if (P.homo)
+			return P.energy ? integratePlainBody<true, true>(P, bodies, begin, end, F, T, general, E)
+			                : integratePlainBody<false, true>(P, bodies, begin, end, F, T, general, E);
 		if (P.energy)
 			return four ? integrateFoursAvx2<true>(P, bodies, begin, end, F, T, general, E) : integratePlainBody<true>(P, bodies, begin, end, F, T, general, E);
 		return four ? integrateFoursAvx2<false>(P, bodies, begin, end, F, T, general, E) : integratePlainBody<false>(P, bodies, begin, end, F, T, general, E);
@@ -491,9 +503,9 @@ void NewtonIntegrator::action() {
 	};
 
 	// the common case (see integratePlain): all bodies of a step without permanent forces or a group mask
-	const bool      plain = !usePerm && mask <= 0 && !homo.on;
+	const bool      plain = !usePerm && mask <= 0;
 	const PlainStep P { dt,     1 - damping, 1 + damping,  gravity,     dampGravity, exactAsphericalRot, energy, kinSplit, damping != 0,
-                            writeK ? K.pr.data() : nullptr, writeK ? K.va.data() : nullptr };
+                            writeK ? K.pr.data() : nullptr, writeK ? K.va.data() : nullptr, homo.on ? &homo : nullptr };
 	const Vector3r* F = sc.forces.forceData(0);
 	const Vector3r* T = sc.forces.torqueData(0);
 	const int nThreads = ompThreads > 0 ? ompThreads : omp_get_max_threads();

@@ -324,6 +324,34 @@ class TestMotionInDeformingCell(unittest.TestCase):
         expected = v + O.dt * Vector3(a * (1 - lam), 0, 0) + Lc * v * O.dt
         self.assertTrue(close(b.state.vel, expected))
 
+    def testNewtonCommonCaseInDeformingCell(self):
+        # NewtonIntegrator's common-case code with the homothetic terms gives its general code's numbers to the bit
+        # (mask=1 takes the general code for every body), energies included (one thread), for homoDeform 1 and 2, on 1 and 2
+        # threads
+        from yade import pack
+        for homo in (1, 2):
+            for threads in (1, 2):
+                runs = []
+                for mask in (-1, 1):
+                    O.reset()
+                    O.periodic = True
+                    O.cell.homoDeform = homo
+                    O.trackEnergy = True
+                    O.materials.append(FrictMat(young=1e6, poisson=.3, density=2000, frictionAngle=.5))
+                    sp = pack.SpherePack()
+                    sp.makeCloud((0, 0, 0), (1, 1, 1), rMean=.03, rRelFuzz=.2, periodic=True, num=2500, seed=5)
+                    O.bodies.append([utils.sphere(c, r * 1.2) for c, r in sp])
+                    O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
+                                 InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()], [Law2_ScGeom_FrictPhys_CundallStrack()]),
+                                 NewtonIntegrator(damping=.3, mask=mask, gravity=(0, 0, -1), ompThreads=threads)]
+                    O.dt = .3 * utils.PWaveTimeStep()
+                    O.cell.velGrad = L
+                    O.run(30, True)
+                    runs.append(([(tuple(b.state.pos), tuple(b.state.vel), tuple(b.state.angVel)) for b in O.bodies], sorted(O.energy.items())))
+                self.assertEqual(runs[0][0], runs[1][0], 'homoDeform %d, %d threads' % (homo, threads))
+                if threads == 1:  # (on more threads the two codes sum the energies in different groups: chunks, threads)
+                    self.assertEqual(runs[0][1], runs[1][1], 'homoDeform %d, %d threads' % (homo, threads))
+
     def testBitExactRestart(self):
         # a periodic run of 2N steps equals N steps, save, load, N steps, to the bit: a sheared, deforming cell, contacts
         # across its faces, velGrad changed half-way through each half
