@@ -298,6 +298,18 @@ class TestMotionInDeformingCell(unittest.TestCase):
         self.assertTrue(close(b.state.pos, x + b.state.vel * O.dt))
         self.assertEqual(O.cell.prevVelGrad, L)
 
+    def testSubStepping(self):
+        # with O.subStepping the cell is integrated at subStep -1 (the prologue): the same state after the same steps
+        states = []
+        for sub in (False, True):
+            b = freeSphere()
+            O.cell.velGrad = L
+            O.subStepping = sub
+            while O.iter < 5:
+                O.step()
+            states.append((O.cell.dict(), tuple(b.state.pos), tuple(b.state.vel)))
+        self.assertEqual(states[0], states[1])
+
     def testBlockedBodyKeepsItsVelocity(self):
         # a fixed body's velocity is imposed: the cell does not change it
         b = freeSphere()

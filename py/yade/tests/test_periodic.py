@@ -150,6 +150,34 @@ class TestColliderInCell(unittest.TestCase):
         O.step()
         self.assertEqual(O.iter, it + 1)
 
+    def testEveryTouchingPairFound(self):
+        # in a sheared cell, against all pairs and all neighbouring images: every pair of spheres whose images touch has
+        # its interaction, with that image's cellDist (the positions spread over several periods: they are never
+        # wrapped)
+        import random
+        rnd = random.Random(3)
+        O.reset()
+        O.periodic = True
+        O.cell.hSize = Matrix3(1, .35, -.2, 0, 1.1, .3, 0, 0, .9)
+        H = O.cell.hSize
+        O.bodies.append([utils.sphere(H * Vector3(rnd.uniform(-1, 2), rnd.uniform(0, 1), rnd.uniform(-2, 1)), rnd.uniform(.05, .08)) for k in range(200)])
+        O.engines = [InsertionSortCollider([Bo1_Sphere_Aabb()], verletDist=0)]
+        O.step()
+        found = {(i.id1, i.id2): i.cellDist for i in O.interactions.all()}
+        bs = list(O.bodies)
+        touching = 0
+        for a in range(len(bs)):
+            for b in range(a + 1, len(bs)):
+                x1, x2, r = bs[a].state.pos, bs[b].state.pos, bs[a].shape.radius + bs[b].shape.radius
+                n = H.inverse() * (x1 - x2)  # (the image of #2 near #1: about n cells away)
+                base = Vector3i(*[int(math.floor(n[k] + .5)) for k in range(3)])
+                for c in itertools.product((-1, 0, 1), repeat=3):
+                    cd = base + Vector3i(*c)
+                    if (x2 + H * Vector3(*[float(k) for k in cd]) - x1).norm() < r:
+                        touching += 1
+                        self.assertEqual(found.get((a, b)), cd, 'pair %d+%d touching with cellDist %s' % (a, b, cd))
+        self.assertGreater(touching, 30)
+
     def testCellDistOfTheNearestImage(self):
         # bodies far outside the cell (positions are never wrapped): the interaction is with the image near the first
         # body, cellDist = the difference of their cells
