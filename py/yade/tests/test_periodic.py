@@ -290,6 +290,10 @@ def shearedBox(fast, threads=1, energy=False, law='cs', stopAt=None):
         mat, ip2, law2 = FrictMat(young=1e6, poisson=.3, density=2000, frictionAngle=.5), Ip2_FrictMat_FrictMat_MindlinPhys(en=.5), Law2_ScGeom_MindlinPhys_Mindlin(includeMoment=True)
     elif law == 'viscel':
         mat, ip2, law2 = ViscElMat(tc=2e-3, en=.5, et=.6, young=1e6, density=2000, frictionAngle=.5), Ip2_ViscElMat_ViscElMat_ViscElPhys(), Law2_ScGeom_ViscElPhys_Basic()
+    elif law == 'cohfrict':
+        mat = CohFrictMat(young=1e6, poisson=.3, density=2000, frictionAngle=.5, isCohesive=True, normalCohesion=1e4, shearCohesion=1e4, momentRotationLaw=True,
+                          etaRoll=.1)
+        ip2, law2 = Ip2_CohFrictMat_CohFrictMat_CohFrictPhys(setCohesionOnNewContacts=True), Law2_ScGeom6D_CohFrictPhys_CohesionMoment(always_use_moment_law=True)
     O.materials.append(mat)
     sp = pack.SpherePack()
     sp.makeCloud((0, 0, 0), (1, 1, 1), rMean=.05, rRelFuzz=.3, periodic=True, num=500, seed=2)
@@ -299,7 +303,8 @@ def shearedBox(fast, threads=1, energy=False, law='cs', stopAt=None):
         b.state.angVel = (((k * 11) % 7 - 3), 0, ((k * 5) % 7 - 3))
         O.bodies.append(b)
     O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),
-                 InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [ip2], [law2], sphereFastPath=fast, ompThreads=threads), NewtonIntegrator(damping=.1)]
+                 InteractionLoop([Ig2_Sphere_Sphere_ScGeom6D() if law == 'cohfrict' else Ig2_Sphere_Sphere_ScGeom()], [ip2], [law2], sphereFastPath=fast,
+                                 ompThreads=threads), NewtonIntegrator(damping=.1)]
     if stopAt: O.engines += [PyRunner(iterPeriod=stopAt, nDo=2, command='O.cell.velGrad=Matrix3.Zero')]
     O.dt = 2e-3 / 40 if law == 'viscel' else .3 * utils.PWaveTimeStep()
     O.cell.velGrad = Matrix3(-.5, 0, 2, 0, -.5, 0, 0, 0, -.5)
@@ -315,8 +320,8 @@ class TestPeriodicFastPath(unittest.TestCase):
                 with Counting(self, fast, row):
                     O.run(steps, True)
                 shifted = wrapper._fusedKernelsShifted()[row] - before
-                if fast: self.assertGreater(shifted, 1000, 'the fast path did not serve contacts across the cell')
-                else: self.assertEqual(shifted, 0)
+                if fast and law != 'cohfrict': self.assertGreater(shifted, 1000, 'the fast path did not serve contacts across the cell')
+                else: self.assertEqual(shifted, 0)  # (CohFrict's contacts across the cell take the generic path: its rare cases read the bodies)
                 self.assertGreater(sum(1 for i in O.interactions if i.cellDist != Vector3i(0, 0, 0)), 20)
                 runs.append(([(tuple(b.state.pos), tuple(b.state.vel), tuple(b.state.angVel)) for b in O.bodies],
                              sorted((i.id1, i.id2, tuple(i.cellDist), tuple(i.phys.normalForce), tuple(i.phys.shearForce)) for i in O.interactions),
@@ -331,6 +336,10 @@ class TestPeriodicFastPath(unittest.TestCase):
 
     def testViscEl(self):
         self._compare('viscel', 'Ig2_Sphere_Sphere_ScGeom+Law2_ScGeom_ViscElPhys_Basic')
+
+    def testCohFrict(self):
+        # the fused kernel for the contacts inside the cell, the generic path for those across it, in one walk
+        self._compare('cohfrict', 'Ig2_Sphere_Sphere_ScGeom6D+Law2_ScGeom6D_CohFrictPhys_CohesionMoment', cases=((1, False), (2, True)))
 
     def testCellStopping(self):
         # the cell deforms, then stays: pairs across it sleep as the others once it does not move
