@@ -332,10 +332,10 @@ class TestPeriodicFastPath(unittest.TestCase):
         self._compare('cs', 'Ig2_Sphere_Sphere_ScGeom+Law2_ScGeom_FrictPhys_CundallStrack')
 
     def testMindlin(self):
-        self._compare('mindlin', 'Ig2_Sphere_Sphere_ScGeom+Law2_ScGeom_MindlinPhys_Mindlin')
+        self._compare('mindlin', 'Ig2_Sphere_Sphere_ScGeom+Law2_ScGeom_MindlinPhys_Mindlin', cases=((1, False), (2, True)))
 
     def testViscEl(self):
-        self._compare('viscel', 'Ig2_Sphere_Sphere_ScGeom+Law2_ScGeom_ViscElPhys_Basic')
+        self._compare('viscel', 'Ig2_Sphere_Sphere_ScGeom+Law2_ScGeom_ViscElPhys_Basic', cases=((1, False), (2, True)))
 
     def testCohFrict(self):
         # the fused kernel for the contacts inside the cell, the generic path for those across it, in one walk
