@@ -67,7 +67,8 @@ public:
 	void                                                          callbacksRun(const std::vector<std::pair<IntrCallback*, IntrCallback::FuncPtr>>& cbs);
 	long   hotSerial = 0;                   // the loop's number of its last filling of InteractionContainer::hot
 	// what InteractionContainer::hot entries mean (kind)
-	enum { HOT_UNKNOWN = 0, HOT_POTENTIAL = 1, HOT_REAL = 2, HOT_WALL_POTENTIAL = 3 };
+	// (the last two: pairs crossing the periodic cell, their cellDist in `law`'s upper 24 bits, see packCells)
+	enum { HOT_UNKNOWN = 0, HOT_POTENTIAL = 1, HOT_REAL = 2, HOT_WALL_POTENTIAL = 3, HOT_REAL_SHIFTED = 4, HOT_POTENTIAL_SHIFTED = 5 };
 	// the laws with fused sphere kernels of the real contacts (InteractionContainer::Hot::law indexes this)
 	struct KernelSlot {
 		IGeomFunctor*              ig2   = nullptr;
@@ -75,6 +76,7 @@ public:
 		const FusedKernel*         row   = nullptr;  // the table's row for ig2, law and the contacts' classes
 		FusedKernel::Kernel        step  = nullptr;  // row's kernel for this step's settings, or nullptr: the generic path
 		FusedKernel::BatchKernel   batch = nullptr;  // step's for four contacts at once, or nullptr
+		FusedKernel::ShiftedKernel shifted = nullptr;  // step's for contacts crossing the periodic cell, or nullptr
 	};
 	std::array<KernelSlot, 8> kernels;
 	int                       nKernels = 0;
@@ -92,6 +94,7 @@ public:
 		const InteractionContainer* ic     = nullptr;
 		long                        serial = -1;
 		unsigned long               layout = 0;
+		bool                        cellMoving = false;  // (the periodic cell changed in this step: pairs across it do not sleep)
 		std::vector<Lane>           lanes;
 	};
 	Schedule sched;

@@ -1,4 +1,5 @@
 #include "pkg/dem/NewtonIntegrator.hpp"
+#include "core/Cell.hpp"
 #include "lib/base/Lanes.hpp"
 #include "pkg/common/Clump.hpp"
 
@@ -85,6 +86,7 @@ namespace {
 	}
 	// What one step of the common case needs: a free body (no blocked DOFs) with positive mass and inertia, damped,
 	// rotating as a sphere, without permanent forces or a group mask.
+	struct Homothety;
 	struct PlainStep {
 		Real     dt, dm, dp;  // dm, dp: Cundall's factor 1 - λ sgn(x) for x > 0 and x < 0
 		Vector3r gravity;
@@ -92,6 +94,7 @@ namespace {
 		bool     energy, kinSplit, damped;  // (damped: damping != 0)
 		SphereKinematics::PosRad* pr;  // the scene's arrays to write (null: they are stale)
 		SphereKinematics::VelAng* va;
+		const Homothety*          homo;  // a deforming periodic cell's corrections, or null (then the aperiodic code)
 	};
 	// the energies of a step's bodies, summed in the order of the bodies
 	struct StepEnergies {
@@ -99,8 +102,8 @@ namespace {
 	};
 	// (the general code and the common case add the same terms with these)
 	// a body's kinetic energies at the start of the step, with the mid-step velocities of the previous step
-	YADE_ALWAYS_INLINE void addKinetic(const State& s, bool aspherical, bool kinSplit, StepEnergies& E) {
-		const Real et = Real(0.5) * s.mass * s.vel.squaredNorm();
+	YADE_ALWAYS_INLINE void addKinetic(const State& s, const Vector3r& vel, bool aspherical, bool kinSplit, StepEnergies& E) {
+		const Real et = Real(0.5) * s.mass * vel.squaredNorm();
 		Real       er;
 		if (aspherical) {
 			const Vector3r wl = s.ori.conjugate() * s.angVel;
@@ -110,6 +113,23 @@ namespace {
 		if (kinSplit) E.kinT += et, E.kinR += er;
 		else E.kin += et + er;
 	}
+	YADE_ALWAYS_INLINE void addKinetic(const State& s, bool aspherical, bool kinSplit, StepEnergies& E) { addKinetic(s, s.vel, aspherical, kinSplit, E); }
+	// A periodic scene's homothetic deformation (Cell.homoDeform > 0): bodies follow the mean velocity field v = L x of
+	// the cell's velocity gradient L. A body's velocity changes by ΔL x when L changes (ΔL from the previous step's L₀
+	// to this step's L, x the position at the start of the step), and with homoDeform 2 by the convective term
+	// L₀ v dt (v the velocity of the previous step: L₀ v dt = L₀ (x - x₀), the change of L₀ x over the last motion).
+	// Damping and the kinetic energy see the fluctuating velocity v - L₀ x₀ (x₀ = x - v dt: Cell::fluctuationVel).
+	struct Homothety {
+		bool     on   = false;
+		bool     conv = false;  // (homoDeform 2)
+		Matrix3r dL = Matrix3r::Zero(), L0 = Matrix3r::Zero();
+		Real     dt = 0;
+		Vector3r kick(const Vector3r& x, const Vector3r& v) const {
+			if (conv) return dL * x + L0 * v * dt;
+			return dL * x;
+		}
+		Vector3r fluct(const Vector3r& x, const Vector3r& v) const { return Cell::fluctuationVel(x, v, L0, dt); }
+	};
 	// what Cundall's damping took from an acceleration in this step (cut: undamped - damped; m: the mass or the
 	// inertia, per component; v: the velocity before the step)
 	YADE_ALWAYS_INLINE Real dampingWork(const Vector3r& cut, const Vector3r& m, const Vector3r& v, Real dt) {
@@ -142,8 +162,8 @@ namespace {
 		return s.blockedDOFs == 0 && s.isDamped && s.mass > 0 && s.inertia[0] > 0 && s.inertia[1] > 0 && s.inertia[2] > 0 && b->id == i &&
 		       b->isStandalone() && !(exact && b->isAspherical());
 	}
-	// one body i of the loop: by the general code if it is not of the common case
-	template <bool energy>
+	// one body i of the loop: by the general code if it is not of the common case (peri: with P.homo's terms)
+	template <bool energy, bool peri = false>
 	YADE_ALWAYS_INLINE void plainStepOne(const PlainStep& P, const std::shared_ptr<Body>* bodies, long i, const Vector3r* F, const Vector3r* T,
 	                                     const General& general, StepEnergies& E, PlainSums& S) {
 		const Real     dt = P.dt, hdt = Real(0.5) * P.dt, dm = P.dm, dp = P.dp;
@@ -161,17 +181,21 @@ namespace {
 			if (energy) e = E;
 			return;
 		}
+		Vector3r fluct;  // (peri: the fluctuating velocity, which damping sees)
+		if constexpr (peri) fluct = P.homo->fluct(s.pos, s.vel);
+		const Vector3r& vd = peri ? fluct : s.vel;
 		if (energy) {
-			addKinetic(s, b->isAspherical(), kinSplit, e);
+			addKinetic(s, vd, b->isAspherical(), kinSplit, e);
 			if (gravity) e.grav += -g.dot(s.vel) * s.mass * dt;
 		}
 		Vector3r la = F[i] / s.mass;
 		if (dampG) la += g;
 		const Vector3r undampedL = la;
-		la = Vector3r(damped(la[0], s.vel[0]), damped(la[1], s.vel[1]), damped(la[2], s.vel[2]));
-		if (energy && damping) e.damp += dampingWork(undampedL - la, Vector3r::Constant(s.mass), s.vel, dt);
+		la = Vector3r(damped(la[0], vd[0]), damped(la[1], vd[1]), damped(la[2], vd[2]));
+		if (energy && damping) e.damp += dampingWork(undampedL - la, Vector3r::Constant(s.mass), vd, dt);
 		if (!dampG) la += g;
 		Vector3r       vel       = s.vel + dt * la;
+		if constexpr (peri) vel += P.homo->kick(s.pos, s.vel);
 		Vector3r       aa        = T[i].cwiseQuotient(s.inertia);
 		const Vector3r undampedA = aa;
 		aa                       = Vector3r(damped(aa[0], s.angVel[0]), damped(aa[1], s.angVel[1]), damped(aa[2], s.angVel[2]));
@@ -183,14 +207,14 @@ namespace {
 		S.maxV2 = std::max(S.maxV2, vel.squaredNorm());
 		if (P.pr) keepKinematics(P.pr[i], P.va[i], pos, vel, angVel, S.maxDisp, S.bad);
 	}
-	template <bool energy>
+	template <bool energy, bool peri = false>
 	YADE_ALWAYS_INLINE PlainResult integratePlainBody(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end, const Vector3r* F,
 	                                                  const Vector3r* T, const General& general, StepEnergies& E) {
 		PlainSums S;
 		S.e = E;
 		for (long i = begin; i < end; i++) {
 			prefetchBodies(bodies, i, end);
-			plainStepOne<energy>(P, bodies, i, F, T, general, E, S);
+			plainStepOne<energy, peri>(P, bodies, i, F, T, general, E, S);
 		}
 		if (energy) E = S.e;
 		return { S.maxV2, S.maxDisp, S.bad };
@@ -338,6 +362,9 @@ namespace {
 #endif
 	PlainResult integratePlain(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end, const Vector3r* F, const Vector3r* T,
 	                           const General& general, StepEnergies& E) {
+		if (P.homo)  // (a deforming periodic cell: one at a time, with its terms)
+			return P.energy ? integratePlainBody<true, true>(P, bodies, begin, end, F, T, general, E)
+			                : integratePlainBody<false, true>(P, bodies, begin, end, F, T, general, E);
 		return P.energy ? integratePlainBody<true>(P, bodies, begin, end, F, T, general, E)
 		                : integratePlainBody<false>(P, bodies, begin, end, F, T, general, E);
 	}
@@ -346,6 +373,9 @@ namespace {
 	YADE_TARGET_AVX2 PlainResult integratePlainAvx2(const PlainStep P, const std::shared_ptr<Body>* bodies, long begin, long end,
 	                                                               const Vector3r* F, const Vector3r* T, const General& general, StepEnergies& E) {
 		static const bool four = fourLayoutHolds();
+		if (P.homo)
+			return P.energy ? integratePlainBody<true, true>(P, bodies, begin, end, F, T, general, E)
+			                : integratePlainBody<false, true>(P, bodies, begin, end, F, T, general, E);
 		if (P.energy)
 			return four ? integrateFoursAvx2<true>(P, bodies, begin, end, F, T, general, E) : integratePlainBody<true>(P, bodies, begin, end, F, T, general, E);
 		return four ? integrateFoursAvx2<false>(P, bodies, begin, end, F, T, general, E) : integratePlainBody<false>(P, bodies, begin, end, F, T, general, E);
@@ -421,6 +451,21 @@ void NewtonIntegrator::action() {
 	double            maxDisp = 0;      // the largest displacement of a sphere in the arrays
 	bool              badDisp = false;  // a non-finite one: the arrays are left stale (the loop then starts again)
 
+	// the periodic cell: the velocity gradient assigned since the last step takes effect now (Cell.velGrad: deferred to
+	// here, after the contact laws), and the bodies follow the change of its mean field (Homothety)
+	Homothety homo;
+	if (sc.isPeriodic && sc.cell) {
+		Cell& cell = *sc.cell;
+		cell.applyNextVelGrad();
+		// (a cell that does not deform, now and in the previous step: nothing to add, the common case's code as in an
+		// aperiodic scene)
+		if (cell.homoDeform > 0 && !(prevVelGrad == Matrix3r::Zero() && cell.velGrad == Matrix3r::Zero())) {
+			homo.on = true, homo.conv = cell.homoDeform == 2, homo.dt = dt;
+			homo.L0 = prevVelGrad, homo.dL = cell.velGrad - prevVelGrad;
+		}
+		prevVelGrad = cell.velGrad;
+	}
+
 	auto integrate = [&](long i, Real& mv2, StepEnergies& E, double& md, bool& bad) {
 		const auto& bp = bodies[i];
 		if (!bp || bp->isClumpMember()) return;  // (its clump moves it)
@@ -429,8 +474,9 @@ void NewtonIntegrator::action() {
 		Vector3r f = sc.forces.getForce(b.id), m = sc.forces.getTorque(b.id);
 		if (usePerm) f += sc.forces.getPermForce(b.id), m += sc.forces.getPermTorque(b.id);
 		if (b.isClump()) addClumpForces(b, bodies, sc.forces, usePerm, f, m);
+		const Vector3r vf = homo.on ? homo.fluct(s.pos, s.vel) : s.vel;  // (what damping sees)
 		if (energy) {
-			addKinetic(s, b.isAspherical(), kinSplit, E);
+			addKinetic(s, vf, b.isAspherical(), kinSplit, E);
 			if (gravity != Vector3r::Zero() && s.blockedDOFs != State::DOF_ALL) E.grav += -gravity.dot(s.vel) * s.mass * dt;
 		}
 		if (s.blockedDOFs != State::DOF_ALL && s.mass > 0) {
@@ -439,11 +485,13 @@ void NewtonIntegrator::action() {
 			if (dampGravity) linAccel += gravity;
 			if (damping != 0 && s.isDamped) {
 				Vector3r undamped = linAccel;
-				cundallDamp(dt, damping, s.vel, linAccel);
-				if (energy) E.damp += dampingWork(undamped - linAccel, Vector3r::Constant(s.mass), s.vel, dt);
+				cundallDamp(dt, damping, vf, linAccel);
+				if (energy) E.damp += dampingWork(undamped - linAccel, Vector3r::Constant(s.mass), vf, dt);
 			}
 			if (!dampGravity) linAccel += gravity;
+			const Vector3r v0 = s.vel;
 			s.vel += dt * blockedZero(linAccel, s.blockedDOFs, 0);
+			if (homo.on) s.vel += blockedZero(homo.kick(s.pos, v0), s.blockedDOFs, 0);
 			// rotation
 			if (!b.isAspherical() || !exactAsphericalRot) {
 				Vector3r angAccel = m.cwiseQuotient(s.inertia);
@@ -498,7 +546,7 @@ void NewtonIntegrator::action() {
 	// the common case (see integratePlain): all bodies of a step without permanent forces or a group mask
 	const bool      plain = !usePerm && mask <= 0;
 	const PlainStep P { dt,     1 - damping, 1 + damping,  gravity,     dampGravity, exactAsphericalRot, energy, kinSplit, damping != 0,
-                            writeK ? K.pr.data() : nullptr, writeK ? K.va.data() : nullptr };
+                            writeK ? K.pr.data() : nullptr, writeK ? K.va.data() : nullptr, homo.on ? &homo : nullptr };
 	const Vector3r* F = sc.forces.forceData(0);
 	const Vector3r* T = sc.forces.torqueData(0);
 	const int nThreads = ompThreads > 0 ? ompThreads : omp_get_max_threads();

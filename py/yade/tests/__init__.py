@@ -39,6 +39,8 @@ allTests = [
     'test_kinematic',
     'test_hydroforce',
     'test_integrator',
+    'test_cell',
+    'test_periodic',
 ]
 
 
