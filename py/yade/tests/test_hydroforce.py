@@ -145,7 +145,9 @@ class TestAverageProfile(unittest.TestCase):
         self.assertEqual(tuple(e.vPart[3]), (1, 2, 3))
         self.assertAlmostEqual(e.vxPart[6], -1, delta=1e-12)
         self.assertEqual(e.vxPart[0], 0)
-        # point particles: the whole volume in the cell of the centre
+        # point particles: the whole volume in the cell of the centre (the first sphere moved off the plane between
+        # cells 2 and 3: exactly on it, the cell is a matter of rounding, 3 in double and 2 in long double)
+        O.bodies[0].state.pos = (0, 0, .0345)
         e.pointParticleAverage = True
         e.averageProfile()
         self.assertAlmostEqual(e.phiPart[3], V1 / e.vCell, delta=1e-12 * V1 / e.vCell)
