@@ -11,7 +11,7 @@ from yade import geom, utils
 
 ap = argparse.ArgumentParser(prog='drum.py')
 ap.add_argument('--spheres', type=int, default=3000, help='spheres the factory makes (maxParticles)')
-ap.add_argument('--fill', type=int, default=10000, help='at most this many steps to make them and let them settle')
+ap.add_argument('--fill', type=int, default=60000, help='at most this many steps to make them and let them settle')
 ap.add_argument('--steps', type=int, default=2000, help='steps of the rotating drum, timed')
 ap.add_argument('--omega', type=float, default=2., help='angular velocity of the drum [rad/s]')
 args = ap.parse_args(sys.argv[1:])
