@@ -26,6 +26,14 @@ void PartialEngine::checkIds() const {
 			                 (id >= 0 && size_t(id) < bodies.size() ? "; that one was erased" : "") + ").");
 }
 
+Vector3r unitDirection(const Vector3r& a, const Serializable& who, const char* attr) {
+	const Real n = a.norm();
+	if (!(n > 0) || !math::isfinite(n))
+		throw ValueError(who.getClassName() + "." + attr + " must be a non-zero, finite vector (it gives a direction), not (" + std::to_string(double(a[0])) +
+		                 ", " + std::to_string(double(a[1])) + ", " + std::to_string(double(a[2])) + ").");
+	return a / n;
+}
+
 YADE_PLUGIN(TimingDeltas)
 YADE_PLUGIN(Engine)
 YADE_PLUGIN(GlobalEngine)

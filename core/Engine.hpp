@@ -52,6 +52,10 @@ public:
 	void checkIds() const;
 };
 
+// the unit vector of a direction attribute `attr` of `who` (ValueError for a zero or non-finite one: no direction to
+// normalize), shared by the kinematic and force engines
+Vector3r unitDirection(const Vector3r& a, const Serializable& who, const char* attr);
+
 // (functors can give a shared pointer to themselves: the dispatchers keep raw pointers to them, and Python's
 // dispFunctor returns the functor; other objects do without the 16 bytes this costs)
 class Functor : public Serializable, public std::enable_shared_from_this<Functor> {

@@ -15,11 +15,6 @@ YADE_PLUGIN(AxialGravityEngine)
 YADE_PLUGIN(CentralConstantAccelerationEngine)
 
 namespace {
-	Vector3r unitDirection(const Vector3r& a, const Serializable& who, const char* attr) {
-		const Real n = a.norm();
-		if (!(n > 0) || !math::isfinite(n)) throw ValueError(who.getClassName() + "." + attr + " must be a non-zero, finite vector (it gives a direction).");
-		return a / n;
-	}
 	const Sphere* sphereOf(const Body& b) { return b.shape ? dynamic_cast<const Sphere*>(b.shape.get()) : nullptr; }
 	// the part of x - p perpendicular to the unit vector d
 	Vector3r fromAxis(const Vector3r& x, const Vector3r& p, const Vector3r& d) {
@@ -28,11 +23,16 @@ namespace {
 	}
 }  // namespace
 
+// f(forces, id) on every body of the engine's ids, checked
+template <class F> void onIds(PartialEngine& e, F f) {
+	e.checkIds();
+	e.scene->forces.resize(e.scene->bodies->size());
+	for (const int id : e.ids)
+		f(e.scene->forces, id);
+}
+
 void ForceEngine::action() {
-	checkIds();
-	scene->forces.resize(scene->bodies->size());
-	for (const int id : ids)
-		scene->forces.addForce(id, force);
+	onIds(*this, [&](ForceContainer& F, int id) { F.addForce(id, force); });
 }
 
 void InterpolatingDirectedForceEngine::action() {
@@ -42,21 +42,15 @@ void InterpolatingDirectedForceEngine::action() {
 }
 
 void TorqueEngine::action() {
-	checkIds();
-	scene->forces.resize(scene->bodies->size());
-	for (const int id : ids)
-		scene->forces.addTorque(id, moment);
+	onIds(*this, [&](ForceContainer& F, int id) { F.addTorque(id, moment); });
 }
 
 void HarmonicForceEngine::action() {
-	checkIds();
 	const Real t = scene->time;
 	Vector3r   F;
 	for (int k = 0; k < 3; k++)
 		F[k] = A[k] * math::sin(2 * math::pi * f[k] * t + fi[k]);
-	scene->forces.resize(scene->bodies->size());
-	for (const int id : ids)
-		scene->forces.addForce(id, F);
+	onIds(*this, [&](ForceContainer& forces, int id) { forces.addForce(id, F); });
 }
 
 void RadialForceEngine::action() {

@@ -17,14 +17,6 @@ YADE_PLUGIN(ServoPIDController)
 YADE_PLUGIN(StepDisplacer)
 
 namespace {
-	// the unit vector of an axis attribute (ValueError for a zero or non-finite one: no direction to normalize)
-	Vector3r unitAxis(const Vector3r& a, const Serializable& who, const char* attr) {
-		const Real n = a.norm();
-		if (!(n > 0) || !math::isfinite(n))
-			throw ValueError(who.getClassName() + "." + attr + " must be a non-zero, finite vector (it gives a direction), not (" + std::to_string(double(a[0])) +
-			                 ", " + std::to_string(double(a[1])) + ", " + std::to_string(double(a[2])) + ").");
-		return a / n;
-	}
 	Real positiveDt(const Scene& s, const Serializable& who) {
 		if (!(s.dt > 0)) throw ValueError(who.getClassName() + ": the time step O.dt must be positive.");
 		return s.dt;
@@ -69,21 +61,21 @@ void CombinedKinematicEngine::action() {
 }
 
 void TranslationEngine::postLoad(const std::string& attr) {
-	if (attr == "translationAxis") translationAxis = unitAxis(translationAxis, *this, "translationAxis");
+	if (attr == "translationAxis") translationAxis = unitDirection(translationAxis, *this, "translationAxis");
 }
 
 void TranslationEngine::apply(const std::vector<int>& ids) {
-	const Vector3r v = velocity * unitAxis(translationAxis, *this, "translationAxis");
+	const Vector3r v = velocity * unitDirection(translationAxis, *this, "translationAxis");
 	for (const int id : ids)
 		(*scene->bodies)[id]->state->vel += v;
 }
 
 void RotationEngine::postLoad(const std::string& attr) {
-	if (attr == "rotationAxis") rotationAxis = unitAxis(rotationAxis, *this, "rotationAxis");
+	if (attr == "rotationAxis") rotationAxis = unitDirection(rotationAxis, *this, "rotationAxis");
 }
 
 void RotationEngine::apply(const std::vector<int>& ids) {
-	const Vector3r axis = unitAxis(rotationAxis, *this, "rotationAxis");
+	const Vector3r axis = unitDirection(rotationAxis, *this, "rotationAxis");
 	const Vector3r w    = axis * angularVelocity;
 	if (!rotateAroundZero) {
 		for (const int id : ids)
@@ -105,7 +97,7 @@ void RotationEngine::apply(const std::vector<int>& ids) {
 void HelixEngine::apply(const std::vector<int>& ids) {
 	// a helix turns about a line: the axis through zeroPoint (doc/decisions.md)
 	rotateAroundZero    = true;
-	const Vector3r axis = unitAxis(rotationAxis, *this, "rotationAxis");
+	const Vector3r axis = unitDirection(rotationAxis, *this, "rotationAxis");
 	angleTurned += angularVelocity * positiveDt(*scene, *this);
 	for (const int id : ids)
 		(*scene->bodies)[id]->state->vel += linearVelocity * axis;
@@ -136,7 +128,7 @@ void HarmonicRotationEngine::apply(const std::vector<int>& ids) {
 }
 
 void ServoPIDController::apply(const std::vector<int>& ids) {
-	const Vector3r a = unitAxis(axis, *this, "axis");
+	const Vector3r a = unitDirection(axis, *this, "axis");
 	if (iterPrevStart < 0 || Real(scene->iter) - iterPrevStart >= iterPeriod) {
 		scene->forces.sync();
 		Vector3r F = Vector3r::Zero();
