@@ -7,7 +7,7 @@ import random
 import threading
 import warnings
 
-from yade.minieigenHP import Matrix3, Quaternion, Vector2, Vector3
+from yade.minieigenHP import Matrix3, Matrix6, Quaternion, Vector2, Vector3
 from yade.wrapper import (Aabb, Body, Box, Collider, ElastMat, Facet, FrictMat, FrictPhys, Material, NormShearPhys, ScGeom,
                           Sphere, Wall)
 
@@ -337,6 +337,50 @@ def _outerAdd(acc, a, b, w=1.):
 
 def _zeros33():
     return [[0.] * 3 for _ in range(3)]
+
+
+def _isDiagonal(m):
+    return all(m[r, c] == 0 for r in range(3) for c in range(3) if r != c)
+
+
+def _shiftFn():
+    """A function giving the shift of an interaction's second body (hSize·cellDist; None when aperiodic)."""
+    if not _O.periodic:
+        return None
+    H = _O.cell.hSize
+    cols = [H.col(k) for k in range(3)]
+
+    def shift(i):
+        c = i.cellDist
+        if c[0] == 0 and c[1] == 0 and c[2] == 0:
+            return None
+        return cols[0] * c[0] + cols[1] * c[1] + cols[2] * c[2]
+    return shift
+
+
+def _branch(i, bodies, shift):
+    """x₁ − (x₂ + hSize·cellDist): the branch vector from the second body's (image's) centre to the first one's."""
+    l = bodies[i.id1].state.pos - bodies[i.id2].state.pos
+    if shift is not None:
+        s = shift(i)
+        if s is not None:
+            l = l - s
+    return l
+
+
+def _cellVolume(fn):
+    V = _O.cell.volume
+    if not (math.isfinite(V) and V > 0):
+        raise ValueError('%s: the periodic cell has no positive volume (%r).' % (fn, V))
+    return V
+
+
+def _sceneVolume(volume, fn):
+    """A positive *volume* as given; otherwise the cell's volume (periodic) or the one of utils.aabbDim()."""
+    volume = _finite(volume, 'volume', fn)
+    if volume > 0:
+        return volume
+    return _cellVolume(fn) if _O.periodic else _aabbVolume(fn)
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -848,8 +892,7 @@ def totalForceInVolume():
 # stress, fabric, porosity
 # ----------------------------------------------------------------------------------------------------------------
 def _volumeArg(volume, fn):
-    volume = _finite(volume, 'volume', fn)
-    return volume if volume > 0 else _aabbVolume(fn)
+    return _sceneVolume(volume, fn)
 
 
 @_held
@@ -865,13 +908,77 @@ def getStress(volume=0):
     the second body's centre to the first one's; interactions without a NormShearPhys are skipped.
     """
     V = _volumeArg(volume, 'getStress')
-    bodies = list(_O.bodies)
+    bodies, shift = list(_O.bodies), _shiftFn()
     S = _zeros33()
     for i in list(_O.interactions):
         ph = _phys(i)
         if ph is not None:
-            _outerAdd(S, ph.normalForce + ph.shearForce, bodies[i.id1].state.pos - bodies[i.id2].state.pos)
+            _outerAdd(S, ph.normalForce + ph.shearForce, _branch(i, bodies, shift))
     return _matrix(S) / V
+
+
+@_held
+def getStressAndTangent(volume=0, symmetry=True):
+    r"""Compute overall stress of periodic cell using the same equation as function getStress. In addition, the
+    tangent operator is calculated using the equation published in [Kruyt and Rothenburg1998]_:
+
+    .. math:: S_{ijkl}=\frac{1}{V}\sum_c (k_n n_i l_j n_k l_l + k_t t_i l_j t_k l_l)
+
+    :param float volume: same as in function getStress
+    :param bool symmetry: make the tensors symmetric.
+    :return: macroscopic stress tensor and tangent operator as py::tuple
+
+    The tangent's shear part sums over the two tangential directions ($t_i t_k$ is $\delta_{ik}-n_i n_k$); $k_n$, $k_t$
+    are the interaction's :yref:`NormShearPhys.kn` and ks, $l$ the branch vector of getStress. The tangent operator is
+    a Matrix6 in Voigt notation (rows and columns 11, 22, 33, 23, 13, 12: $S_{ijkl}$ at row $ij$, column $kl$); with
+    *symmetry*, the stress is $(\sigma+\sigma^T)/2$ and $S_{ijkl}$ is averaged over $ij\leftrightarrow ji$ and
+    $kl\leftrightarrow lk$ (without it, the Voigt matrix takes the $ij$, $kl$ of the upper triangle).
+    """
+    fn = 'getStressAndTangent'
+    V = _volumeArg(volume, fn)
+    bodies, shift = list(_O.bodies), _shiftFn()
+    S = _zeros33()
+    C = [[[[0.] * 3 for _ in range(3)] for _ in range(3)] for _ in range(3)]
+    for i in list(_O.interactions):
+        ph = _phys(i)
+        if ph is None or not hasattr(i.geom, 'normal'):
+            continue
+        l = _branch(i, bodies, shift)
+        _outerAdd(S, ph.normalForce + ph.shearForce, l)
+        n = i.geom.normal
+        kn, kt = float(getattr(ph, 'kn', 0.)), float(getattr(ph, 'ks', 0.))
+        for a in range(3):
+            for k in range(3):
+                w = (kn - kt) * n[a] * n[k] + (kt if a == k else 0.)
+                if w == 0.:
+                    continue
+                for j in range(3):
+                    wl = w * l[j]
+                    for ll in range(3):
+                        C[a][j][k][ll] += wl * l[ll]
+    sig = _matrix(S) / V
+    if symmetry:
+        sig = .5 * (sig + sig.transpose())
+    voigt = ((0, 0), (1, 1), (2, 2), (1, 2), (0, 2), (0, 1))
+
+    def comp(p, q):
+        (a, b), (c, d) = voigt[p], voigt[q]
+        if symmetry:
+            return .25 * (C[a][b][c][d] + C[b][a][c][d] + C[a][b][d][c] + C[b][a][d][c]) / V
+        return C[a][b][c][d] / V
+    T = Matrix6(*[comp(p, q) for p in range(6) for q in range(6)])
+    return sig, T
+
+
+@_held
+def stressTensorOfPeriodicCell(smallStrains=True):
+    r"""Stress tensor of the periodic cell: the Love-Weber stress of :func:`getStress`, with the cell's volume
+    ($\sigma_{ij}=\frac{1}{V}\sum_c f_i l_j$, compression negative). *smallStrains* (accepted for compatibility) has
+    no effect: the current volume and branch vectors are used. Raises RuntimeError for an aperiodic scene."""
+    if not _O.periodic:
+        raise RuntimeError('utils.stressTensorOfPeriodicCell: the scene is not periodic (set O.periodic=True and O.cell, '
+                           'or use utils.getStress).')
+    return getStress()
 
 
 def _splitThreshold(values, thresholdForce):
@@ -888,8 +995,9 @@ def normalShearStressTensors(compressionPositive=False, splitNormalTensor=False,
 
     .. math:: \sigma_{ij}=\frac{2}{V}\sum R N \vec{n}_i \vec{n}_j+\frac{2}{V}\sum R T \vec{n}_i\vec{t}_j
 
-    where $V$ is the volume (the cell's in periodic simulations; here, aperiodic, the one deduced from
-    utils.aabbDim()), $R$ is "contact radius" (half the current distance between particle centroids), $\vec{n}$ is the
+    where $V$ is the volume (the cell's in periodic simulations; aperiodic, the one deduced from
+    utils.aabbDim()), $R$ is "contact radius" (half the current distance between particle centroids, #2's periodic
+    image in a periodic cell), $\vec{n}$ is the
     normal vector, $\vec{t}$ is a vector perpendicular to $\vec{n}$, $N$ and $T$ are norms of normal and shear forces
     (compression negative, unless *compressionPositive*); the two parts add up to the (transposed) :func:`getStress`.
 
@@ -900,16 +1008,16 @@ def normalShearStressTensors(compressionPositive=False, splitNormalTensor=False,
         strong when its N is more compressive than the threshold.
     """
     fn = 'normalShearStressTensors'
-    V = _aabbVolume(fn)
+    V = _sceneVolume(0, fn)
     sign = 1. if compressionPositive else -1.
-    bodies = list(_O.bodies)
+    bodies, shift = list(_O.bodies), _shiftFn()
     contacts = []
     for i in list(_O.interactions):
         ph = _phys(i)
         if ph is None or not hasattr(i.geom, 'normal'):
             continue
         n = i.geom.normal
-        R = .5 * (bodies[i.id2].state.pos - bodies[i.id1].state.pos).norm()
+        R = .5 * _branch(i, bodies, shift).norm()
         contacts.append((n, R, sign * ph.normalForce.dot(n), sign * ph.shearForce))
     sigT, strong, weak = _zeros33(), _zeros33(), _zeros33()
     threshold = _splitThreshold([c[2] for c in contacts], thresholdForce) if splitNormalTensor else 0.
@@ -974,7 +1082,7 @@ def bodyStressTensors():
     (:yref:`ScGeom.contactPoint`) relative to the particle's centre and $f^b$ the contact force on the particle.
     The list is indexed by body id; bodies with no volume (not a :yref:`Sphere` or a :yref:`Box`) get a zero matrix.
     """
-    bodies = list(_O.bodies)
+    bodies, shift = list(_O.bodies), _shiftFn()
     S = [_zeros33() for _ in bodies]
     for i in list(_O.interactions):
         ph = _phys(i)
@@ -982,8 +1090,12 @@ def bodyStressTensors():
             continue
         f2 = ph.normalForce + ph.shearForce
         c = i.geom.contactPoint
+        x2 = bodies[i.id2].state.pos
+        s2 = shift(i) if shift is not None else None
+        if s2 is not None:  # in a periodic cell the contact point is at #2's image: x₂ + hSize·cellDist
+            x2 = x2 + s2
         _outerAdd(S[i.id1], c - bodies[i.id1].state.pos, f2, -1.)
-        _outerAdd(S[i.id2], c - bodies[i.id2].state.pos, f2, 1.)
+        _outerAdd(S[i.id2], c - x2, f2, 1.)
     ret = []
     for b, s in zip(bodies, S):
         v = _bodyVolume(b) if b is not None else 0.
@@ -1010,7 +1122,8 @@ def voxelPorosity(resolution=200, start=Vector3(0, 0, 0), end=Vector3(0, 0, 0)):
     of voxels (at given resolution: *resolution* voxels along each axis), and count the voxels (their centres) that
     fall inside any of the spheres. This method allows one to calculate porosity in any given sub-volume of a whole
     sample. It is properly excluding part of a sphere that does not fall inside a specified volume. When start and end
-    are equal (the default), the box of utils.aabbExtrema() is used.
+    are equal (the default), the box of utils.aabbExtrema() is used (in a periodic scene: the cell, from the origin to
+    its size, with every sphere's periodic images; a sheared cell needs start and end).
 
     :param int resolution: voxel grid resolution (one byte per voxel: resolution=800 uses 500MB of RAM).
     :param Vector3 start: start corner of the volume.
@@ -1022,8 +1135,14 @@ def voxelPorosity(resolution=200, start=Vector3(0, 0, 0), end=Vector3(0, 0, 0)):
     if res < 1:
         raise ValueError('%s: resolution must be positive (got %d).' % (fn, res))
     lo, hi = _vec3(start, 'start', fn), _vec3(end, 'end', fn)
+    peri = _O.periodic
     if lo == hi:
-        lo, hi = aabbExtrema()
+        if peri:
+            if not _isDiagonal(_O.cell.hSize):
+                raise ValueError('%s: the periodic cell is sheared or rotated; give start and end (a box).' % fn)
+            lo, hi = Vector3(0, 0, 0), Vector3(_O.cell.size)
+        else:
+            lo, hi = aabbExtrema()
     lo, hi = lo.cwiseMin(hi), lo.cwiseMax(hi)
     size = hi - lo
     if not (all(math.isfinite(size[k]) for k in range(3)) and min(size) > 0):
@@ -1031,8 +1150,13 @@ def voxelPorosity(resolution=200, start=Vector3(0, 0, 0), end=Vector3(0, 0, 0)):
     h = [size[k] / res for k in range(3)]
     axes = [lo[k] + (numpy.arange(res) + .5) * h[k] for k in range(3)]
     full = numpy.zeros((res, res, res), dtype=bool)
-    for b in _spheres(list(_O.bodies)):
-        p, r = b.state.pos, b.shape.radius
+    spheres = [(b.state.pos, b.shape.radius) for b in _spheres(list(_O.bodies))]
+    if peri:  # every image of each sphere (wrapped into the cell, then its 26 neighbours)
+        H = _O.cell.hSize
+        cols = [H.col(k) for k in range(3)]
+        shifts = [cols[0] * a + cols[1] * b + cols[2] * c for a in (-1, 0, 1) for b in (-1, 0, 1) for c in (-1, 0, 1)]
+        spheres = [(_O.cell.wrap(p) + d, r) for p, r in spheres for d in shifts]
+    for p, r in spheres:
         rng = []
         for k in range(3):
             a = max(0, int(math.floor((p[k] - r - lo[k]) / h[k])))
@@ -1748,8 +1872,6 @@ _LEVELSET = 'level-set bodies (LevelSet)'
 _2D = '2D simulations (discs)'
 _PROFILES = 'depth profiles (the fluid coupling)'
 _VIDEO = 'video encoding (snapshots and an encoder)'
-stressTensorOfPeriodicCell = _missing('stressTensorOfPeriodicCell', _PERIODIC)
-getStressAndTangent = _missing('getStressAndTangent', _PERIODIC)
 getDynamicStress = _missing('getDynamicStress', _PERIODIC)
 getTotalDynamicStress = _missing('getTotalDynamicStress', _PERIODIC)
 clumpTemplate = _missing('clumpTemplate', _CLUMPS)
