@@ -68,6 +68,9 @@ public:
 	std::exception_ptr   loopException;
 	// hook that turns an exception in the loop into a message, set by the Python layer (to fetch tracebacks)
 	std::function<std::string()> describePythonError;
+	// hook that runs a Python command in __main__ (an engine's doneHook), set by the Python layer; an error in it
+	// is thrown as runtime_error naming `who`
+	std::function<void(const std::string& command, const std::string& who)> runPythonCommand;
 
 	std::chrono::steady_clock::time_point startTime = std::chrono::steady_clock::now();
 	// OpenMP threads of the simulation (yade -j); applied in every thread that runs steps

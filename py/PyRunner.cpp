@@ -1,5 +1,6 @@
 // PyRunner: a periodic engine running a Python command in the __main__ namespace (lives with the binding,
 // since it needs the interpreter).
+#include "core/Omega.hpp"
 #include "pkg/common/Engines.hpp"
 #include "py/pySerializable.hpp"
 
@@ -49,6 +50,23 @@ namespace py {
 		Py_XDECREF(v);
 		Py_XDECREF(tb);
 		return msg;
+	}
+}
+
+namespace py {
+	// what Omega::runPythonCommand does (the engines' doneHooks: PeriTriaxController, PeriIsoCompressor)
+	void runPythonCommand(const std::string& command, const std::string& who) {
+		PyGILState_STATE gil = PyGILState_Ensure();
+		PyObject*        d   = PyModule_GetDict(PyImport_AddModule("__main__"));
+		PyObject*        r   = PyRun_String(command.c_str(), Py_file_input, d, d);
+		if (r) {
+			Py_DECREF(r);
+			PyGILState_Release(gil);
+			return;
+		}
+		std::string msg = py::fetchPythonError();
+		PyGILState_Release(gil);
+		throw std::runtime_error(who + " '" + command + "' raised:\n" + msg);
 	}
 }
 

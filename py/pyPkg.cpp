@@ -17,6 +17,7 @@
 namespace yade { namespace py {
 
 std::string fetchPythonError();
+void        runPythonCommand(const std::string& command, const std::string& who);
 
 namespace {
 	Scene& scene() { return accessedScene(); }
@@ -330,6 +331,7 @@ void exposePkg() {
 	addMethod("InsertionSortCollider", "isActivated", make_function(YADE_ACCESS(&colliderIsActivated)));
 	addMethod("InsertionSortCollider", "dumpBounds", make_function(YADE_ACCESS(&dumpBounds)));
 
+	Omega::instance().runPythonCommand = runPythonCommand;
 	Omega::instance().describePythonError = [] {
 		PyGILState_STATE g = PyGILState_Ensure();
 		std::string      m = PyErr_Occurred() ? fetchPythonError() : std::string();
