@@ -19,7 +19,6 @@ _HP = 'the high-precision and complex minieigen types'
 _DENSE = 'the periodic cell (or TriaxialTest), which randomDensePack compresses,'
 
 NOT_YET = {
-    'randomPeriPack': _PERI,
     'hexaNet': _GRIDS,
     'gts': _GTS, 'gtsSurface2Facets': _GTS, 'gtsSurfaceBestFitOBB': _GTS, 'inGtsSurface': _GTS, 'inGtsSurface_py': _GTS,
     'sweptPolylines2gtsSurface': _GTS,

@@ -63,7 +63,7 @@ from yade.minieigenHP import Matrix3, Quaternion, Vector3
 __all__ = ['SpherePack', 'SpherePack_toSimulation', 'Predicate', 'PredicateBoolean', 'PredicateUnion', 'PredicateIntersection',
            'PredicateDifference', 'PredicateSymmetricDifference', 'inAlignedBox', 'inSphere', 'inCylinder', 'inEllipsoid',
            'inHyperboloid', 'inParallelepiped', 'notInNotch', 'inSpace', 'inHalfSpace', 'inConvexPolyhedron', 'regularOrtho', 'regularHexa',
-           'filterSpherePack', 'SpherePackIterator', 'revolutionSurfaceMeridians']
+           'filterSpherePack', 'SpherePackIterator', 'revolutionSurfaceMeridians', 'randomPeriPack']
 
 _inf = float('inf')
 
@@ -988,6 +988,205 @@ def SpherePack_toSimulation(self, rot=Matrix3.Identity, **kw):
 
 
 SpherePack.toSimulation = SpherePack_toSimulation
+
+
+# ------------------------------------------------------------------------------------------------------------------
+# periodic dense packings (PeriIsoCompressor in a scene of its own)
+# ------------------------------------------------------------------------------------------------------------------
+class _PeriScratchScene(object):
+    """A with-block run in a scene of its own (O.addScene/O.switchToScene), emptied at the end; the current scene
+    is untouched."""
+
+    def __enter__(self):
+        O = _O()
+        self.orig = O.thisScene
+        self.idx = O.addScene()
+        O.switchToScene(self.idx)
+        O.resetThisScene()
+        return O
+
+    def __exit__(self, *exc):
+        O = _O()
+        O.resetThisScene()
+        O.switchToScene(self.orig)
+        return False
+
+
+# the compression of randomPeriPack (and randomDensePack's periodic route), relative to the material's young: first
+# to σ = -young/100 (dense, overlaps of about 1 % of the radius), then unloaded to -young/1e4 (overlaps of about 1e-4)
+_PERI_YOUNG = 1e7
+_PERI_STRESSES = (-1e-2 * _PERI_YOUNG, -1e-4 * _PERI_YOUNG)
+
+
+def _checkRadius(fn, radius, rRelFuzz):
+    radius, rRelFuzz = float(radius), float(rRelFuzz)
+    if not (radius > 0 and math.isfinite(radius)):
+        raise ValueError('%s: radius must be positive (got %r).' % (fn, radius))
+    if not 0 <= rRelFuzz < 1:
+        raise ValueError('%s: rRelFuzz must be in [0,1) (got %r).' % (fn, rRelFuzz))
+    return radius, rRelFuzz
+
+
+def _periCompress(fn, initSize, radius, rRelFuzz, num, seed, noPrint, maxIter=300000):
+    """The spheres of a periodic cloud in a cell of initSize (num of them, or as many as fit), compressed by
+    PeriIsoCompressor to the stresses of _PERI_STRESSES: a periodic SpherePack (centres wrapped into the cell)."""
+    from yade import wrapper, utils
+    with _PeriScratchScene() as O:
+        sp = SpherePack()
+        n = sp.makeCloud(Vector3(0, 0, 0), initSize, rMean=radius, rRelFuzz=rRelFuzz, num=num, periodic=True, seed=seed)
+        if n < 2:
+            raise ValueError('%s: a cell of %s holds %d sphere(s) of radius %g; make it larger.' % (fn, tuple(initSize), n, radius))
+        O.materials.append(wrapper.FrictMat(young=_PERI_YOUNG, poisson=.5, frictionAngle=0, density=2400))
+        sp.toSimulation()
+        O.engines = [wrapper.ForceResetter(), wrapper.InsertionSortCollider([wrapper.Bo1_Sphere_Aabb()], verletDist=.05 * radius),
+                     wrapper.InteractionLoop([wrapper.Ig2_Sphere_Sphere_ScGeom()], [wrapper.Ip2_FrictMat_FrictMat_FrictPhys()],
+                                             [wrapper.Law2_ScGeom_FrictPhys_CundallStrack()]),
+                     wrapper.PeriIsoCompressor(charLen=2 * radius, stresses=list(_PERI_STRESSES), maxUnbalanced=1e-2,
+                                               globalUpdateInt=20, keepProportions=True),
+                     wrapper.NewtonIntegrator(damping=.6)]
+        O.dt = .5 * utils.PWaveTimeStep()
+        comp = O.engines[3]
+        while comp.state < len(_PERI_STRESSES):
+            if O.iter >= maxIter:
+                raise RuntimeError('%s: the compression of %d spheres did not reach its stresses in %d steps (at %g, unbalanced %g).'
+                                   % (fn, n, maxIter, comp.sigma, comp.currUnbalanced))
+            O.run(1000, True)
+        ret = SpherePack()
+        for b in O.bodies:
+            ret.add(O.cell.wrap(b.state.pos), b.shape.radius)
+        ret.cellSize = Vector3(O.cell.size)
+        if not noPrint:
+            print('%s: %d spheres, cell %s, porosity %.4f, %d steps' % (fn, n, tuple(O.cell.size), utils.porosity(), O.iter))
+    return ret
+
+
+def _periMemoConnect(db):
+    import sqlite3
+    con = sqlite3.connect(db)
+    con.execute('create table if not exists packings (radius real, rRelFuzz real, dimx real, dimy real, dimz real, N integer, '
+                'periodic integer, pack blob)')
+    return con
+
+
+def _periMemoSave(db, radius, rRelFuzz, sp):
+    """Stores a periodic SpherePack (its cell size as the dimensions, periodic=1; the spheres as zlib'ed text)."""
+    import zlib
+    d = sp.cellSize
+    data = zlib.compress('\n'.join('%.17g %.17g %.17g %.17g' % (c[0], c[1], c[2], r) for c, r in sp).encode())
+    con = _periMemoConnect(db)
+    con.execute('insert into packings values (?,?,?,?,?,?,?,?)', (radius, rRelFuzz, d[0], d[1], d[2], len(sp), 1, data))
+    con.commit()
+    con.close()
+
+
+def _periMemoLoad(db, radius, rRelFuzz, accept, memoDbg=False):
+    """The periodic packing of the database with the same rRelFuzz that *accept(scaledCellSize, N)* takes, the one
+    with the fewest spheres, scaled to *radius* (None if there is none)."""
+    import os
+    import zlib
+    if not db or not os.path.exists(db):
+        return None
+    con = _periMemoConnect(db)
+    best = None
+    for r, fuzz, dx, dy, dz, N, peri, blob in con.execute('select * from packings'):
+        scale = radius / r
+        dims = Vector3(dx, dy, dz) * scale
+        why = None
+        if not peri:
+            why = 'not periodic'
+        elif abs(fuzz - rRelFuzz) > 1e-6 * max(1, rRelFuzz):
+            why = 'rRelFuzz %g differs' % fuzz
+        else:
+            why = accept(dims, N)
+        if memoDbg:
+            print('memoizeDb: packing of %d spheres (radius %g, rRelFuzz %g, cell %s): %s' % (N, r, fuzz, (dx, dy, dz), why or 'suitable'))
+        if why is None and (best is None or N < best[0]):
+            best = (N, scale, blob, dims)
+    con.close()
+    if best is None:
+        return None
+    sp = SpherePack()
+    for line in zlib.decompress(best[2]).decode().splitlines():
+        x, y, z, rr = (float(v) for v in line.split())
+        sp.add(Vector3(x, y, z) * best[1], rr * best[1])
+    sp.cellSize = best[3]
+    return sp
+
+
+def randomPeriPack(radius, initSize, rRelFuzz=0.0, memoizeDb=None, noPrint=False, seed=-1):
+    """Generate periodic dense packing.
+
+    A cell of initSize is stuffed with as many spheres as possible, then we run periodic compression with
+    PeriIsoCompressor, just like with randomDensePack.
+
+    :param radius: mean sphere radius
+    :param rRelFuzz: relative fuzz of sphere radius (equal distribution); see the same param for randomDensePack.
+    :param initSize: initial size of the periodic cell.
+    :param memoizeDb: name of sqlite database (existent or nonexistent) to find an already generated packing or to
+        store the packing that will be generated, if not found (a periodic packing of the same rRelFuzz whose cell,
+        scaled to *radius*, is between half of initSize and initSize along each axis: the compressed cell of such an
+        initial one).
+    :param noPrint: do not print the packing's statistics.
+    :param seed: seed of the random cloud (-1: a random one).
+    :return: SpherePack object, which also contains periodicity information.
+
+    The compression runs in a scene of its own (the current one is not touched): frictionless spheres of the given
+    radii (young 1e7) to a mean stress of young/100, then unloaded to young/10⁴ until the unbalanced force is below 0.01.
+    """
+    fn = 'randomPeriPack'
+    radius, rRelFuzz = _checkRadius(fn, radius, rRelFuzz)
+    initSize = _vec(initSize)
+    if not all(math.isfinite(initSize[k]) and initSize[k] > 4 * radius for k in range(3)):
+        raise ValueError('%s: initSize must be finite and larger than 4 radii along each axis (got %s).' % (fn, tuple(initSize)))
+
+    def accept(dims, N):
+        if any(not (.5 * initSize[k] <= dims[k] <= initSize[k]) for k in range(3)):
+            return 'its cell, scaled, is not between initSize/2 and initSize'
+        return None
+    sp = _periMemoLoad(memoizeDb, radius, rRelFuzz, accept)
+    if sp is not None:
+        return sp
+    sp = _periCompress(fn, initSize, radius, rRelFuzz, -1, seed, noPrint)
+    if memoizeDb:
+        _periMemoSave(memoizeDb, radius, rRelFuzz, sp)
+    return sp
+
+
+def _randomDensePackPeriodic(predicate, radius, spheresInCell, rRelFuzz=0.0, dim=None, memoizeDb=None, memoDbg=False,
+                             seed=-1, **filterKw):
+    """randomDensePack's periodic route (spheresInCell given): a periodic packing of about spheresInCell spheres
+    (from memoizeDb: a periodic one of the same rRelFuzz with at least spheresInCell spheres, the fewest; or made by
+    PeriIsoCompressor from a cloud in a cube that holds them loosely), repeated (cellFill) over the predicate's box
+    (or *dim* from the box's lower corner) and filtered by the predicate."""
+    fn = 'randomDensePack'
+    radius, rRelFuzz = _checkRadius(fn, radius, rRelFuzz)
+    spheresInCell = int(spheresInCell)
+    if spheresInCell < 2:
+        raise ValueError('%s: spheresInCell must be at least 2 (got %d).' % (fn, spheresInCell))
+    lo, hi = predicate.aabb()
+    if dim is not None:
+        fullDim = _vec(dim)
+        if not all(math.isfinite(lo[k]) for k in range(3)):
+            lo = predicate.center() - .5 * fullDim
+    else:
+        fullDim = hi - lo
+    if not all(math.isfinite(fullDim[k]) and fullDim[k] > 0 and math.isfinite(lo[k]) for k in range(3)):
+        raise ValueError('%s: the packing\'s box %s..%s is not finite and positive; an unbounded predicate needs dim=(x,y,z).'
+                         % (fn, tuple(lo), tuple(lo + fullDim)))
+
+    def accept(dims, N):
+        return None if N >= spheresInCell else 'fewer than %d spheres' % spheresInCell
+    sp = _periMemoLoad(memoizeDb, radius, rRelFuzz, accept, memoDbg)
+    if sp is None:
+        # a cube holding spheresInCell spheres at a solid fraction of 0.25 (a cloud places them easily)
+        vol = spheresInCell * 4. / 3 * math.pi * radius ** 3 * (1 + rRelFuzz ** 2)
+        side = max((vol / .25) ** (1. / 3), 4.5 * radius * (1 + rRelFuzz))
+        sp = _periCompress(fn, Vector3(side, side, side), radius, rRelFuzz, spheresInCell, seed, True)
+        if memoizeDb:
+            _periMemoSave(memoizeDb, radius, rRelFuzz, sp)
+    sp.cellFill(fullDim)
+    sp.translate(lo)
+    return filterSpherePack(predicate, sp, **filterKw)
 
 
 # ------------------------------------------------------------------------------------------------------------------

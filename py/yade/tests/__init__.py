@@ -5,7 +5,7 @@ import unittest
 
 # modules of the suite, in the order they run
 allTests = ['test_minieigen', 'test_objectmodel', 'test_containers', 'test_omega', 'test_prompt', 'test_utils', 'test_utils2', 'test_geom', 'test_collider', 'test_physics', 'test_cohfrict', 'test_viscel', 'test_hertzmindlin', 'test_plot', 'test_pack', 'test_save',
-            'test_ymport', 'test_tutorials', 'test_cli', 'test_tables', 'test_batch', 'test_modules', 'test_namespace', 'test_rendering', 'test_fastpaths', 'test_cell', 'test_periodic']
+            'test_ymport', 'test_tutorials', 'test_cli', 'test_tables', 'test_batch', 'test_modules', 'test_namespace', 'test_rendering', 'test_fastpaths', 'test_cell', 'test_periodic', 'test_peristress']
 
 
 def suite():
