@@ -45,6 +45,40 @@ print('UNB %.4f FILE %s ROWS %d KEYS %s' % (unbalancedForce(), os.path.exists('b
         for k in ('gravWork', 'kinetic', 'nonviscDamp', 'elastPotential'):
             self.assertIn(k, out)
 
+    def testPeriodicSimpleShear(self):
+        # tutorial 04: the cell is compressed until the mean stress passes limitMeanStress (-5e5), then sheared
+        # (velGrad[0,2]) until the distorsion trsf[0,2] exceeds 0.5, when checkDistorsion saves the data and pauses
+        name = '04-periodic-simple-shear.py'
+        rc, out, err = runYade(['-n', '-x', os.path.join(tutorials, name)])
+        self.assertEqual(rc, 0, err)
+        rc, out, err = runYade(['-n', '-x', '@script'], script=self.script(name) + """
+O.run(); O.wait()
+import os
+d = plot.data
+print('END exz %.4f vg %.4f file %s checker %s' % (O.cell.trsf[0, 2], O.cell.velGrad[0, 2], os.path.exists(O.tags['id'] + '.txt'), checker.command))
+print('ROWS %d PLOTS %s' % (len(d['i']), sorted(plot.plots.keys())))
+print('LAST tanPhi %.4f szz %.4g' % (d['tanPhi'][-1], d['szz'][-1]))
+print('MAXEXZ %.4f' % max(d['exz']))
+os.remove(O.tags['id'] + '.txt')
+""", timeout=400)
+        self.assertEqual(rc, 0, err)
+        stresses = [float(l.split()[-1]) for l in out.splitlines() if l.startswith('mean stress')]
+        self.assertTrue(stresses and stresses[-1] < -5e5, out)  # the compression reached the mean stress
+        self.assertTrue(all(s >= -5e5 for s in stresses[:-1]), out)  # and shearing began then
+        end = out.split('END ')[1].split()
+        self.assertGreater(abs(float(end[1])), .5)  # the documented distorsion
+        self.assertLess(abs(float(end[1])), .6)  # (checked every second of real time: not far beyond)
+        self.assertAlmostEqual(float(end[3]), .1, delta=1e-12)  # sheared at the tutorial's rate
+        self.assertIn('file True', out)  # plot.saveDataTxt's file
+        self.assertIn('checker checkDistorsion()', out)
+        self.assertIn("PLOTS ['exz', 'i', 'i ']", out)
+        last = out.split('LAST ')[1].split()
+        # friction angle .5 rad on the contacts: the macroscopic |sxz/szz| of a sheared dense packing, between 0.1
+        # and 1 (tan .5 = 0.55); szz compressive
+        self.assertGreater(abs(float(last[1])), .1)
+        self.assertLess(abs(float(last[1])), 1.)
+        self.assertLess(float(last[3]), 0)
+
 
 originalStyle = os.path.join(getattr(config, 'sourceDir', ''), 'examples', 'original-style', 'gravity-deposition.py')
 
