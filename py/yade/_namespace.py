@@ -12,7 +12,6 @@ import sys
 # ---- names whose feature is not in this version: name -> the feature, as the error message names it ----
 # (only names that no module has: a module's own stand-in, such as utils.polyhedron raising for the missing polyhedra,
 # is the module's, and is taken from it)
-_PERI = 'the periodic cell'
 _GRIDS = 'grids (GridNode/GridConnection, PFacet)'
 _GTS = 'GTS surfaces (the gts module)'
 _HP = 'the high-precision and complex minieigen types'

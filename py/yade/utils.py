@@ -1864,7 +1864,7 @@ def _missing(name, feature):
     return missing
 
 
-_PERIODIC = 'the periodic cell'
+_PERIODIC = 'the dynamic stress (velocity fluctuations) of the periodic cell'
 _CLUMPS = 'clumps'
 _POLYHEDRA = 'polyhedra (Polyhedra)'
 _TETRA = 'tetrahedral bodies (Tetra)'

@@ -726,7 +726,7 @@ class TestNamesAndMissingFeatures(unittest.TestCase):
         self.assertIs(unbalancedForce, utils.unbalancedForce)
 
     def testMissingFeaturesRaiseNamingTheFeature(self):
-        cases = {'stressTensorOfPeriodicCell': 'periodic cell', 'getStressAndTangent': 'periodic cell',
+        cases = {'getDynamicStress': 'periodic cell', 'getTotalDynamicStress': 'periodic cell',
                  'clumpTemplate': 'clumps', 'distIniClump': 'clumps', 'insideClump': 'clumps', 'polyhedron': 'polyhedra',
                  'tetra': 'Tetra', 'tetraPoly': 'polyhedra', 'levelSetBody': 'LevelSet', 'initMPI': 'MPI',
                  'getCapillaryStress': 'capillary',
