@@ -41,6 +41,7 @@ allTests = [
     'test_integrator',
     'test_cell',
     'test_periodic',
+    'test_peristress',
 ]
 
 
