@@ -79,6 +79,42 @@ os.remove(O.tags['id'] + '.txt')
         self.assertLess(abs(float(last[1])), 1.)
         self.assertLess(float(last[3]), 0)
 
+    def testPeriodicTriaxial(self):
+        # tutorial 06: a cloud of 500 three-sphere clumps in a periodic cell, compacted isotropically by
+        # PeriTriaxController to sigmaIso = -1e5 in every direction (relStressTol 1e-3, unbalanced force below 0.1:
+        # then compactionFinished), then compressed to 20 % along z at constant lateral stress until triaxFinished
+        # prints 'Finished' and pauses
+        name = '06-periodic-triaxial-test.py'
+        rc, out, err = runYade(['-n', '-x', os.path.join(tutorials, name)])
+        self.assertEqual(rc, 0, err)
+        rc, out, err = runYade(['-n', '-x', '@script'], script=self.script(name) + """
+_tutorialCompactionFinished = compactionFinished
+def compactionFinished():
+    s = triax.stress
+    print('COMPACTED %.6g %.6g %.6g unb %.4g' % (s[0], s[1], s[2], unbalancedForce()))
+    _tutorialCompactionFinished()
+O.run(); O.wait()
+s, e = triax.stress, triax.strain
+print('END %.6g %.6g %.6g strain %.9f %.6g %.6g bodies %d clumps %d rows %d' % (s[0], s[1], s[2], e[2], e[0], e[1], len(O.bodies),
+      sum(1 for b in O.bodies if b.isClump), len(plot.data['i'])))
+""", timeout=600)
+        self.assertEqual(rc, 0, err)
+        self.assertIn('Finished', out)
+        c = out.split('COMPACTED ')[1].split()
+        for k in range(3):
+            # sigmaIso on every axis within the controller's tolerance, max(absStressTol, relStressTol |goal|): the
+            # default absStressTol of 1e3 Pa rules here (1e-3 |goal| = 100 Pa)
+            self.assertLessEqual(abs(float(c[k]) + 1e5), 1e3, out)
+        # (the unbalanced force at that moment is not checked: the controller runs before NewtonIntegrator, when a
+        # clump's force entry does not hold its members' forces yet; doc/decisions.md, clumps)
+        end = out.split('END ')[1].split()
+        self.assertLess(abs(float(end[4]) + .2), 1e-9)  # the goal strain along z, reached
+        for k in range(2):
+            self.assertLess(abs(float(end[k]) / -1e5 - 1), .02, out)  # the lateral stress kept (2 %)
+        self.assertLess(float(end[2]), -1.5e5)  # the axial stress above the lateral one (a granular packing's strength)
+        self.assertEqual((int(end[8]), int(end[10])), (2000, 500))  # 500 clumps of 3 members
+        self.assertGreater(int(end[12]), 10)  # plot data collected
+
 
 originalStyle = os.path.join(getattr(config, 'sourceDir', ''), 'examples', 'original-style', 'gravity-deposition.py')
 
