@@ -54,35 +54,35 @@ namespace py {
 }
 
 namespace py {
-	// what Omega::runPythonCommand does (the engines' doneHooks: PeriTriaxController, PeriIsoCompressor)
-	void runPythonCommand(const std::string& command, const std::string& who) {
+	// runs a command in __main__ under the GIL: true if it ran, else the Python error's text in *msg and whether it was
+	// SystemExit in *exit
+	bool runInMain(const std::string& command, std::string* msg, bool* exit) {
 		PyGILState_STATE gil = PyGILState_Ensure();
 		PyObject*        d   = PyModule_GetDict(PyImport_AddModule("__main__"));
 		PyObject*        r   = PyRun_String(command.c_str(), Py_file_input, d, d);
 		if (r) {
 			Py_DECREF(r);
 			PyGILState_Release(gil);
-			return;
+			return true;
 		}
-		std::string msg = py::fetchPythonError();
+		*exit = PyErr_ExceptionMatches(PyExc_SystemExit);
+		*msg  = py::fetchPythonError();
 		PyGILState_Release(gil);
-		throw std::runtime_error(who + " '" + command + "' raised:\n" + msg);
+		return false;
+	}
+	// what Omega::runPythonCommand does (the engines' doneHooks: PeriTriaxController, PeriIsoCompressor)
+	void runPythonCommand(const std::string& command, const std::string& who) {
+		std::string msg;
+		bool        exit;
+		if (!runInMain(command, &msg, &exit)) throw std::runtime_error(who + " '" + command + "' raised:\n" + msg);
 	}
 }
 
 void PyRunner::action() {
 	if (command.empty()) return;
-	PyGILState_STATE gil = PyGILState_Ensure();
-	PyObject*        d   = PyModule_GetDict(PyImport_AddModule("__main__"));
-	PyObject*        r   = PyRun_String(command.c_str(), Py_file_input, d, d);
-	if (r) {
-		Py_DECREF(r);
-		PyGILState_Release(gil);
-		return;
-	}
-	bool        exit = PyErr_ExceptionMatches(PyExc_SystemExit);
-	std::string msg  = py::fetchPythonError();
-	PyGILState_Release(gil);
+	std::string msg;
+	bool        exit;
+	if (py::runInMain(command, &msg, &exit)) return;
 	if (ignoreErrors && !exit) {
 		std::cerr << "PyRunner: error in command '" << command << "' (ignored):\n" << msg;
 		return;

@@ -1060,20 +1060,12 @@ def _periCompress(fn, initSize, radius, rRelFuzz, num, seed, noPrint, maxIter=30
     return ret
 
 
-def _periMemoConnect(db):
-    import sqlite3
-    con = sqlite3.connect(db)
-    con.execute('create table if not exists packings (radius real, rRelFuzz real, dimx real, dimy real, dimz real, N integer, '
-                'periodic integer, pack blob)')
-    return con
-
-
 def _periMemoSave(db, radius, rRelFuzz, sp):
     """Stores a periodic SpherePack (its cell size as the dimensions, periodic=1; the spheres as zlib'ed text)."""
     import zlib
     d = sp.cellSize
     data = zlib.compress('\n'.join('%.17g %.17g %.17g %.17g' % (c[0], c[1], c[2], r) for c, r in sp).encode())
-    con = _periMemoConnect(db)
+    con = _memoConnect(db)
     con.execute('insert into packings values (?,?,?,?,?,?,?,?)', (radius, rRelFuzz, d[0], d[1], d[2], len(sp), 1, data))
     con.commit()
     con.close()
@@ -1086,7 +1078,7 @@ def _periMemoLoad(db, radius, rRelFuzz, accept, memoDbg=False):
     import zlib
     if not db or not os.path.exists(db):
         return None
-    con = _periMemoConnect(db)
+    con = _memoConnect(db)
     best = None
     for r, fuzz, dx, dy, dz, N, peri, blob in con.execute('select * from packings'):
         scale = radius / r
