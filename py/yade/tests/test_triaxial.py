@@ -359,8 +359,7 @@ class TestRandomDensePack(unittest.TestCase):
         self.assertTrue(all(b.state.pos.norm() + b.shape.radius <= .2 + 1e-12 for b in bodies))
 
     def testErrors(self):
-        with self.assertRaisesRegex(NotImplementedError, 'periodic cell'):
-            pack.randomDensePack(pack.inAlignedBox((0, 0, 0), (1, 1, 1)), .1, spheresInCell=100)
+        # (spheresInCell takes the periodic route now: test_peristress)
         with self.assertRaisesRegex(ValueError, 'dim='):
             pack.randomDensePack(pack.inHalfSpace((0, 0, 0), (0, 0, 1)), .1)
         with self.assertRaisesRegex(ValueError, 'radius must be positive'):
