@@ -64,31 +64,27 @@ void RadialForceEngine::action() {
 	}
 }
 
+// f(forces, id, body, sphere) on the spheres among the engine's ids (the drag engines act on spheres only)
+template <class F> void onSpheres(PartialEngine& e, F f) {
+	onIds(e, [&](ForceContainer& forces, int id) {
+		const Body& b = *(*e.scene->bodies)[id];
+		if (const Sphere* s = sphereOf(b)) f(forces, id, b, *s);
+	});
+}
+
 void DragEngine::action() {
-	checkIds();
-	scene->forces.resize(scene->bodies->size());
-	for (const int id : ids) {
-		const Body&   b = *(*scene->bodies)[id];
-		const Sphere* s = sphereOf(b);
-		if (!s) continue;
+	onSpheres(*this, [&](ForceContainer& F, int id, const Body& b, const Sphere& s) {
 		const Vector3r& v  = b.state->vel;
 		const Real      vn = v.norm();
-		if (!(vn > 0)) continue;
-		const Real A = math::pi * s->radius * s->radius;
+		if (!(vn > 0)) return;
+		const Real A = math::pi * s.radius * s.radius;
 		// -v/|v| (rho |v|^2 Cd A / 2) = -v (rho |v| Cd A / 2)
-		scene->forces.addForce(id, -v * (Real(0.5) * Rho * vn * Cd * A));
-	}
+		F.addForce(id, -v * (Real(0.5) * Rho * vn * Cd * A));
+	});
 }
 
 void LinearDragEngine::action() {
-	checkIds();
-	scene->forces.resize(scene->bodies->size());
-	for (const int id : ids) {
-		const Body&   b = *(*scene->bodies)[id];
-		const Sphere* s = sphereOf(b);
-		if (!s) continue;
-		scene->forces.addForce(id, -(6 * math::pi * nu * s->radius) * b.state->vel);
-	}
+	onSpheres(*this, [&](ForceContainer& F, int id, const Body& b, const Sphere& s) { F.addForce(id, -(6 * math::pi * nu * s.radius) * b.state->vel); });
 }
 
 void AxialGravityEngine::action() {

@@ -1060,48 +1060,17 @@ def _periCompress(fn, initSize, radius, rRelFuzz, num, seed, noPrint, maxIter=30
     return ret
 
 
-def _periMemoSave(db, radius, rRelFuzz, sp):
-    """Stores a periodic SpherePack (its cell size as the dimensions, periodic=1; the spheres as zlib'ed text)."""
-    import zlib
-    d = sp.cellSize
-    data = zlib.compress('\n'.join('%.17g %.17g %.17g %.17g' % (c[0], c[1], c[2], r) for c, r in sp).encode())
-    con = _memoConnect(db)
-    con.execute('insert into packings values (?,?,?,?,?,?,?,?)', (radius, rRelFuzz, d[0], d[1], d[2], len(sp), 1, data))
-    con.commit()
-    con.close()
-
-
 def _periMemoLoad(db, radius, rRelFuzz, accept, memoDbg=False):
     """The periodic packing of the database with the same rRelFuzz that *accept(scaledCellSize, N)* takes, the one
     with the fewest spheres, scaled to *radius* (None if there is none)."""
-    import os
-    import zlib
-    if not db or not os.path.exists(db):
-        return None
-    con = _memoConnect(db)
-    best = None
-    for r, fuzz, dx, dy, dz, N, peri, blob in con.execute('select * from packings'):
-        scale = radius / r
-        dims = Vector3(dx, dy, dz) * scale
-        why = None
-        if not peri:
-            why = 'not periodic'
-        elif abs(fuzz - rRelFuzz) > 1e-6 * max(1, rRelFuzz):
-            why = 'rRelFuzz %g differs' % fuzz
-        else:
-            why = accept(dims, N)
-        if memoDbg:
-            print('memoizeDb: packing of %d spheres (radius %g, rRelFuzz %g, cell %s): %s' % (N, r, fuzz, (dx, dy, dz), why or 'suitable'))
-        if why is None and (best is None or N < best[0]):
-            best = (N, scale, blob, dims)
-    con.close()
+    best = _memoBest(db, radius, rRelFuzz, True, lambda scale, d, N: accept(Vector3(*d) * scale, N), memoDbg, 'memoizeDb', 'cell')
     if best is None:
         return None
+    N, scale, spheres, d = best
     sp = SpherePack()
-    for line in zlib.decompress(best[2]).decode().splitlines():
-        x, y, z, rr = (float(v) for v in line.split())
-        sp.add(Vector3(x, y, z) * best[1], rr * best[1])
-    sp.cellSize = best[3]
+    for x, y, z, rr in spheres:
+        sp.add(Vector3(x, y, z) * scale, rr * scale)
+    sp.cellSize = Vector3(*d) * scale
     return sp
 
 
@@ -1140,7 +1109,7 @@ def randomPeriPack(radius, initSize, rRelFuzz=0.0, memoizeDb=None, noPrint=False
         return sp
     sp = _periCompress(fn, initSize, radius, rRelFuzz, -1, seed, noPrint)
     if memoizeDb:
-        _periMemoSave(memoizeDb, radius, rRelFuzz, sp)
+        _memoSave(memoizeDb, radius, rRelFuzz, sp, periodic=True)
     return sp
 
 
@@ -1175,7 +1144,7 @@ def _randomDensePackPeriodic(predicate, radius, spheresInCell, rRelFuzz=0.0, dim
         side = max((vol / .25) ** (1. / 3), 4.5 * radius * (1 + rRelFuzz))
         sp = _periCompress(fn, Vector3(side, side, side), radius, rRelFuzz, spheresInCell, seed, True)
         if memoizeDb:
-            _periMemoSave(memoizeDb, radius, rRelFuzz, sp)
+            _memoSave(memoizeDb, radius, rRelFuzz, sp, periodic=True)
     sp.cellFill(fullDim)
     sp.translate(lo)
     return filterSpherePack(predicate, sp, **filterKw)
@@ -1707,44 +1676,58 @@ def _memoConnect(db):
     return con
 
 
-def _memoLoad(db, radius, rRelFuzz, fullDim, memoDbg):
-    """The smallest memoized packing that, scaled to *radius*, covers fullDim with the same rRelFuzz (or None)."""
+def _memoBest(db, radius, rRelFuzz, periodic, reject, memoDbg, who, dimsName):
+    """The memoized packing (periodic or not) of the same rRelFuzz with the fewest spheres that *reject(scale, dims,
+    N)* does not refuse (it returns None or the reason): (N, scale to *radius*, its spheres (x, y, z, r) unscaled,
+    its dims unscaled); None if there is none. memoDbg prints each row's verdict, as *who*."""
     import os
     import zlib
-    if not os.path.exists(db):
+    if not db or not os.path.exists(db):
         return None
     con = _memoConnect(db)
     best = None
     for r, fuzz, dx, dy, dz, N, peri, blob in con.execute('select * from packings'):
         scale = radius / r
         why = None
-        if peri:
-            why = 'periodic'
+        if bool(peri) != periodic:
+            why = 'periodic' if peri else 'not periodic'
         elif abs(fuzz - rRelFuzz) > 1e-6 * max(1, rRelFuzz):
             why = 'rRelFuzz %g differs' % fuzz
-        elif any(d * scale < fullDim[k] for k, d in enumerate((dx, dy, dz))):
-            why = 'too small: %s scaled by %g' % ((dx, dy, dz), scale)
+        else:
+            why = reject(scale, (dx, dy, dz), N)
         if memoDbg:
-            print('randomDensePack: packing of %d spheres (radius %g, rRelFuzz %g, dims %s): %s' % (N, r, fuzz, (dx, dy, dz), why or 'suitable'))
+            print('%s: packing of %d spheres (radius %g, rRelFuzz %g, %s %s): %s' % (who, N, r, fuzz, dimsName, (dx, dy, dz), why or 'suitable'))
         if why is None and (best is None or N < best[0]):
-            best = (N, scale, blob)
+            best = (N, scale, blob, (dx, dy, dz))
     con.close()
     if best is None:
         return None
+    spheres = [tuple(float(v) for v in line.split()) for line in zlib.decompress(best[2]).decode().splitlines()]
+    return best[0], best[1], spheres, best[3]
+
+
+def _memoLoad(db, radius, rRelFuzz, fullDim, memoDbg):
+    """The smallest memoized packing that, scaled to *radius*, covers fullDim with the same rRelFuzz (or None)."""
+    def reject(scale, d, N):
+        if any(x * scale < fullDim[k] for k, x in enumerate(d)):
+            return 'too small: %s scaled by %g' % (d, scale)
+    best = _memoBest(db, radius, rRelFuzz, False, reject, memoDbg, 'randomDensePack', 'dims')
+    if best is None:
+        return None
     sp = SpherePack()
-    for line in zlib.decompress(best[2]).decode().splitlines():
-        x, y, z, rr = (float(v) for v in line.split())
+    for x, y, z, rr in best[2]:
         sp.add(Vector3(x, y, z), rr)
     sp.scale(best[1])
     return sp
 
 
-def _memoSave(db, radius, rRelFuzz, sp):
+def _memoSave(db, radius, rRelFuzz, sp, periodic=False):
+    """Stores a packing: its dimensions (a periodic one's cell size, periodic=1), the spheres as zlib'ed text."""
     import zlib
-    d = sp.dim()
+    d = sp.cellSize if periodic else sp.dim()
     data = zlib.compress('\n'.join('%.17g %.17g %.17g %.17g' % (c[0], c[1], c[2], r) for c, r in sp).encode())
     con = _memoConnect(db)
-    con.execute('insert into packings values (?,?,?,?,?,?,?,?)', (radius, rRelFuzz, d[0], d[1], d[2], len(sp), 0, data))
+    con.execute('insert into packings values (?,?,?,?,?,?,?,?)', (radius, rRelFuzz, d[0], d[1], d[2], len(sp), 1 if periodic else 0, data))
     con.commit()
     con.close()
 
