@@ -72,14 +72,17 @@ namespace {
 
 	// A potential pair of spheres still apart, by the same test as the Ig2 makes (in its own form, to the bit): then
 	// its gap tells when to look again (the approach it waits for, in h), with margins for the rounding of the gap and
-	// of the running sum
-	YADE_ALWAYS_INLINE bool stillApart(InteractionContainer::Hot& h, const FusedKernel::PosRad* PR, Real factor, double approach) {
-		const FusedKernel::PosRad &p1 = PR[h.id1], &p2 = PR[h.id2];
-		const Real                d2 = (p2.pos - p1.pos).squaredNorm(), reach = factor * (p1.rad + p2.rad);
+	// of the running sum; x2 is the second body's position (or its image's, across a periodic cell)
+	YADE_ALWAYS_INLINE bool apartUntil(InteractionContainer::Hot& h, const Vector3r& x1, const Vector3r& x2, Real reach, double approach) {
+		const Real d2 = (x2 - x1).squaredNorm();
 		if (!(d2 > math::pow2(reach))) return false;
 		const double gap = double(math::sqrt(d2) - reach);
 		h.until = approach + gap * (1 - 1e-9) - 1e-14 * approach;
 		return true;
+	}
+	YADE_ALWAYS_INLINE bool stillApart(InteractionContainer::Hot& h, const FusedKernel::PosRad* PR, Real factor, double approach) {
+		const FusedKernel::PosRad &p1 = PR[h.id1], &p2 = PR[h.id2];
+		return apartUntil(h, p1.pos, p2.pos, factor * (p1.rad + p2.rad), approach);
 	}
 	// A pair crossing the periodic cell keeps its cellDist in its entry: 8 bits per component in `law`'s upper 24 bits
 	// (false if a component does not fit: the pair then takes the generic path)
@@ -103,11 +106,7 @@ namespace {
 	// body only)
 	YADE_ALWAYS_INLINE bool stillApartShifted(InteractionContainer::Hot& h, const FusedKernel::PosRad* PR, Real factor, const Cell& cell, double approach) {
 		const FusedKernel::PosRad &p1 = PR[h.id1], &p2 = PR[h.id2];
-		const Real                d2 = ((p2.pos + cell.intrShiftPos(unpackCells(h.law))) - p1.pos).squaredNorm(), reach = factor * (p1.rad + p2.rad);
-		if (!(d2 > math::pow2(reach))) return false;
-		const double gap = double(math::sqrt(d2) - reach);
-		h.until = approach + gap * (1 - 1e-9) - 1e-14 * approach;
-		return true;
+		return apartUntil(h, p1.pos, p2.pos + cell.intrShiftPos(unpackCells(h.law)), factor * (p1.rad + p2.rad), approach);
 	}
 }
 
